@@ -1,0 +1,107 @@
+//! The ten sagittal joint angles of the state vector, in the contract's order.
+
+/// One of the ten one-DOF joints whose angles make up the pose (method.md §7).
+///
+/// The order of [`Joint::ALL`] is the order of the angle columns in `pose.csv`.
+/// `L`/`R` are the subject's own left and right.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Joint {
+    /// Left hip: φ(left thigh).
+    HipL,
+    /// Left knee: φ(thigh) − φ(shank), flexion positive.
+    KneeL,
+    /// Left ankle: φ(foot) − φ(shank) − 90°, dorsiflexion positive.
+    AnkleL,
+    /// Right hip.
+    HipR,
+    /// Right knee.
+    KneeR,
+    /// Right ankle.
+    AnkleR,
+    /// Left shoulder: φ(left upper arm).
+    ShoulderL,
+    /// Left elbow: φ(forearm) − φ(upper arm), flexion positive.
+    ElbowL,
+    /// Right shoulder.
+    ShoulderR,
+    /// Right elbow.
+    ElbowR,
+}
+
+/// Number of joint angles in a pose.
+pub const JOINT_COUNT: usize = 10;
+
+impl Joint {
+    /// All joints, in the contract's column order.
+    pub const ALL: [Joint; JOINT_COUNT] = [
+        Joint::HipL,
+        Joint::KneeL,
+        Joint::AnkleL,
+        Joint::HipR,
+        Joint::KneeR,
+        Joint::AnkleR,
+        Joint::ShoulderL,
+        Joint::ElbowL,
+        Joint::ShoulderR,
+        Joint::ElbowR,
+    ];
+
+    /// The contract's name of the joint (`hip_l`, `knee_l`, …).
+    pub const fn name(self) -> &'static str {
+        match self {
+            Joint::HipL => "hip_l",
+            Joint::KneeL => "knee_l",
+            Joint::AnkleL => "ankle_l",
+            Joint::HipR => "hip_r",
+            Joint::KneeR => "knee_r",
+            Joint::AnkleR => "ankle_r",
+            Joint::ShoulderL => "shoulder_l",
+            Joint::ElbowL => "elbow_l",
+            Joint::ShoulderR => "shoulder_r",
+            Joint::ElbowR => "elbow_r",
+        }
+    }
+
+    /// Position of the joint in [`Joint::ALL`] and in a pose's angle array.
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The range of angles, in degrees, that a pose may hold for this joint.
+    ///
+    /// Wider than the range of motion of any walker (so that a tracker is never clipped
+    /// by it), narrow enough to reject numbers that cannot be a human joint.
+    pub const fn range(self) -> (f64, f64) {
+        match self {
+            Joint::HipL | Joint::HipR => (-90.0, 150.0),
+            Joint::KneeL | Joint::KneeR => (-30.0, 170.0),
+            Joint::AnkleL | Joint::AnkleR => (-90.0, 90.0),
+            Joint::ShoulderL | Joint::ShoulderR => (-120.0, 200.0),
+            Joint::ElbowL | Joint::ElbowR => (-30.0, 170.0),
+        }
+    }
+
+    /// Looks a joint up by its contract name.
+    pub fn from_name(name: &str) -> Option<Joint> {
+        Joint::ALL.into_iter().find(|joint| joint.name() == name)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_follow_the_csv_column_order() {
+        let names: Vec<_> = Joint::ALL.iter().map(|j| j.name()).collect();
+        assert_eq!(
+            names.join(","),
+            "hip_l,knee_l,ankle_l,hip_r,knee_r,ankle_r,shoulder_l,elbow_l,shoulder_r,elbow_r"
+        );
+        for (i, joint) in Joint::ALL.iter().enumerate() {
+            assert_eq!(joint.index(), i);
+            assert_eq!(Joint::from_name(joint.name()), Some(*joint));
+        }
+        assert_eq!(Joint::from_name("hip"), None);
+    }
+}

@@ -1,0 +1,150 @@
+//! Rasterization of a projected part into horizontal spans.
+//!
+//! A pixel belongs to a part when its centre lies inside the part's outline. The shape is
+//! convex, so each row holds one run of pixels, computed exactly from the outline: rendering
+//! costs one span per row plus a fill, not a test per pixel.
+
+use crate::cone::ProjectedCone;
+
+/// The pixels of one shape, one inclusive `[x0, x1]` run per row (empty when `x0 > x1`).
+///
+/// Rows run from `y0` and reach one row past the image on either side, so that whether a
+/// pixel on the image's first or last row lies on the shape's outline can be told; runs are
+/// not clipped in `x`, for the same reason.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Spans {
+    y0: i64,
+    runs: Vec<(i64, i64)>,
+}
+
+/// The empty run.
+const EMPTY: (i64, i64) = (0, -1);
+
+impl Spans {
+    /// The pixels of `cone` within rows `-1 ..= height`, reusing this buffer.
+    pub fn rasterize(&mut self, cone: &ProjectedCone, height: usize) {
+        self.runs.clear();
+        let (_, y_min, _, y_max) = cone.bounds();
+        let first = (y_min.ceil() as i64).max(-1);
+        let last = (y_max.floor() as i64).min(height as i64);
+        self.y0 = first;
+        for y in first..=last {
+            let run = cone
+                .row_span(y as f64)
+                .map_or(EMPTY, |(l, r)| (l.ceil() as i64, r.floor() as i64));
+            self.runs.push(run);
+        }
+    }
+
+    /// The pixels of `cone`, in a new buffer.
+    pub fn of(cone: &ProjectedCone, height: usize) -> Spans {
+        let mut spans = Spans::default();
+        spans.rasterize(cone, height);
+        spans
+    }
+
+    /// The run of row `y`, empty outside the rasterized rows.
+    pub fn run(&self, y: i64) -> (i64, i64) {
+        usize::try_from(y - self.y0)
+            .ok()
+            .and_then(|i| self.runs.get(i))
+            .copied()
+            .unwrap_or(EMPTY)
+    }
+
+    /// True when pixel `(x, y)` belongs to the shape.
+    pub fn contains(&self, x: i64, y: i64) -> bool {
+        let (x0, x1) = self.run(y);
+        x0 <= x && x <= x1
+    }
+
+    /// The rows and their runs clipped to an image of `width × height`, empty runs skipped.
+    pub fn clipped(&self, width: usize, height: usize) -> impl Iterator<Item = (usize, usize, usize)> + '_ {
+        let (w, h) = (width as i64, height as i64);
+        self.rows().filter_map(move |(y, (x0, x1))| {
+            let (x0, x1) = (x0.max(0), x1.min(w - 1));
+            (y >= 0 && y < h && x0 <= x1).then_some((y as usize, x0 as usize, x1 as usize))
+        })
+    }
+
+    /// Every row with its unclipped run.
+    fn rows(&self) -> impl Iterator<Item = (i64, (i64, i64))> + '_ {
+        self.runs
+            .iter()
+            .enumerate()
+            .map(|(i, run)| (self.y0 + i as i64, *run))
+    }
+
+    /// The shape's outline pixels inside the image: pixels of the shape with a 4-neighbour
+    /// outside it. Calls `visit(x, y)` for each, row by row, left to right.
+    pub fn for_each_outline_pixel(&self, width: usize, height: usize, mut visit: impl FnMut(usize, usize)) {
+        let (w, h) = (width as i64, height as i64);
+        for (y, (x0, x1)) in self.rows() {
+            if y < 0 || y >= h || x0 > x1 {
+                continue;
+            }
+            let (above, below) = (self.run(y - 1), self.run(y + 1));
+            // Interior pixels have both horizontal neighbours and both vertical ones inside.
+            let inner0 = (x0 + 1).max(above.0).max(below.0);
+            let inner1 = (x1 - 1).min(above.1).min(below.1);
+            let mut emit = |from: i64, to: i64| {
+                for x in from.max(0)..=to.min(w - 1) {
+                    visit(x as usize, y as usize);
+                }
+            };
+            if inner0 > inner1 {
+                emit(x0, x1);
+            } else {
+                emit(x0, inner0 - 1);
+                emit(inner1 + 1, x1);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Point2;
+    use proptest::prelude::*;
+
+    proptest! {
+        #[test]
+        fn spans_hold_exactly_the_pixels_whose_centres_are_inside(
+            ax in -5.0..45.0f64, ay in -5.0..35.0f64, bx in -5.0..45.0f64, by in -5.0..35.0f64,
+            ra in 0.3..9.0f64, rb in 0.3..9.0f64,
+        ) {
+            let cone = ProjectedCone::new(Point2::new(ax, ay), Point2::new(bx, by), ra, rb);
+            let spans = Spans::of(&cone, 30);
+            for y in -1..=30i64 {
+                for x in -20..=60i64 {
+                    let p = Point2::new(x as f64, y as f64);
+                    if cone.signed_distance(&p).abs() > 1e-9 {
+                        prop_assert_eq!(spans.contains(x, y), cone.contains(&p), "pixel ({}, {})", x, y);
+                    }
+                }
+            }
+        }
+
+        #[test]
+        fn outline_pixels_are_those_with_a_neighbour_outside(
+            ax in -5.0..45.0f64, ay in -5.0..35.0f64, bx in -5.0..45.0f64, by in -5.0..35.0f64,
+            ra in 0.3..9.0f64, rb in 0.3..9.0f64,
+        ) {
+            let (w, h) = (40usize, 30usize);
+            let spans = Spans::of(&ProjectedCone::new(Point2::new(ax, ay), Point2::new(bx, by), ra, rb), h);
+            let mut outline = Vec::new();
+            spans.for_each_outline_pixel(w, h, |x, y| outline.push((x, y)));
+            let mut expected = Vec::new();
+            for y in 0..h as i64 {
+                for x in 0..w as i64 {
+                    let neighbours = [(x - 1, y), (x + 1, y), (x, y - 1), (x, y + 1)];
+                    if spans.contains(x, y) && neighbours.iter().any(|&(u, v)| !spans.contains(u, v)) {
+                        expected.push((x as usize, y as usize));
+                    }
+                }
+            }
+            prop_assert_eq!(outline, expected);
+        }
+    }
+}

@@ -1,0 +1,23 @@
+//! `gaitrs._native`: the Python face of the gaitrs crates. Every PyO3 type, numpy conversion
+//! and error mapping lives in this crate; the crates it wraps know nothing of Python.
+
+use pyo3::prelude::*;
+
+mod errors;
+mod model;
+mod pose;
+mod render;
+
+/// The private native module under the `gaitrs` package.
+#[pymodule]
+fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
+    module.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    module.add("JOINT_NAMES", gaitrs_body::Joint::ALL.map(|joint| joint.name()))?;
+    module.add("PART_NAMES", gaitrs_body::Part::ALL.map(|part| part.name()))?;
+    module.add_class::<model::PyBodyModel>()?;
+    module.add_class::<model::PyCamera>()?;
+    module.add_class::<pose::PyPose>()?;
+    module.add_function(wrap_pyfunction!(render::render, module)?)?;
+    module.add_function(wrap_pyfunction!(render::landmarks, module)?)?;
+    Ok(())
+}

@@ -1,0 +1,129 @@
+//! `BodyModel` and `Camera`.
+
+use gaitrs_body::{BodyModel, Camera};
+use pyo3::prelude::*;
+use pyo3::types::PyTuple;
+
+use crate::errors::body_error;
+
+/// A person-specific body model: generic proportions scaled to `stature` pixels (top of head
+/// to sole, standing, at the walking plane) with radii and lateral offsets times `width`.
+#[pyclass(name = "BodyModel", module = "gaitrs", frozen, eq)]
+#[derive(Clone, PartialEq)]
+pub struct PyBodyModel {
+    pub inner: BodyModel,
+}
+
+#[pymethods]
+impl PyBodyModel {
+    #[new]
+    #[pyo3(signature = (stature, width = 1.0))]
+    fn new(stature: f64, width: f64) -> PyResult<Self> {
+        Ok(PyBodyModel {
+            inner: BodyModel::new(stature, width).map_err(body_error)?,
+        })
+    }
+
+    /// Stature in pixels at the walking plane.
+    #[getter]
+    fn stature(&self) -> f64 {
+        self.inner.stature()
+    }
+
+    /// The width (build) factor.
+    #[getter]
+    fn width(&self) -> f64 {
+        self.inner.width()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "BodyModel(stature={}, width={})",
+            self.inner.stature(),
+            self.inner.width()
+        )
+    }
+
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let args = (slf.get().inner.stature(), slf.get().inner.width());
+        Ok((
+            slf.get_type().into_any(),
+            PyTuple::new(slf.py(), [args.0, args.1])?,
+        ))
+    }
+}
+
+/// A pinhole camera: image size in pixels, focal length in pixels (default: the image
+/// diagonal, a normal lens) and principal point (default: the image centre).
+#[pyclass(name = "Camera", module = "gaitrs", frozen, eq)]
+#[derive(Clone, PartialEq)]
+pub struct PyCamera {
+    pub inner: Camera,
+}
+
+#[pymethods]
+impl PyCamera {
+    #[new]
+    #[pyo3(signature = (width, height, focal = None, cx = None, cy = None))]
+    fn new(width: i64, height: i64, focal: Option<f64>, cx: Option<f64>, cy: Option<f64>) -> PyResult<Self> {
+        let side = |value: i64| usize::try_from(value).unwrap_or(0);
+        let default = Camera::new(side(width), side(height)).map_err(body_error)?;
+        let (dx, dy) = default.principal_point();
+        let inner = Camera::with_intrinsics(
+            default.width(),
+            default.height(),
+            focal.unwrap_or(default.focal()),
+            cx.unwrap_or(dx),
+            cy.unwrap_or(dy),
+        )
+        .map_err(body_error)?;
+        Ok(PyCamera { inner })
+    }
+
+    /// Image width in pixels.
+    #[getter]
+    fn width(&self) -> usize {
+        self.inner.width()
+    }
+
+    /// Image height in pixels.
+    #[getter]
+    fn height(&self) -> usize {
+        self.inner.height()
+    }
+
+    /// Focal length in pixels.
+    #[getter]
+    fn focal(&self) -> f64 {
+        self.inner.focal()
+    }
+
+    /// Principal point x in pixels.
+    #[getter]
+    fn cx(&self) -> f64 {
+        self.inner.principal_point().0
+    }
+
+    /// Principal point y in pixels.
+    #[getter]
+    fn cy(&self) -> f64 {
+        self.inner.principal_point().1
+    }
+
+    fn __repr__(&self) -> String {
+        let (cx, cy) = self.inner.principal_point();
+        format!(
+            "Camera(width={}, height={}, focal={}, cx={cx}, cy={cy})",
+            self.inner.width(),
+            self.inner.height(),
+            self.inner.focal()
+        )
+    }
+
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let c = &slf.get().inner;
+        let (cx, cy) = c.principal_point();
+        let args = (c.width(), c.height(), c.focal(), cx, cy).into_pyobject(slf.py())?;
+        Ok((slf.get_type().into_any(), args))
+    }
+}

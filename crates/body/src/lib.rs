@@ -21,6 +21,7 @@
 pub mod camera;
 pub mod cone;
 mod error;
+pub mod floor;
 mod joint;
 pub mod kinematics;
 mod landmarks;

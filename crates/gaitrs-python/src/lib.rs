@@ -19,5 +19,6 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_class::<pose::PyPose>()?;
     module.add_function(wrap_pyfunction!(render::render, module)?)?;
     module.add_function(wrap_pyfunction!(render::landmarks, module)?)?;
+    module.add_function(wrap_pyfunction!(render::place_on_floor, module)?)?;
     Ok(())
 }

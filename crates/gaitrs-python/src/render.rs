@@ -1,6 +1,6 @@
 //! `render` and `landmarks`: a posed model through a camera, as numpy arrays.
 
-use gaitrs_body::{Facing, Landmarks, Projection, SideLandmarks};
+use gaitrs_body::{Facing, Landmarks, Projection, SideLandmarks, floor};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -73,4 +73,18 @@ fn named(side: &SideLandmarks) -> [(&'static str, (f64, f64)); 8] {
         ("wrist", side.wrist),
     ]
     .map(|(name, point)| (name, (point.x, point.y)))
+}
+
+/// `pose` moved vertically so that the body's lowest point touches a level floor, given by
+/// `floor_row`, the image row where the floor crosses the walking plane.
+#[pyfunction]
+pub fn place_on_floor(
+    model: &PyBodyModel,
+    pose: &PyPose,
+    camera: &PyCamera,
+    floor_row: f64,
+) -> PyResult<PyPose> {
+    let mut placed = pose.inner;
+    placed.y = floor::pose_y_on_floor(&model.inner, &pose.inner, &camera.inner, floor_row);
+    PyPose::checked(placed)
 }

@@ -1,0 +1,39 @@
+"""gaitrs: joint-angle curves and gait identity from side-view video of a person walking.
+
+The body model, its projection and every per-pixel computation are Rust (``gaitrs._native``);
+this package adds synthetic walkers (:mod:`gaitrs.synth`), real gait cycles
+(:mod:`gaitrs.gait_cycles`) and the ``gaitrs`` command (:mod:`gaitrs.cli`).
+
+>>> import gaitrs
+>>> model = gaitrs.BodyModel(stature=200)
+>>> mask, labels = gaitrs.render(model, gaitrs.Pose(x=192, y=150, knee_r=40), gaitrs.Camera(384, 288))
+>>> mask.shape, int(labels.max()) <= len(gaitrs.PART_NAMES)
+((288, 384), True)
+"""
+
+from gaitrs._native import (
+    JOINT_NAMES,
+    PART_NAMES,
+    BodyModel,
+    Camera,
+    Pose,
+    __version__,
+    landmarks,
+    place_on_floor,
+    render,
+)
+from gaitrs.errors import GaitrsError, InvalidInputError
+
+__all__ = [
+    "JOINT_NAMES",
+    "PART_NAMES",
+    "BodyModel",
+    "Camera",
+    "GaitrsError",
+    "InvalidInputError",
+    "Pose",
+    "__version__",
+    "landmarks",
+    "place_on_floor",
+    "render",
+]

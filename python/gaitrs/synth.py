@@ -1,0 +1,327 @@
+"""Synthetic walking sequences: the project's own body model driven by real walking motion.
+
+A :class:`Walker` (stature, build, a real gait cycle from :mod:`gaitrs.gait_cycles`, cadence,
+stride, facing) crosses a :class:`Scene` (image size, frame rate, a textured background, optical
+blur and sensor noise). :func:`render_sequence` yields frames with their true poses and masks;
+:func:`write_sequence` writes a video, the ground truth in the columns of ``pose.csv``
+(method.md §7) and a ``sequence.json`` describing it all.
+
+>>> from gaitrs import synth
+>>> frames = list(synth.render_sequence(synth.Walker(stature=120), synth.Scene(), frames=3))
+>>> frames[0].image.shape, frames[0].status
+((288, 384, 3), 'visible')
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import os
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from gaitrs import gait_cycles
+from gaitrs._atomic import atomic_path
+from gaitrs._native import PART_NAMES, BodyModel, Camera, Pose, place_on_floor, render
+from gaitrs.errors import GaitrsError, InvalidInputError
+from gaitrs.posecsv import PoseRow, write_pose_csv
+
+__all__ = [
+    "DEFAULT_CADENCE",
+    "DEFAULT_STRIDE_RATIO",
+    "Scene",
+    "SequenceFiles",
+    "SyntheticFrame",
+    "Walker",
+    "render_sequence",
+    "write_sequence",
+]
+
+
+def _mean_of_sources(attribute: str) -> float:
+    values = [getattr(gait_cycles.load(name), attribute) for name in gait_cycles.available()]
+    return float(np.mean([v for v in values if v is not None]))
+
+
+DEFAULT_CADENCE: float = _mean_of_sources("cadence")
+"""Steps per minute for a gait whose source gives none: the mean of the real walkers that do."""
+
+DEFAULT_STRIDE_RATIO: float = _mean_of_sources("stride_ratio")
+"""Stride length over stature for a gait whose source gives none: the real walkers' mean."""
+
+
+@dataclass(frozen=True)
+class Walker:
+    """Who walks, and how.
+
+    Attributes:
+        stature: pixels, top of head to sole, at the walking plane.
+        width: build factor of the body model (1 = generic).
+        gait: a gait cycle name from :func:`gaitrs.gait_cycles.available`.
+        direction: +1 faces and walks image right, -1 image left.
+        cadence: steps per minute; ``None`` takes the gait source's, else :data:`DEFAULT_CADENCE`.
+        stride_ratio: stride length over stature; ``None`` as for cadence.
+        phase: gait phase at frame 0 (0 = right foot initial contact).
+        x0: pelvis x at frame 0; ``None`` starts with the whole body just inside the image.
+    """
+
+    stature: float = 180.0
+    width: float = 1.0
+    gait: str = "cgm23"
+    direction: int = 1
+    cadence: float | None = None
+    stride_ratio: float | None = None
+    phase: float = 0.0
+    x0: float | None = None
+
+    def cycles_per_second(self) -> float:
+        """Gait cycles (strides) per second."""
+        return (self.cadence or gait_cycles.load(self.gait).cadence or DEFAULT_CADENCE) / 120.0
+
+    def speed(self) -> float:
+        """Walking speed in pixels per second at the walking plane."""
+        ratio = self.stride_ratio or gait_cycles.load(self.gait).stride_ratio or DEFAULT_STRIDE_RATIO
+        return ratio * self.stature * self.cycles_per_second()
+
+    def margin(self) -> float:
+        """How far the pelvis stays from an image side for the whole body to be inside."""
+        return 0.32 * self.stature * self.width + 2.0
+
+
+@dataclass(frozen=True)
+class Scene:
+    """Where the walker walks and what the camera does to the picture.
+
+    Attributes:
+        width, height: image size in pixels.
+        fps: frames per second.
+        floor_row: image row where the floor crosses the walking plane; ``None`` = 94 % down.
+        noise: standard deviation of the sensor noise, grey levels, per pixel and channel.
+        blur: standard deviation of the optical blur, pixels (0 for none).
+        seed: seed of the background texture, clothing texture and noise.
+    """
+
+    width: int = 384
+    height: int = 288
+    fps: float = 25.0
+    floor_row: float | None = None
+    noise: float = 3.0
+    blur: float = 0.7
+    seed: int = 0
+
+    def camera(self) -> Camera:
+        """The scene's camera: a normal lens centred on the image."""
+        return Camera(self.width, self.height)
+
+    def floor(self) -> float:
+        """The floor row actually used."""
+        return self.floor_row if self.floor_row is not None else 0.94 * (self.height - 1)
+
+
+@dataclass(frozen=True)
+class SyntheticFrame:
+    """One rendered frame: BGR image (uint8 H×W×3), true mask (uint8 H×W, 255 on the body),
+    true pose and whether the body is ``visible`` (wholly inside), ``partial`` or ``outside``."""
+
+    index: int
+    time_s: float
+    image: np.ndarray
+    mask: np.ndarray
+    pose: Pose
+    status: str
+
+
+@dataclass(frozen=True)
+class SequenceFiles:
+    """What :func:`write_sequence` wrote."""
+
+    video: Path
+    truth: Path
+    description: Path
+    masks: Path | None
+    frames: int
+
+
+def _check(walker: Walker, scene: Scene, frames: int | None) -> None:
+    BodyModel(walker.stature, walker.width)
+    scene.camera()
+    if walker.direction not in (1, -1):
+        raise InvalidInputError(f"direction must be +1 or -1, got {walker.direction}")
+    if walker.gait not in gait_cycles.available():
+        raise InvalidInputError(f"unknown gait {walker.gait!r}; available: {', '.join(gait_cycles.available())}")
+    if not (np.isfinite(scene.fps) and scene.fps > 0):
+        raise InvalidInputError(f"fps must be positive, got {scene.fps}")
+    if not (scene.noise >= 0 and scene.blur >= 0):
+        raise InvalidInputError("noise and blur must be >= 0")
+    if frames is not None and frames < 1:
+        raise InvalidInputError(f"frames must be >= 1, got {frames}")
+
+
+def crossing_frames(walker: Walker, scene: Scene) -> int:
+    """How many frames the walker takes to cross the image with the whole body inside."""
+    span = scene.width - 2.0 * walker.margin()
+    if span <= 0:
+        raise InvalidInputError(f"a walker {walker.stature:g} px tall does not fit across {scene.width} px")
+    return max(1, int(span / (walker.speed() / scene.fps)) + 1)
+
+
+def trajectory(walker: Walker, scene: Scene, frames: int) -> list[Pose]:
+    """The walker's true pose in each frame: the gait cycle's angles at the frame's phase, the
+    pelvis moving at the walker's speed, feet on the floor."""
+    model, camera = BodyModel(walker.stature, walker.width), scene.camera()
+    time = np.arange(frames) / scene.fps
+    angles = gait_cycles.load(walker.gait).angles(walker.phase + time * walker.cycles_per_second())
+    start = walker.x0
+    if start is None:
+        start = walker.margin() if walker.direction > 0 else scene.width - 1 - walker.margin()
+    xs = start + walker.direction * walker.speed() * time
+    poses = []
+    for x, row in zip(xs, angles):
+        pose = Pose(float(x), 0.0, *map(float, row))
+        poses.append(place_on_floor(model, pose, camera, scene.floor()))
+    return poses
+
+
+def _fractal_noise(rng: np.random.Generator, height: int, width: int) -> np.ndarray:
+    """Smooth random texture in about [-1, 1]: noise at four scales, coarse ones strongest."""
+    texture = np.zeros((height, width), np.float32)
+    for cell, weight in [(48, 0.5), (12, 0.3), (3, 0.15), (1, 0.05)]:
+        coarse = rng.standard_normal((height // cell + 2, width // cell + 2)).astype(np.float32)
+        texture += weight * cv2.resize(coarse, (width, height), interpolation=cv2.INTER_CUBIC)
+    return texture
+
+
+def background(scene: Scene) -> np.ndarray:
+    """A textured wall above a darker textured floor, BGR uint8 H×W×3."""
+    rng = np.random.default_rng(scene.seed)
+    wall, floor = np.array([150.0, 160.0, 170.0]), np.array([85.0, 95.0, 105.0])
+    rows = np.arange(scene.height)[:, None, None]
+    base = np.where(rows < scene.floor() - 0.02 * scene.height, wall, floor)
+    texture = _fractal_noise(rng, scene.height, scene.width)[..., None] * 28.0
+    return np.clip(base + texture, 0, 255).astype(np.uint8)
+
+
+_CLOTHES = {"shirt": (60, 80, 170), "trousers": (120, 70, 45), "skin": (110, 140, 190), "shoes": (35, 35, 40)}
+_MATERIAL = {
+    "lower_torso": "trousers",
+    "upper_torso": "shirt",
+    "neck": "skin",
+    "head": "skin",
+    "thigh": "trousers",
+    "shank": "trousers",
+    "foot": "shoes",
+    "upper_arm": "shirt",
+    "forearm": "skin",
+}
+_FAR_SIDE_SHADE = 0.72
+
+
+def palette(direction: int) -> np.ndarray:
+    """Colour of each label (row 0 background), BGR: shirt, trousers, skin and shoes, the far
+    side's limbs in shade."""
+    far = "_l" if direction > 0 else "_r"
+    colours = np.zeros((len(PART_NAMES) + 1, 3), np.float32)
+    for index, name in enumerate(PART_NAMES, start=1):
+        stem = name.removesuffix("_l").removesuffix("_r")
+        shade = _FAR_SIDE_SHADE if name.endswith(far) else 1.0
+        colours[index] = np.array(_CLOTHES[_MATERIAL[stem]]) * shade
+    return colours
+
+
+def _status(mask: np.ndarray) -> str:
+    if not mask.any():
+        return "outside"
+    border = mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any()
+    return "partial" if border else "visible"
+
+
+def render_sequence(walker: Walker, scene: Scene, frames: int | None = None) -> Iterator[SyntheticFrame]:
+    """Render the walker crossing the scene, one :class:`SyntheticFrame` at a time.
+
+    ``frames=None`` renders the crossing with the whole body inside the image.
+    """
+    _check(walker, scene, frames)
+    count = frames if frames is not None else crossing_frames(walker, scene)
+    model, camera = BodyModel(walker.stature, walker.width), scene.camera()
+    rng = np.random.default_rng(scene.seed + 1)
+    backdrop = background(scene).astype(np.float32)
+    cloth = 1.0 + 0.08 * _fractal_noise(rng, scene.height, scene.width)[..., None]
+    colours = palette(walker.direction)
+    for index, pose in enumerate(trajectory(walker, scene, count)):
+        mask, labels = render(model, pose, camera, walker.direction)
+        image = np.where(labels[..., None] > 0, colours[labels] * cloth, backdrop)
+        if scene.blur > 0:
+            image = cv2.GaussianBlur(image, (0, 0), scene.blur)
+        image += rng.normal(0.0, scene.noise, image.shape).astype(np.float32) if scene.noise > 0 else 0.0
+        pixels = np.clip(np.rint(image), 0, 255).astype(np.uint8)
+        yield SyntheticFrame(index, index / scene.fps, pixels, mask, pose, _status(mask))
+
+
+def _describe(walker: Walker, scene: Scene, frames: int) -> dict:
+    camera = scene.camera()
+    cycle = gait_cycles.load(walker.gait)
+    return {
+        "generator": "gaitrs.synth",
+        "frames": frames,
+        "walker": dataclasses.asdict(walker),
+        "scene": dataclasses.asdict(scene) | {"floor_row": scene.floor()},
+        "camera": {"width": camera.width, "height": camera.height, "focal": camera.focal, "cx": camera.cx, "cy": camera.cy},
+        "speed_px_per_s": walker.speed(),
+        "cycles_per_s": walker.cycles_per_second(),
+        "gait_source": cycle.source,
+    }
+
+
+def _fourcc(video: Path) -> int:
+    codecs = {".mp4": "mp4v", ".avi": "MJPG", ".mkv": "MJPG"}
+    if video.suffix.lower() not in codecs:
+        raise InvalidInputError(f"video must end in {', '.join(codecs)}; got {video.name}")
+    return cv2.VideoWriter_fourcc(*codecs[video.suffix.lower()])
+
+
+def write_sequence(
+    out_dir: str | os.PathLike[str],
+    walker: Walker = Walker(),
+    scene: Scene = Scene(),
+    frames: int | None = None,
+    video_name: str = "walk.mp4",
+    masks: bool = False,
+) -> SequenceFiles:
+    """Render a sequence into ``out_dir``: the video, ``truth.csv`` (the true pose of every
+    frame in the columns of ``pose.csv``, status ``visible``/``partial``/``outside``),
+    ``sequence.json`` and, with ``masks=True``, the true silhouettes as ``masks/NNNNNN.png``.
+
+    Each file appears whole or not at all.
+    """
+    _check(walker, scene, frames)
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    video = out / video_name
+    fourcc = _fourcc(video)
+    mask_dir = out / "masks" if masks else None
+    if mask_dir is not None:
+        mask_dir.mkdir(exist_ok=True)
+    rows: list[PoseRow] = []
+    with atomic_path(video) as temporary:
+        writer = cv2.VideoWriter(str(temporary), fourcc, scene.fps, (scene.width, scene.height))
+        if not writer.isOpened():
+            raise GaitrsError(f"OpenCV cannot write {video.suffix} video here")
+        try:
+            for frame in render_sequence(walker, scene, frames):
+                writer.write(frame.image)
+                rows.append(PoseRow(frame.index, frame.time_s, frame.pose, None, frame.status))
+                if mask_dir is not None:
+                    with atomic_path(mask_dir / f"{frame.index:06d}.png") as png:
+                        if not cv2.imwrite(str(png), frame.mask):
+                            raise GaitrsError(f"cannot write {png}")
+        finally:
+            writer.release()
+    truth, description = out / "truth.csv", out / "sequence.json"
+    write_pose_csv(truth, rows)
+    with atomic_path(description) as temporary:
+        temporary.write_text(json.dumps(_describe(walker, scene, len(rows)), indent=2) + "\n")
+    return SequenceFiles(video, truth, description, mask_dir, len(rows))

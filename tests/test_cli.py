@@ -1,0 +1,40 @@
+"""The ``gaitrs`` command, run as a user runs it."""
+
+import subprocess
+import sys
+
+from gaitrs.posecsv import read_pose_csv
+
+
+def run(*arguments, cwd):
+    return subprocess.run([sys.executable, "-m", "gaitrs", *arguments], cwd=cwd, capture_output=True,
+                          text=True, timeout=300)
+
+
+def test_demo_needs_no_input_and_says_what_it_wrote(tmp_path):
+    result = run("demo", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    out = tmp_path / "gaitrs-demo"
+    assert "gaitrs-demo/walk.mp4" in result.stdout and "truth.csv" in result.stdout
+    rows = read_pose_csv(out / "truth.csv")
+    assert len(rows) > 40 and all(row.status == "visible" for row in rows)
+    assert len(list((out / "masks").glob("*.png"))) == len(rows)
+    assert (out / "walk.mp4").stat().st_size > 10_000
+
+
+def test_synth_takes_a_walker_and_a_scene(tmp_path):
+    result = run("synth", "-o", "seq", "--stature", "120", "--direction", "-1", "--size", "352x240",
+                 "--frames", "12", "--gait", "opensim_subject01", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    rows = read_pose_csv(tmp_path / "seq" / "truth.csv")
+    assert len(rows) == 12 and rows[1].pose.x < rows[0].pose.x
+
+
+def test_bad_input_gets_one_line_and_a_nonzero_exit(tmp_path):
+    for arguments in [("synth", "-o", "a", "--size", "10x10"), ("synth", "-o", "b", "--stature", "nan"),
+                      ("synth", "-o", "c", "--size", "big")]:
+        result = run(*arguments, cwd=tmp_path)
+        assert result.returncode == 2, arguments
+        assert len(result.stderr.strip().splitlines()) == 1, result.stderr
+        assert "Traceback" not in result.stderr
+    assert not (tmp_path / "a" / "truth.csv").exists()

@@ -23,8 +23,49 @@ pub struct ProjectedCone {
 /// The hull's outline: one disc when one contains the other, else two arcs and two tangents.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Shape {
-    Disc { centre: Point2<f64>, radius: f64 },
-    Hull { upper: Tangent, lower: Tangent },
+    Disc {
+        centre: Point2<f64>,
+        radius: f64,
+    },
+    Hull {
+        normal: Vector2<f64>,
+        upper: Tangent,
+        lower: Tangent,
+        edges: [Edge; 4],
+    },
+}
+
+/// An edge of the quadrilateral between the four tangent points, for crossing it with rows:
+/// it spans heights `y0 ≤ y ≤ y1` and lies at `x = x0 + (y − y0) slope`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Edge {
+    y0: f64,
+    y1: f64,
+    x0: f64,
+    slope: f64,
+}
+
+impl Edge {
+    /// The edge from `p` to `q`; a horizontal edge spans no height (its ends belong to the
+    /// neighbouring edges).
+    fn new(p: Point2<f64>, q: Point2<f64>) -> Edge {
+        let (lo, hi) = if p.y <= q.y { (p, q) } else { (q, p) };
+        if hi.y > lo.y {
+            Edge {
+                y0: lo.y,
+                y1: hi.y,
+                x0: lo.x,
+                slope: (hi.x - lo.x) / (hi.y - lo.y),
+            }
+        } else {
+            Edge {
+                y0: f64::INFINITY,
+                y1: f64::NEG_INFINITY,
+                x0: 0.0,
+                slope: 0.0,
+            }
+        }
+    }
 }
 
 /// One of the two outer tangent lines: its outward normal `m` and its contact points.
@@ -60,9 +101,14 @@ impl ProjectedCone {
                     along: (on_b - on_a).normalize(),
                 }
             };
+            let (upper, lower) = (tangent(1.0), tangent(-1.0));
+            let quad = [upper.on_a, upper.on_b, lower.on_b, lower.on_a];
+            let edges = [0, 1, 2, 3].map(|i| Edge::new(quad[i], quad[(i + 1) % 4]));
             Shape::Hull {
-                upper: tangent(1.0),
-                lower: tangent(-1.0),
+                normal: n,
+                upper,
+                lower,
+                edges,
             }
         };
         ProjectedCone { a, b, ra, rb, shape }
@@ -99,18 +145,29 @@ impl ProjectedCone {
         }
     }
 
-    /// The tangent whose side of the axis `p` lies on.
-    fn tangent_for<'a>(&self, upper: &'a Tangent, lower: &'a Tangent, p: &Point2<f64>) -> &'a Tangent {
-        let n = Vector2::new(-(self.b.y - self.a.y), self.b.x - self.a.x);
-        if (p - self.a).dot(&n) >= 0.0 { upper } else { lower }
+    /// The tangent on the side of the axis where `p` lies (`normal` is the axis's normal).
+    fn tangent_for<'a>(
+        &self,
+        normal: &Vector2<f64>,
+        upper: &'a Tangent,
+        lower: &'a Tangent,
+        p: &Point2<f64>,
+    ) -> &'a Tangent {
+        if (p - self.a).dot(normal) >= 0.0 {
+            upper
+        } else {
+            lower
+        }
     }
 
     /// Signed distance from `p` to the outline: negative inside, exact outside.
     pub fn signed_distance(&self, p: &Point2<f64>) -> f64 {
         match &self.shape {
             Shape::Disc { centre, radius } => (p - centre).norm() - radius,
-            Shape::Hull { upper, lower } => {
-                let t = self.tangent_for(upper, lower, p);
+            Shape::Hull {
+                normal, upper, lower, ..
+            } => {
+                let t = self.tangent_for(normal, upper, lower, p);
                 if (p - t.on_a).dot(&t.along) < 0.0 {
                     (p - self.a).norm() - self.ra
                 } else if (p - t.on_b).dot(&t.along) > 0.0 {
@@ -127,18 +184,20 @@ impl ProjectedCone {
         self.signed_distance(p) <= 0.0
     }
 
-    /// The outward unit normal of the outline nearest `p`: radial on the arcs, the tangent's
-    /// normal along the sides.
-    pub fn outward_normal(&self, p: &Point2<f64>) -> Vector2<f64> {
+    /// A vector along the outward normal of the outline nearest `p`, not of unit length: from
+    /// the disc's centre to `p` on the arcs, the tangent's unit normal along the sides. Its
+    /// direction is all a search along the normal needs, and it costs no square root.
+    pub fn outward(&self, p: &Point2<f64>) -> Vector2<f64> {
         let radial = |centre: &Point2<f64>, fallback: Vector2<f64>| {
             let d = p - centre;
-            let norm = d.norm();
-            if norm > 1e-12 { d / norm } else { fallback }
+            if d.norm_squared() > 1e-24 { d } else { fallback }
         };
         match &self.shape {
             Shape::Disc { centre, .. } => radial(centre, Vector2::new(0.0, -1.0)),
-            Shape::Hull { upper, lower } => {
-                let t = self.tangent_for(upper, lower, p);
+            Shape::Hull {
+                normal, upper, lower, ..
+            } => {
+                let t = self.tangent_for(normal, upper, lower, p);
                 if (p - t.on_a).dot(&t.along) < 0.0 {
                     radial(&self.a, t.m)
                 } else if (p - t.on_b).dot(&t.along) > 0.0 {
@@ -150,20 +209,30 @@ impl ProjectedCone {
         }
     }
 
+    /// The outward unit normal of the outline nearest `p`: radial on the arcs, the tangent's
+    /// normal along the sides.
+    pub fn outward_normal(&self, p: &Point2<f64>) -> Vector2<f64> {
+        self.outward(p).normalize()
+    }
+
     /// The `x` interval where the horizontal line at height `y` crosses the shape.
     pub fn row_span(&self, y: f64) -> Option<(f64, f64)> {
         match &self.shape {
             Shape::Disc { centre, radius } => disc_span(centre, *radius, y),
-            Shape::Hull { upper, lower } => {
-                let quad = [upper.on_a, upper.on_b, lower.on_b, lower.on_a];
-                [
-                    disc_span(&self.a, self.ra, y),
-                    disc_span(&self.b, self.rb, y),
-                    polygon_span(&quad, y),
-                ]
-                .into_iter()
-                .flatten()
-                .reduce(|(l0, r0), (l1, r1)| (l0.min(l1), r0.max(r1)))
+            Shape::Hull { edges, .. } => {
+                let mut span = (f64::INFINITY, f64::NEG_INFINITY);
+                let mut widen = |(l, r): (f64, f64)| span = (span.0.min(l), span.1.max(r));
+                if let Some(interval) = disc_span(&self.a, self.ra, y) {
+                    widen(interval);
+                }
+                if let Some(interval) = disc_span(&self.b, self.rb, y) {
+                    widen(interval);
+                }
+                for edge in edges.iter().filter(|edge| edge.y0 <= y && y <= edge.y1) {
+                    let x = edge.x0 + (y - edge.y0) * edge.slope;
+                    widen((x, x));
+                }
+                (span.0 <= span.1).then_some(span)
             }
         }
     }
@@ -187,28 +256,6 @@ fn disc_span(centre: &Point2<f64>, radius: f64, y: f64) -> Option<(f64, f64)> {
         let half = squared.sqrt();
         (centre.x - half, centre.x + half)
     })
-}
-
-/// Where the line at height `y` crosses a convex polygon.
-fn polygon_span(vertices: &[Point2<f64>], y: f64) -> Option<(f64, f64)> {
-    let mut span: Option<(f64, f64)> = None;
-    let mut widen = |x: f64| {
-        span = Some(span.map_or((x, x), |(l, r)| (l.min(x), r.max(x))));
-    };
-    for (i, p) in vertices.iter().enumerate() {
-        let q = vertices[(i + 1) % vertices.len()];
-        let (lo, hi) = if p.y <= q.y { (p, &q) } else { (&q, p) };
-        if y < lo.y || y > hi.y {
-            continue;
-        }
-        if hi.y == lo.y {
-            widen(lo.x);
-            widen(hi.x);
-        } else {
-            widen(lo.x + (y - lo.y) * (hi.x - lo.x) / (hi.y - lo.y));
-        }
-    }
-    span
 }
 
 #[cfg(test)]

@@ -149,6 +149,27 @@ impl Part {
     pub fn is_jointed_to(self, other: Part) -> bool {
         self.parent() == Some(other) || other.parent() == Some(self)
     }
+
+    /// The parts this part is jointed to (see [`Part::is_jointed_to`]).
+    pub fn jointed(self) -> &'static [Part] {
+        use Part::*;
+        match self {
+            LowerTorso => &[UpperTorso, ThighL, ThighR],
+            UpperTorso => &[LowerTorso, Neck, UpperArmL, UpperArmR],
+            Neck => &[UpperTorso, Head],
+            Head => &[Neck],
+            ThighL => &[LowerTorso, ShankL],
+            ShankL => &[ThighL, FootL],
+            FootL => &[ShankL],
+            ThighR => &[LowerTorso, ShankR],
+            ShankR => &[ThighR, FootR],
+            FootR => &[ShankR],
+            UpperArmL => &[UpperTorso, ForearmL],
+            ForearmL => &[UpperArmL],
+            UpperArmR => &[UpperTorso, ForearmR],
+            ForearmR => &[UpperArmR],
+        }
+    }
 }
 
 #[cfg(test)]
@@ -165,6 +186,19 @@ mod tests {
             }
         }
         assert_eq!(Part::from_index(PART_COUNT), None);
+    }
+
+    #[test]
+    fn the_jointed_table_is_the_tree() {
+        for part in Part::ALL {
+            let expected: Vec<Part> = Part::ALL
+                .into_iter()
+                .filter(|other| part.is_jointed_to(*other))
+                .collect();
+            let mut table = part.jointed().to_vec();
+            table.sort();
+            assert_eq!(table, expected, "{}", part.name());
+        }
     }
 
     #[test]

@@ -29,8 +29,16 @@ pub struct BoundaryPixel {
     pub x: u32,
     /// Row.
     pub y: u32,
-    /// Outward unit normal of the part's outline nearest the pixel centre, image axes.
-    pub normal: Vector2<f64>,
+    /// A vector along the outward normal of the part's outline nearest the pixel centre,
+    /// image axes, not of unit length (see [`ProjectedCone::outward`]).
+    pub outward: Vector2<f64>,
+}
+
+impl BoundaryPixel {
+    /// The outward unit normal.
+    pub fn normal(&self) -> Vector2<f64> {
+        self.outward.normalize()
+    }
 }
 
 /// One part's image.
@@ -40,7 +48,6 @@ pub struct PartProjection {
     joint: Point2<f64>,
     region: Spans,
     area: usize,
-    visible_area: usize,
     centroid: Point2<f64>,
     boundary: Vec<BoundaryPixel>,
 }
@@ -74,11 +81,6 @@ impl PartProjection {
     /// Number of image pixels in the filled region.
     pub fn area(&self) -> usize {
         self.area
-    }
-
-    /// Number of the region's pixels not hidden by a nearer part.
-    pub fn visible_area(&self) -> usize {
-        self.visible_area
     }
 
     /// Centroid of the filled region (the centre of the outline where none of it is in the image).
@@ -198,7 +200,7 @@ impl Projection {
         self.drawn = (y0, y1, x0, x1);
     }
 
-    /// Area, visible area, centroid and visible outline of one part.
+    /// Area, centroid and visible outline of one part.
     fn measure_part(&mut self, part: Part) {
         let (width, height) = (self.camera.width(), self.camera.height());
         let label = part.index() as u8 + 1;
@@ -206,16 +208,12 @@ impl Projection {
         boundary.clear();
         let (parts, labels) = (&self.parts, &self.labels);
         let projection = &parts[part.index()];
-        let (mut area, mut visible, mut sum_x, mut sum_y) = (0usize, 0usize, 0.0, 0.0);
+        let (mut area, mut sum_x, mut sum_y) = (0usize, 0.0, 0.0);
         for (y, left, right) in projection.region.clipped(width, height) {
             let count = right - left + 1;
             area += count;
             sum_x += (left + right) as f64 * count as f64 / 2.0;
             sum_y += y as f64 * count as f64;
-            visible += labels[y * width + left..=y * width + right]
-                .iter()
-                .filter(|&&l| l == label)
-                .count();
         }
         let cone = *projection.cone();
         let centroid = if area > 0 {
@@ -224,22 +222,22 @@ impl Projection {
             Point2::from((cone.start().coords + cone.end().coords) / 2.0)
         };
         let inside_jointed = |x: usize, y: usize| {
-            Part::ALL.iter().any(|other| {
-                part.is_jointed_to(*other) && parts[other.index()].region.contains(x as i64, y as i64)
-            })
+            part.jointed()
+                .iter()
+                .any(|other| parts[other.index()].region.contains(x as i64, y as i64))
         };
         projection.region.for_each_outline_pixel(width, height, |x, y| {
             if labels[y * width + x] == label && !inside_jointed(x, y) {
-                let normal = cone.outward_normal(&Point2::new(x as f64, y as f64));
+                let outward = cone.outward(&Point2::new(x as f64, y as f64));
                 boundary.push(BoundaryPixel {
                     x: x as u32,
                     y: y as u32,
-                    normal,
+                    outward,
                 });
             }
         });
         let projection = &mut self.parts[part.index()];
-        (projection.area, projection.visible_area, projection.centroid) = (area, visible, centroid);
+        (projection.area, projection.centroid) = (area, centroid);
         projection.boundary = boundary;
     }
 
@@ -261,6 +259,20 @@ impl Projection {
     /// The label image, row-major `height × width`: [`BACKGROUND`] or `part.index() + 1`.
     pub fn labels(&self) -> &[u8] {
         &self.labels
+    }
+
+    /// Number of `part`'s pixels not hidden by a nearer part.
+    pub fn visible_area(&self, part: Part) -> usize {
+        let (width, height) = (self.camera.width(), self.camera.height());
+        let label = part.index() as u8 + 1;
+        let rows = self.parts[part.index()].region.clipped(width, height);
+        rows.map(|(y, x0, x1)| {
+            self.labels[y * width + x0..=y * width + x1]
+                .iter()
+                .filter(|&&l| l == label)
+                .count()
+        })
+        .sum()
     }
 
     /// The visible part at pixel `(x, y)`, if any.

@@ -20,18 +20,34 @@ pub struct Spans {
 /// The empty run.
 const EMPTY: (i64, i64) = (0, -1);
 
+/// `⌊x⌋` as an integer, saturating; without SSE4.1 `f64::floor` is a call into libm, and
+/// rasterization takes two per row.
+fn floor(x: f64) -> i64 {
+    let truncated = x as i64;
+    if (truncated as f64) > x {
+        truncated - 1
+    } else {
+        truncated
+    }
+}
+
+/// `⌈x⌉` as an integer, saturating.
+fn ceil(x: f64) -> i64 {
+    -floor(-x)
+}
+
 impl Spans {
     /// The pixels of `cone` within rows `-1 ..= height`, reusing this buffer.
     pub fn rasterize(&mut self, cone: &ProjectedCone, height: usize) {
         self.runs.clear();
         let (_, y_min, _, y_max) = cone.bounds();
-        let first = (y_min.ceil() as i64).max(-1);
-        let last = (y_max.floor() as i64).min(height as i64);
+        let first = ceil(y_min.max(-2.0)).max(-1);
+        let last = floor(y_max.min(height as f64 + 1.0)).min(height as i64);
         self.y0 = first;
         for y in first..=last {
             let run = cone
                 .row_span(y as f64)
-                .map_or(EMPTY, |(l, r)| (l.ceil() as i64, r.floor() as i64));
+                .map_or(EMPTY, |(l, r)| (ceil(l), floor(r)));
             self.runs.push(run);
         }
     }

@@ -214,7 +214,7 @@ fn outlines_are_visible_and_normals_point_outward() {
                 "{} outline pixel hidden",
                 part.name()
             );
-            let outside = Point2::new(x as f64, y as f64) + pixel.normal * 1.5;
+            let outside = Point2::new(x as f64, y as f64) + pixel.normal() * 1.5;
             assert!(
                 !image.cone().contains(&outside),
                 "{} normal points inward",
@@ -232,7 +232,7 @@ fn outlines_are_visible_and_normals_point_outward() {
             assert!(matches!(projection.label(x, y), Some(Part::ShankR | Part::FootR)));
         }
     }
-    assert!(near.visible_area() * 10 > near.area() * 9);
+    assert!(projection.visible_area(Part::ShankR) * 10 > near.area() * 9);
     assert!(
         near.boundary().len() > 60,
         "{} outline pixels",
@@ -243,9 +243,9 @@ fn outlines_are_visible_and_normals_point_outward() {
     let (near, far) = (standing.part(Part::ShankR), standing.part(Part::ShankL));
     assert!(far.area() < near.area());
     assert!(
-        far.visible_area() * 4 < far.area(),
+        standing.visible_area(Part::ShankL) * 4 < far.area(),
         "{} of {} far shank pixels visible",
-        far.visible_area(),
+        standing.visible_area(Part::ShankL),
         far.area()
     );
 }

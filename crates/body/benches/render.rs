@@ -4,7 +4,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use gaitrs_body::{BodyModel, Camera, Facing, Joint, Pose, Projection};
+use gaitrs_body::{BodyModel, Camera, Facing, Joint, Part, Pose, Projection};
 
 /// A mid-swing pose: right leg swinging forward, left leg in stance, arms counter-swinging.
 fn mid_swing() -> Pose {
@@ -31,14 +31,31 @@ fn render(c: &mut Criterion) {
     let model = BodyModel::new(200.0, 1.0).unwrap();
     let pose = mid_swing();
     let mut projection = Projection::new(&camera);
-    c.bench_function("render full body 384x288, 200 px, reused buffers", |b| {
+    c.bench_function("project and rasterize all 14 parts", |b| {
+        b.iter(|| projection.draw(black_box(&model), black_box(&pose), Facing::Right))
+    });
+    let mut outline = Vec::new();
+    c.bench_function("full body: 14 parts and their visible outlines", |b| {
         b.iter(|| {
             projection.draw(black_box(&model), black_box(&pose), Facing::Right);
-            black_box(projection.part(gaitrs_body::Part::ThighR).boundary().len())
+            let mut pixels = 0;
+            for part in Part::ALL {
+                projection.visible_outline(part, &mut outline);
+                pixels += outline.len();
+            }
+            black_box(pixels)
         })
     });
-    c.bench_function("render full body 384x288, 200 px, new projection", |b| {
-        b.iter(|| Projection::render(black_box(&model), black_box(&pose), &camera, Facing::Right))
+    c.bench_function("one part re-projected with its outline (right shank)", |b| {
+        b.iter(|| {
+            projection.redraw(black_box(&model), black_box(&pose), Part::ShankR.subtree());
+            projection.visible_outline(Part::ShankR, &mut outline);
+            black_box(outline.len())
+        })
+    });
+    let mut labels = vec![0u8; 384 * 288];
+    c.bench_function("label image 384x288", |b| {
+        b.iter(|| projection.write_labels(black_box(&mut labels)))
     });
 }
 

@@ -22,6 +22,7 @@ pub struct ProjectedCone {
 
 /// The hull's outline: one disc when one contains the other, else two arcs and two tangents.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[allow(clippy::large_enum_variant)] // copied by value with its cone; boxing would allocate per pose
 enum Shape {
     Disc {
         centre: Point2<f64>,

@@ -150,6 +150,27 @@ impl Part {
         self.parent() == Some(other) || other.parent() == Some(self)
     }
 
+    /// The part and every part below it in the tree: what moves when its joint angle changes.
+    pub fn subtree(self) -> &'static [Part] {
+        use Part::*;
+        match self {
+            LowerTorso => &Part::ALL,
+            UpperTorso => &[UpperTorso, Neck, Head, UpperArmL, ForearmL, UpperArmR, ForearmR],
+            Neck => &[Neck, Head],
+            Head => &[Head],
+            ThighL => &[ThighL, ShankL, FootL],
+            ShankL => &[ShankL, FootL],
+            FootL => &[FootL],
+            ThighR => &[ThighR, ShankR, FootR],
+            ShankR => &[ShankR, FootR],
+            FootR => &[FootR],
+            UpperArmL => &[UpperArmL, ForearmL],
+            ForearmL => &[ForearmL],
+            UpperArmR => &[UpperArmR, ForearmR],
+            ForearmR => &[ForearmR],
+        }
+    }
+
     /// The parts this part is jointed to (see [`Part::is_jointed_to`]).
     pub fn jointed(self) -> &'static [Part] {
         use Part::*;
@@ -186,6 +207,25 @@ mod tests {
             }
         }
         assert_eq!(Part::from_index(PART_COUNT), None);
+    }
+
+    /// Whether `ancestor` is `part` or lies above it in the tree.
+    fn descends_from(part: Part, ancestor: Part) -> bool {
+        part == ancestor
+            || part
+                .parent()
+                .is_some_and(|parent| descends_from(parent, ancestor))
+    }
+
+    #[test]
+    fn the_subtree_table_is_the_tree() {
+        for part in Part::ALL {
+            let expected: Vec<Part> = Part::ALL
+                .into_iter()
+                .filter(|other| descends_from(*other, part))
+                .collect();
+            assert_eq!(part.subtree(), expected.as_slice(), "{}", part.name());
+        }
     }
 
     #[test]

@@ -1,9 +1,10 @@
 //! Projection of a posed body model into the image: per-part regions, outlines, centroids and
-//! axes, and a whole-body label image with occlusion.
+//! axes, and occlusion between parts.
 //!
 //! Parts are drawn far to near (painter's order): the far arm, the far leg, the torso, neck
 //! and head, the near leg, the near arm. Each part lies in a plane of constant depth, so this
-//! order is exact for every pose.
+//! order is exact for every pose, and a pixel of a part is hidden exactly when a part later
+//! in the order covers it. A label image is only made when asked for.
 
 use nalgebra::{Point2, Vector2};
 
@@ -18,9 +19,6 @@ use crate::raster::Spans;
 
 /// Label of background pixels in a label image; part `p` is labelled `p.index() + 1`.
 pub const BACKGROUND: u8 = 0;
-
-/// The drawn rectangle of a projection with no labels.
-const NOTHING_DRAWN: (usize, usize, usize, usize) = (usize::MAX, 0, usize::MAX, 0);
 
 /// A pixel on a part's visible outline and the outward normal of the outline there.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -42,23 +40,36 @@ impl BoundaryPixel {
 }
 
 /// One part's image.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct PartProjection {
-    cone: Option<ProjectedCone>,
+    cone: ProjectedCone,
     joint: Point2<f64>,
     region: Spans,
     area: usize,
     centroid: Point2<f64>,
-    boundary: Vec<BoundaryPixel>,
+}
+
+impl Default for PartProjection {
+    fn default() -> Self {
+        let origin = Point2::origin();
+        PartProjection {
+            cone: ProjectedCone::new(origin, origin, 0.0, 0.0),
+            joint: origin,
+            region: Spans::default(),
+            area: 0,
+            centroid: origin,
+        }
+    }
 }
 
 impl PartProjection {
     /// The part's outline: the convex hull of its two end discs.
     pub fn cone(&self) -> &ProjectedCone {
-        self.cone.as_ref().expect("a rendered projection has every part")
+        &self.cone
     }
 
-    /// The part's filled region: every pixel of the image inside its outline, occluded or not.
+    /// The part's filled region: every pixel inside its outline, occluded or not (rows reach
+    /// one past the image; clip with [`Spans::clipped`]).
     pub fn region(&self) -> &Spans {
         &self.region
     }
@@ -70,12 +81,12 @@ impl PartProjection {
 
     /// Unit vector along the part's image axis, proximal to distal.
     pub fn axis(&self) -> Vector2<f64> {
-        self.cone().axis()
+        self.cone.axis()
     }
 
     /// The projected length `L` of the part's axis, pixels.
     pub fn length(&self) -> f64 {
-        self.cone().length()
+        self.cone.length()
     }
 
     /// Number of image pixels in the filled region.
@@ -83,20 +94,14 @@ impl PartProjection {
         self.area
     }
 
-    /// Centroid of the filled region (the centre of the outline where none of it is in the image).
+    /// Centroid of the filled region within the image (the centre of the outline where none
+    /// of it is in the image).
     pub fn centroid(&self) -> Point2<f64> {
         self.centroid
     }
-
-    /// The part's visible outline pixels with their outward normals: outline pixels not
-    /// hidden by a nearer part and not inside a part it is jointed to (where two parts meet
-    /// at a joint, neither's outline is an edge of the body).
-    pub fn boundary(&self) -> &[BoundaryPixel] {
-        &self.boundary
-    }
 }
 
-/// The image of a posed body: per-part projections and a label image.
+/// The image of a posed body: per-part projections and their occlusion.
 ///
 /// ```
 /// use gaitrs_body::{BodyModel, Camera, Facing, Part, Pose, Projection};
@@ -112,9 +117,7 @@ impl PartProjection {
 #[derive(Debug, Clone)]
 pub struct Projection {
     camera: Camera,
-    labels: Vec<u8>,
-    /// Rows `[y0, y1)` and columns `[x0, x1)` that may hold labels.
-    drawn: (usize, usize, usize, usize),
+    facing: Facing,
     parts: [PartProjection; PART_COUNT],
     landmarks: Landmarks,
 }
@@ -124,8 +127,7 @@ impl Projection {
     pub fn new(camera: &Camera) -> Projection {
         Projection {
             camera: *camera,
-            labels: vec![BACKGROUND; camera.width() * camera.height()],
-            drawn: NOTHING_DRAWN,
+            facing: Facing::Right,
             parts: Default::default(),
             landmarks: Landmarks::default(),
         }
@@ -140,24 +142,24 @@ impl Projection {
 
     /// Projects `model` at `pose` again, reusing this projection's buffers.
     pub fn draw(&mut self, model: &BodyModel, pose: &Pose, facing: Facing) {
+        self.facing = facing;
+        self.redraw(model, pose, &Part::ALL);
+    }
+
+    /// Projects only `parts` of `model` at `pose` anew, facing as last drawn: after a change
+    /// of one joint angle, the part below the joint and its descendants are all that move.
+    pub fn redraw(&mut self, model: &BodyModel, pose: &Pose, parts: &[Part]) {
         let pelvis = self
             .camera
             .pelvis_position(pose.x, pose.y, model.hip_half_spacing());
-        let skeleton = Skeleton::new(model, pose, facing, pelvis);
+        let skeleton = Skeleton::new(model, pose, self.facing, pelvis);
         self.landmarks = Landmarks::project(model, &skeleton, &self.camera);
-        for part in Part::ALL {
+        for &part in parts {
             self.project_part(part, model, &skeleton);
-        }
-        self.clear_labels();
-        for part in painter_order(facing) {
-            self.fill_labels(part);
-        }
-        for part in Part::ALL {
-            self.measure_part(part);
         }
     }
 
-    /// Projects one part's outline and rasterizes its region.
+    /// Projects one part's outline, rasterizes its region and measures it.
     fn project_part(&mut self, part: Part, model: &BodyModel, skeleton: &Skeleton) {
         let geometry = model.geometry(part);
         let (start, end) = (
@@ -170,44 +172,9 @@ impl Projection {
             self.camera.project_radius(geometry.start_radius, start.z),
             self.camera.project_radius(geometry.end_radius, end.z),
         );
+        let (width, height) = (self.camera.width(), self.camera.height());
         let projection = &mut self.parts[part.index()];
-        projection.region.rasterize(&cone, self.camera.height());
-        projection.joint = self.camera.project(&skeleton.joint(part));
-        projection.cone = Some(cone);
-    }
-
-    /// Resets the labels drawn by the previous pose to background.
-    fn clear_labels(&mut self) {
-        let (y0, y1, x0, x1) = self.drawn;
-        let width = self.camera.width();
-        if y0 < y1 {
-            for row in self.labels[y0 * width..y1 * width].chunks_exact_mut(width) {
-                row[x0..x1].fill(BACKGROUND);
-            }
-        }
-        self.drawn = NOTHING_DRAWN;
-    }
-
-    /// Paints one part's region into the label image.
-    fn fill_labels(&mut self, part: Part) {
-        let (width, height) = (self.camera.width(), self.camera.height());
-        let label = part.index() as u8 + 1;
-        let (mut y0, mut y1, mut x0, mut x1) = self.drawn;
-        for (y, left, right) in self.parts[part.index()].region.clipped(width, height) {
-            self.labels[y * width + left..=y * width + right].fill(label);
-            (y0, y1, x0, x1) = (y0.min(y), y1.max(y + 1), x0.min(left), x1.max(right + 1));
-        }
-        self.drawn = (y0, y1, x0, x1);
-    }
-
-    /// Area, centroid and visible outline of one part.
-    fn measure_part(&mut self, part: Part) {
-        let (width, height) = (self.camera.width(), self.camera.height());
-        let label = part.index() as u8 + 1;
-        let mut boundary = std::mem::take(&mut self.parts[part.index()].boundary);
-        boundary.clear();
-        let (parts, labels) = (&self.parts, &self.labels);
-        let projection = &parts[part.index()];
+        projection.region.rasterize(&cone, height);
         let (mut area, mut sum_x, mut sum_y) = (0usize, 0.0, 0.0);
         for (y, left, right) in projection.region.clipped(width, height) {
             let count = right - left + 1;
@@ -215,35 +182,24 @@ impl Projection {
             sum_x += (left + right) as f64 * count as f64 / 2.0;
             sum_y += y as f64 * count as f64;
         }
-        let cone = *projection.cone();
-        let centroid = if area > 0 {
+        projection.centroid = if area > 0 {
             Point2::new(sum_x / area as f64, sum_y / area as f64)
         } else {
             Point2::from((cone.start().coords + cone.end().coords) / 2.0)
         };
-        let inside_jointed = |x: usize, y: usize| {
-            part.jointed()
-                .iter()
-                .any(|other| parts[other.index()].region.contains(x as i64, y as i64))
-        };
-        projection.region.for_each_outline_pixel(width, height, |x, y| {
-            if labels[y * width + x] == label && !inside_jointed(x, y) {
-                let outward = cone.outward(&Point2::new(x as f64, y as f64));
-                boundary.push(BoundaryPixel {
-                    x: x as u32,
-                    y: y as u32,
-                    outward,
-                });
-            }
-        });
-        let projection = &mut self.parts[part.index()];
-        (projection.area, projection.centroid) = (area, centroid);
-        projection.boundary = boundary;
+        projection.area = area;
+        projection.joint = self.camera.project(&skeleton.joint(part));
+        projection.cone = cone;
     }
 
     /// The camera this projection was made for.
     pub fn camera(&self) -> &Camera {
         &self.camera
+    }
+
+    /// The facing the body was drawn with.
+    pub fn facing(&self) -> Facing {
+        self.facing
     }
 
     /// One part's image.
@@ -256,20 +212,90 @@ impl Projection {
         &self.landmarks
     }
 
-    /// The label image, row-major `height × width`: [`BACKGROUND`] or `part.index() + 1`.
-    pub fn labels(&self) -> &[u8] {
-        &self.labels
+    /// The parts drawn after `part`, nearer the camera.
+    pub fn nearer(&self, part: Part) -> &'static [Part] {
+        let order = painter_order(self.facing);
+        let rank = order
+            .iter()
+            .position(|&p| p == part)
+            .expect("every part is drawn");
+        &PAINTER_ORDERS[self.facing as usize][rank + 1..]
+    }
+
+    /// True when pixel `(x, y)` of `part` is covered by a nearer part.
+    pub fn is_hidden(&self, part: Part, x: i64, y: i64) -> bool {
+        self.nearer(part)
+            .iter()
+            .any(|other| self.parts[other.index()].region.contains(x, y))
+    }
+
+    /// Writes `part`'s visible outline into `out` (cleared first): the pixels of its region
+    /// with a 4-neighbour outside it, less those hidden by a nearer part and those inside a
+    /// part it is jointed to (where two parts meet at a joint, neither's outline is an edge of
+    /// the body), each with the outward normal of the outline.
+    pub fn visible_outline(&self, part: Part, out: &mut Vec<BoundaryPixel>) {
+        out.clear();
+        let (width, height) = (self.camera.width(), self.camera.height());
+        let projection = &self.parts[part.index()];
+        let Some(((top, bottom), (left, right))) = projection.region.bounds() else {
+            return;
+        };
+        // The parts that may cover some of this one: nearer or jointed, and overlapping its box.
+        let mut candidates = [(Part::Head, (0, -1)); PART_COUNT];
+        let mut count = 0;
+        for &other in self.nearer(part).iter().chain(part.jointed()) {
+            if let Some(((t, b), (l, r))) = self.parts[other.index()].region.bounds()
+                && t <= bottom
+                && b >= top
+                && l <= right
+                && r >= left
+            {
+                candidates[count] = (other, (t, b));
+                count += 1;
+            }
+        }
+        let candidates = &candidates[..count];
+        let cone = &projection.cone;
+        projection.region.for_each_outline_row(width, height, |y, runs| {
+            let mut covered = [(0i64, -1i64); PART_COUNT];
+            let mut n = 0;
+            for &(other, (t, b)) in candidates {
+                if t <= y && y <= b {
+                    covered[n] = self.parts[other.index()].region.run(y);
+                    n += 1;
+                }
+            }
+            let covered = &mut covered[..n];
+            covered.sort_unstable_by_key(|run| run.0);
+            for &(x0, x1) in runs {
+                for_each_uncovered(x0, x1, covered, |from, to| {
+                    for x in from..=to {
+                        let outward = cone.outward(&Point2::new(x as f64, y as f64));
+                        out.push(BoundaryPixel {
+                            x: x as u32,
+                            y: y as u32,
+                            outward,
+                        });
+                    }
+                });
+            }
+        });
+    }
+
+    /// `part`'s visible outline in a new buffer (see [`Projection::visible_outline`]).
+    pub fn boundary(&self, part: Part) -> Vec<BoundaryPixel> {
+        let mut out = Vec::new();
+        self.visible_outline(part, &mut out);
+        out
     }
 
     /// Number of `part`'s pixels not hidden by a nearer part.
     pub fn visible_area(&self, part: Part) -> usize {
         let (width, height) = (self.camera.width(), self.camera.height());
-        let label = part.index() as u8 + 1;
         let rows = self.parts[part.index()].region.clipped(width, height);
         rows.map(|(y, x0, x1)| {
-            self.labels[y * width + x0..=y * width + x1]
-                .iter()
-                .filter(|&&l| l == label)
+            (x0..=x1)
+                .filter(|&x| !self.is_hidden(part, x as i64, y as i64))
                 .count()
         })
         .sum()
@@ -277,20 +303,54 @@ impl Projection {
 
     /// The visible part at pixel `(x, y)`, if any.
     pub fn label(&self, x: usize, y: usize) -> Option<Part> {
-        let label = *self.labels.get(y * self.camera.width() + x)?;
-        label
-            .checked_sub(1)
-            .and_then(|index| Part::from_index(index as usize))
+        let order = painter_order(self.facing);
+        order
+            .into_iter()
+            .rev()
+            .find(|part| self.parts[part.index()].region.contains(x as i64, y as i64))
     }
 
-    /// Writes the foreground mask (255 on the body, 0 elsewhere) into `mask`,
-    /// row-major `height × width`.
-    pub fn write_mask(&self, mask: &mut [u8]) {
-        for (m, &label) in mask.iter_mut().zip(&self.labels) {
-            *m = if label == BACKGROUND { 0 } else { 255 };
+    /// Writes the label image into `labels` (row-major `height × width`): [`BACKGROUND`], or
+    /// `part.index() + 1` for the visible part.
+    pub fn write_labels(&self, labels: &mut [u8]) {
+        let (width, height) = (self.camera.width(), self.camera.height());
+        labels.fill(BACKGROUND);
+        for part in painter_order(self.facing) {
+            let label = part.index() as u8 + 1;
+            for (y, left, right) in self.parts[part.index()].region.clipped(width, height) {
+                labels[y * width + left..=y * width + right].fill(label);
+            }
         }
     }
+
+    /// The label image as a new buffer (see [`Projection::write_labels`]).
+    pub fn labels(&self) -> Vec<u8> {
+        let mut labels = vec![BACKGROUND; self.camera.width() * self.camera.height()];
+        self.write_labels(&mut labels);
+        labels
+    }
 }
+
+/// Calls `visit(from, to)` for each maximal run of `x0 ..= x1` outside every run of `covered`
+/// (inclusive runs sorted by start; empty runs have start > end).
+fn for_each_uncovered(x0: i64, x1: i64, covered: &[(i64, i64)], mut visit: impl FnMut(i64, i64)) {
+    let mut next = x0;
+    for &(c0, c1) in covered.iter().filter(|(c0, c1)| c0 <= c1) {
+        if c0 > x1 {
+            break;
+        }
+        if c0 > next {
+            visit(next, c0 - 1);
+        }
+        next = next.max(c1 + 1);
+    }
+    if next <= x1 {
+        visit(next, x1);
+    }
+}
+
+/// Painter's orders, indexed by `Facing as usize`.
+const PAINTER_ORDERS: [[Part; PART_COUNT]; 2] = [painter_order(Facing::Right), painter_order(Facing::Left)];
 
 /// The order parts are drawn in, far to near, for a walker facing `facing`: the far arm, the
 /// far leg, the trunk, the near leg, the near arm. Facing right, the right side is near.
@@ -305,5 +365,27 @@ pub const fn painter_order(facing: Facing) -> [Part; PART_COUNT] {
             UpperArmR, ForearmR, ThighR, ShankR, FootR, LowerTorso, UpperTorso, Neck, Head, ThighL, ShankL,
             FootL, UpperArmL, ForearmL,
         ],
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::for_each_uncovered;
+    use proptest::prelude::*;
+
+    proptest! {
+        #[test]
+        fn uncovered_runs_are_the_pixels_no_run_covers(
+            x0 in -5i64..30, len in 0i64..30, covered in proptest::collection::vec((-10i64..40, -3i64..12), 0..6)
+        ) {
+            let mut runs: Vec<(i64, i64)> = covered.into_iter().map(|(start, extent)| (start, start + extent)).collect();
+            runs.sort_unstable_by_key(|run| run.0);
+            let x1 = x0 + len;
+            let mut got = Vec::new();
+            for_each_uncovered(x0, x1, &runs, |from, to| got.extend(from..=to));
+            let expected: Vec<i64> =
+                (x0..=x1).filter(|x| runs.iter().all(|&(c0, c1)| *x < c0 || *x > c1)).collect();
+            prop_assert_eq!(got, expected);
+        }
     }
 }

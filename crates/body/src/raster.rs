@@ -15,6 +15,7 @@ use crate::cone::ProjectedCone;
 pub struct Spans {
     y0: i64,
     runs: Vec<(i64, i64)>,
+    bounds: Option<((i64, i64), (i64, i64))>,
 }
 
 /// The empty run.
@@ -50,6 +51,7 @@ impl Spans {
                 .map_or(EMPTY, |(l, r)| (ceil(l), floor(r)));
             self.runs.push(run);
         }
+        self.bounds = self.measure_bounds();
     }
 
     /// The pixels of `cone`, in a new buffer.
@@ -92,8 +94,14 @@ impl Spans {
     }
 
     /// The shape's outline pixels inside the image: pixels of the shape with a 4-neighbour
-    /// outside it. Calls `visit(x, y)` for each, row by row, left to right.
-    pub fn for_each_outline_pixel(&self, width: usize, height: usize, mut visit: impl FnMut(usize, usize)) {
+    /// outside it, as runs. Calls `visit(y, runs)` for each row `y` holding outline pixels,
+    /// top to bottom, with its one or two runs of consecutive outline pixels, left to right.
+    pub fn for_each_outline_row(
+        &self,
+        width: usize,
+        height: usize,
+        mut visit: impl FnMut(i64, &[(i64, i64)]),
+    ) {
         let (w, h) = (width as i64, height as i64);
         for (y, (x0, x1)) in self.rows() {
             if y < 0 || y >= h || x0 > x1 {
@@ -103,18 +111,41 @@ impl Spans {
             // Interior pixels have both horizontal neighbours and both vertical ones inside.
             let inner0 = (x0 + 1).max(above.0).max(below.0);
             let inner1 = (x1 - 1).min(above.1).min(below.1);
-            let mut emit = |from: i64, to: i64| {
-                for x in from.max(0)..=to.min(w - 1) {
-                    visit(x as usize, y as usize);
-                }
-            };
-            if inner0 > inner1 {
-                emit(x0, x1);
+            let clip = |(from, to): (i64, i64)| (from.max(0), to.min(w - 1));
+            let mut runs = [EMPTY; 2];
+            let mut count = 0;
+            let pieces = if inner0 > inner1 {
+                [(x0, x1), EMPTY]
             } else {
-                emit(x0, inner0 - 1);
-                emit(inner1 + 1, x1);
+                [(x0, inner0 - 1), (inner1 + 1, x1)]
+            };
+            for piece in pieces.map(clip) {
+                if piece.0 <= piece.1 {
+                    runs[count] = piece;
+                    count += 1;
+                }
+            }
+            if count > 0 {
+                visit(y, &runs[..count]);
             }
         }
+    }
+
+    /// The rows `(first, last)` and columns `(first, last)` the shape reaches, unclipped;
+    /// `None` when it holds no pixel.
+    pub fn bounds(&self) -> Option<((i64, i64), (i64, i64))> {
+        self.bounds
+    }
+
+    /// The bounds of the rasterized runs.
+    fn measure_bounds(&self) -> Option<((i64, i64), (i64, i64))> {
+        let mut rows = self.rows().filter(|(_, (x0, x1))| x0 <= x1);
+        let (first, run) = rows.next()?;
+        let (mut last, mut left, mut right) = (first, run.0, run.1);
+        for (y, (x0, x1)) in rows {
+            (last, left, right) = (y, left.min(x0), right.max(x1));
+        }
+        Some(((first, last), (left, right)))
     }
 }
 
@@ -150,7 +181,11 @@ mod tests {
             let (w, h) = (40usize, 30usize);
             let spans = Spans::of(&ProjectedCone::new(Point2::new(ax, ay), Point2::new(bx, by), ra, rb), h);
             let mut outline = Vec::new();
-            spans.for_each_outline_pixel(w, h, |x, y| outline.push((x, y)));
+            spans.for_each_outline_row(w, h, |y, runs| {
+                for &(x0, x1) in runs {
+                    outline.extend((x0..=x1).map(|x| (x as usize, y as usize)));
+                }
+            });
             let mut expected = Vec::new();
             for y in 0..h as i64 {
                 for x in 0..w as i64 {

@@ -172,9 +172,9 @@ fn a_standing_pose_is_as_tall_as_the_stature() {
         let distant = Camera::with_intrinsics(384, 288, 1.0e6, 191.5, 143.5).unwrap();
         let model = BodyModel::new(stature, 1.0).unwrap();
         let pose = Pose::standing(191.5, 143.5 - 0.03 * stature);
-        let projection = Projection::render(&model, &pose, &distant, Facing::Right);
+        let labels = Projection::render(&model, &pose, &distant, Facing::Right).labels();
         let body_rows: Vec<usize> = (0..288)
-            .filter(|&v| (0..384).any(|u| projection.labels()[v * 384 + u] != BACKGROUND))
+            .filter(|&v| (0..384).any(|u| labels[v * 384 + u] != BACKGROUND))
             .collect();
         let height = (body_rows.last().unwrap() - body_rows[0] + 1) as f64;
         assert!(
@@ -206,7 +206,7 @@ fn outlines_are_visible_and_normals_point_outward() {
     let projection = Projection::render(&model, &walking_pose(170.0, 150.0), &camera, Facing::Right);
     for part in Part::ALL {
         let image = projection.part(part);
-        for pixel in image.boundary() {
+        for pixel in &projection.boundary(part) {
             let (x, y) = (pixel.x as usize, pixel.y as usize);
             assert_eq!(
                 projection.label(x, y),
@@ -234,9 +234,9 @@ fn outlines_are_visible_and_normals_point_outward() {
     }
     assert!(projection.visible_area(Part::ShankR) * 10 > near.area() * 9);
     assert!(
-        near.boundary().len() > 60,
+        projection.boundary(Part::ShankR).len() > 60,
         "{} outline pixels",
-        near.boundary().len()
+        projection.boundary(Part::ShankR).len()
     );
     // Standing, the near shank hides most of the far one, which is slightly smaller.
     let standing = Projection::render(&model, &Pose::standing(170.0, 150.0), &camera, Facing::Right);
@@ -260,7 +260,7 @@ fn redrawing_a_projection_equals_a_fresh_one() {
     let fresh = Projection::render(&model, &walking_pose(250.0, 110.0), &camera, Facing::Right);
     assert_eq!(reused.labels(), fresh.labels());
     for part in Part::ALL {
-        assert_eq!(reused.part(part).boundary(), fresh.part(part).boundary());
+        assert_eq!(reused.boundary(part), fresh.boundary(part));
         assert_eq!(reused.part(part).centroid(), fresh.part(part).centroid());
     }
 }

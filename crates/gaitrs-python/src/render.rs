@@ -1,6 +1,6 @@
 //! `render` and `landmarks`: a posed model through a camera, as numpy arrays.
 
-use gaitrs_body::{Facing, Landmarks, Projection, SideLandmarks, floor};
+use gaitrs_body::{BACKGROUND, Facing, Landmarks, Projection, SideLandmarks, floor};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -27,10 +27,12 @@ pub fn render<'py>(
     let facing = Facing::from_direction(direction).map_err(body_error)?;
     let (model, pose, camera) = (&model.inner, &pose.inner, &camera.inner);
     let (mask, labels) = py.detach(|| {
-        let projection = Projection::render(model, pose, camera, facing);
-        let mut mask = vec![0u8; projection.labels().len()];
-        projection.write_mask(&mut mask);
-        (mask, projection.labels().to_vec())
+        let labels = Projection::render(model, pose, camera, facing).labels();
+        let mask = labels
+            .iter()
+            .map(|&label| if label == BACKGROUND { 0 } else { 255 })
+            .collect();
+        (mask, labels)
     });
     let shape = [camera.height(), camera.width()];
     let image = |data: Vec<u8>| PyArray1::from_vec(py, data).reshape(shape);

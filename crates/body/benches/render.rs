@@ -54,9 +54,7 @@ fn render(c: &mut Criterion) {
         })
     });
     let mut labels = vec![0u8; 384 * 288];
-    c.bench_function("label image 384x288", |b| {
-        b.iter(|| projection.write_labels(black_box(&mut labels)))
-    });
+    c.bench_function("label image 384x288", |b| b.iter(|| projection.write_labels(black_box(&mut labels))));
 }
 
 criterion_group!(benches, render);

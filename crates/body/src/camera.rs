@@ -54,13 +54,7 @@ impl Camera {
         check_range("focal", focal, 1.0, 1.0e7)?;
         check_range("cx", cx, -side, 2.0 * side)?;
         check_range("cy", cy, -side, 2.0 * side)?;
-        Ok(Camera {
-            width,
-            height,
-            focal,
-            cx,
-            cy,
-        })
+        Ok(Camera { width, height, focal, cx, cy })
     }
 
     /// Image width in pixels.

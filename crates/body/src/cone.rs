@@ -24,16 +24,8 @@ pub struct ProjectedCone {
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[allow(clippy::large_enum_variant)] // copied by value with its cone; boxing would allocate per pose
 enum Shape {
-    Disc {
-        centre: Point2<f64>,
-        radius: f64,
-    },
-    Hull {
-        normal: Vector2<f64>,
-        upper: Tangent,
-        lower: Tangent,
-        edges: [Edge; 4],
-    },
+    Disc { centre: Point2<f64>, radius: f64 },
+    Hull { normal: Vector2<f64>, upper: Tangent, lower: Tangent, edges: [Edge; 4] },
 }
 
 /// An edge of the quadrilateral between the four tangent points, for crossing it with rows:
@@ -52,19 +44,9 @@ impl Edge {
     fn new(p: Point2<f64>, q: Point2<f64>) -> Edge {
         let (lo, hi) = if p.y <= q.y { (p, q) } else { (q, p) };
         if hi.y > lo.y {
-            Edge {
-                y0: lo.y,
-                y1: hi.y,
-                x0: lo.x,
-                slope: (hi.x - lo.x) / (hi.y - lo.y),
-            }
+            Edge { y0: lo.y, y1: hi.y, x0: lo.x, slope: (hi.x - lo.x) / (hi.y - lo.y) }
         } else {
-            Edge {
-                y0: f64::INFINITY,
-                y1: f64::NEG_INFINITY,
-                x0: 0.0,
-                slope: 0.0,
-            }
+            Edge { y0: f64::INFINITY, y1: f64::NEG_INFINITY, x0: 0.0, slope: 0.0 }
         }
     }
 }
@@ -95,22 +77,12 @@ impl ProjectedCone {
             let tangent = |side: f64| {
                 let m = u * sin + n * (side * cos);
                 let (on_a, on_b) = (a + m * ra, b + m * rb);
-                Tangent {
-                    m,
-                    on_a,
-                    on_b,
-                    along: (on_b - on_a).normalize(),
-                }
+                Tangent { m, on_a, on_b, along: (on_b - on_a).normalize() }
             };
             let (upper, lower) = (tangent(1.0), tangent(-1.0));
             let quad = [upper.on_a, upper.on_b, lower.on_b, lower.on_a];
             let edges = [0, 1, 2, 3].map(|i| Edge::new(quad[i], quad[(i + 1) % 4]));
-            Shape::Hull {
-                normal: n,
-                upper,
-                lower,
-                edges,
-            }
+            Shape::Hull { normal: n, upper, lower, edges }
         };
         ProjectedCone { a, b, ra, rb, shape }
     }
@@ -139,11 +111,7 @@ impl ProjectedCone {
     pub fn axis(&self) -> Vector2<f64> {
         let axis = self.b - self.a;
         let length = axis.norm();
-        if length > 0.0 {
-            axis / length
-        } else {
-            Vector2::new(0.0, 1.0)
-        }
+        if length > 0.0 { axis / length } else { Vector2::new(0.0, 1.0) }
     }
 
     /// The tangent on the side of the axis where `p` lies (`normal` is the axis's normal).
@@ -154,20 +122,14 @@ impl ProjectedCone {
         lower: &'a Tangent,
         p: &Point2<f64>,
     ) -> &'a Tangent {
-        if (p - self.a).dot(normal) >= 0.0 {
-            upper
-        } else {
-            lower
-        }
+        if (p - self.a).dot(normal) >= 0.0 { upper } else { lower }
     }
 
     /// Signed distance from `p` to the outline: negative inside, exact outside.
     pub fn signed_distance(&self, p: &Point2<f64>) -> f64 {
         match &self.shape {
             Shape::Disc { centre, radius } => (p - centre).norm() - radius,
-            Shape::Hull {
-                normal, upper, lower, ..
-            } => {
+            Shape::Hull { normal, upper, lower, .. } => {
                 let t = self.tangent_for(normal, upper, lower, p);
                 if (p - t.on_a).dot(&t.along) < 0.0 {
                     (p - self.a).norm() - self.ra
@@ -195,9 +157,7 @@ impl ProjectedCone {
         };
         match &self.shape {
             Shape::Disc { centre, .. } => radial(centre, Vector2::new(0.0, -1.0)),
-            Shape::Hull {
-                normal, upper, lower, ..
-            } => {
+            Shape::Hull { normal, upper, lower, .. } => {
                 let t = self.tangent_for(normal, upper, lower, p);
                 if (p - t.on_a).dot(&t.along) < 0.0 {
                     radial(&self.a, t.m)

@@ -36,12 +36,7 @@ pub(crate) fn check_range(name: &'static str, value: f64, min: f64, max: f64) ->
         return Err(BodyError::NotFinite { name, value });
     }
     if value < min || value > max {
-        return Err(BodyError::OutOfRange {
-            name,
-            value,
-            min,
-            max,
-        });
+        return Err(BodyError::OutOfRange { name, value, min, max });
     }
     Ok(value)
 }

@@ -16,11 +16,8 @@ pub fn pelvis_height(model: &BodyModel, pose: &Pose) -> f64 {
         .iter()
         .flat_map(|&part| {
             let geometry = model.geometry(part);
-            [
-                (geometry.start, geometry.start_radius),
-                (geometry.end, geometry.end_radius),
-            ]
-            .map(|(centre, radius)| skeleton.point(part, &centre).y + radius)
+            [(geometry.start, geometry.start_radius), (geometry.end, geometry.end_radius)]
+                .map(|(centre, radius)| skeleton.point(part, &centre).y + radius)
         })
         .fold(f64::NEG_INFINITY, f64::max)
 }
@@ -55,12 +52,9 @@ mod tests {
         let camera = Camera::new(384, 288).unwrap();
         let model = BodyModel::new(180.0, 1.0).unwrap();
         let mut pose = Pose::standing(150.0, 0.0);
-        for (joint, angle) in [
-            (Joint::KneeL, 30.0),
-            (Joint::AnkleL, 30.0),
-            (Joint::KneeR, 30.0),
-            (Joint::AnkleR, 30.0),
-        ] {
+        for (joint, angle) in
+            [(Joint::KneeL, 30.0), (Joint::AnkleL, 30.0), (Joint::KneeR, 30.0), (Joint::AnkleR, 30.0)]
+        {
             pose.set(joint, angle);
         }
         pose.y = pose_y_on_floor(&model, &pose, &camera, 260.0);

@@ -64,20 +64,8 @@ impl Landmarks {
             }
         };
         Landmarks {
-            left: side(
-                Part::ThighL,
-                Part::ShankL,
-                Part::FootL,
-                Part::UpperArmL,
-                Part::ForearmL,
-            ),
-            right: side(
-                Part::ThighR,
-                Part::ShankR,
-                Part::FootR,
-                Part::UpperArmR,
-                Part::ForearmR,
-            ),
+            left: side(Part::ThighL, Part::ShankL, Part::FootL, Part::UpperArmL, Part::ForearmL),
+            right: side(Part::ThighR, Part::ShankR, Part::FootR, Part::UpperArmR, Part::ForearmR),
         }
     }
 
@@ -93,13 +81,7 @@ impl Landmarks {
         let side = |s: &SideLandmarks| {
             let (thigh, shank) = (phi(s.hip, s.knee), phi(s.knee, s.ankle));
             let (upper_arm, forearm) = (phi(s.shoulder, s.elbow), phi(s.elbow, s.wrist));
-            [
-                thigh,
-                thigh - shank,
-                phi(s.heel, s.toe) - shank - 90.0,
-                upper_arm,
-                forearm - upper_arm,
-            ]
+            [thigh, thigh - shank, phi(s.heel, s.toe) - shank - 90.0, upper_arm, forearm - upper_arm]
         };
         let ([hl, kl, al, sl, el], [hr, kr, ar, sr, er]) = (side(&self.left), side(&self.right));
         let mut angles = [hl, kl, al, hr, kr, ar, sl, el, sr, er];

@@ -63,11 +63,7 @@ impl BodyModel {
         check_range("stature", stature, STATURE_RANGE.0, STATURE_RANGE.1)?;
         check_range("width", width, WIDTH_RANGE.0, WIDTH_RANGE.1)?;
         let parts = Part::ALL.map(|part| generic_geometry(part, stature, width));
-        Ok(BodyModel {
-            stature,
-            width,
-            parts,
-        })
+        Ok(BodyModel { stature, width, parts })
     }
 
     /// Stature in pixels at the walking plane.
@@ -131,12 +127,9 @@ fn generic_geometry(part: Part, h: f64, w: f64) -> PartGeometry {
             r(radius::UPPER_TORSO),
             p::UPPER_TORSO_LENGTH * h,
         ),
-        Part::Neck => along_y(
-            y(p::UPPER_TORSO_LENGTH),
-            p::NECK_LENGTH * h,
-            r(radius::NECK),
-            p::NECK_LENGTH * h,
-        ),
+        Part::Neck => {
+            along_y(y(p::UPPER_TORSO_LENGTH), p::NECK_LENGTH * h, r(radius::NECK), p::NECK_LENGTH * h)
+        }
         Part::Head => {
             let centre = y(p::HEAD_RADIUS);
             PartGeometry {
@@ -148,18 +141,12 @@ fn generic_geometry(part: Part, h: f64, w: f64) -> PartGeometry {
                 distal: y(2.0 * p::HEAD_RADIUS),
             }
         }
-        Part::ThighL | Part::ThighR => along_y(
-            Vector3::new(0.0, 0.0, hip),
-            p::THIGH_LENGTH * h,
-            r(radius::THIGH),
-            p::THIGH_LENGTH * h,
-        ),
-        Part::ShankL | Part::ShankR => along_y(
-            y(p::THIGH_LENGTH),
-            p::SHANK_LENGTH * h,
-            r(radius::SHANK),
-            p::SHANK_LENGTH * h,
-        ),
+        Part::ThighL | Part::ThighR => {
+            along_y(Vector3::new(0.0, 0.0, hip), p::THIGH_LENGTH * h, r(radius::THIGH), p::THIGH_LENGTH * h)
+        }
+        Part::ShankL | Part::ShankR => {
+            along_y(y(p::THIGH_LENGTH), p::SHANK_LENGTH * h, r(radius::SHANK), p::SHANK_LENGTH * h)
+        }
         Part::FootL | Part::FootR => foot_geometry(h, w),
         Part::UpperArmL | Part::UpperArmR => along_y(
             Vector3::new(0.0, p::UPPER_TORSO_LENGTH * h, shoulder),
@@ -201,18 +188,9 @@ mod tests {
 
     #[test]
     fn rejects_bad_stature_and_width() {
-        assert!(matches!(
-            BodyModel::new(f64::NAN, 1.0),
-            Err(BodyError::NotFinite { .. })
-        ));
-        assert!(matches!(
-            BodyModel::new(2.0, 1.0),
-            Err(BodyError::OutOfRange { .. })
-        ));
-        assert!(matches!(
-            BodyModel::new(200.0, 0.0),
-            Err(BodyError::OutOfRange { .. })
-        ));
+        assert!(matches!(BodyModel::new(f64::NAN, 1.0), Err(BodyError::NotFinite { .. })));
+        assert!(matches!(BodyModel::new(2.0, 1.0), Err(BodyError::OutOfRange { .. })));
+        assert!(matches!(BodyModel::new(200.0, 0.0), Err(BodyError::OutOfRange { .. })));
         assert!(BodyModel::new(200.0, 1.2).is_ok());
     }
 

@@ -211,19 +211,14 @@ mod tests {
 
     /// Whether `ancestor` is `part` or lies above it in the tree.
     fn descends_from(part: Part, ancestor: Part) -> bool {
-        part == ancestor
-            || part
-                .parent()
-                .is_some_and(|parent| descends_from(parent, ancestor))
+        part == ancestor || part.parent().is_some_and(|parent| descends_from(parent, ancestor))
     }
 
     #[test]
     fn the_subtree_table_is_the_tree() {
         for part in Part::ALL {
-            let expected: Vec<Part> = Part::ALL
-                .into_iter()
-                .filter(|other| descends_from(*other, part))
-                .collect();
+            let expected: Vec<Part> =
+                Part::ALL.into_iter().filter(|other| descends_from(*other, part)).collect();
             assert_eq!(part.subtree(), expected.as_slice(), "{}", part.name());
         }
     }
@@ -231,10 +226,8 @@ mod tests {
     #[test]
     fn the_jointed_table_is_the_tree() {
         for part in Part::ALL {
-            let expected: Vec<Part> = Part::ALL
-                .into_iter()
-                .filter(|other| part.is_jointed_to(*other))
-                .collect();
+            let expected: Vec<Part> =
+                Part::ALL.into_iter().filter(|other| part.is_jointed_to(*other)).collect();
             let mut table = part.jointed().to_vec();
             table.sort();
             assert_eq!(table, expected, "{}", part.name());

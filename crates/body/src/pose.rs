@@ -78,11 +78,7 @@ pub struct Pose {
 impl Pose {
     /// Upright standing at `(x, y)`: every angle zero (feet flat, arms hanging).
     pub const fn standing(x: f64, y: f64) -> Pose {
-        Pose {
-            x,
-            y,
-            angles: [0.0; JOINT_COUNT],
-        }
+        Pose { x, y, angles: [0.0; JOINT_COUNT] }
     }
 
     /// The angle of `joint`, in degrees.

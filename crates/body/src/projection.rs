@@ -149,9 +149,7 @@ impl Projection {
     /// Projects only `parts` of `model` at `pose` anew, facing as last drawn: after a change
     /// of one joint angle, the part below the joint and its descendants are all that move.
     pub fn redraw(&mut self, model: &BodyModel, pose: &Pose, parts: &[Part]) {
-        let pelvis = self
-            .camera
-            .pelvis_position(pose.x, pose.y, model.hip_half_spacing());
+        let pelvis = self.camera.pelvis_position(pose.x, pose.y, model.hip_half_spacing());
         let skeleton = Skeleton::new(model, pose, self.facing, pelvis);
         self.landmarks = Landmarks::project(model, &skeleton, &self.camera);
         for &part in parts {
@@ -162,10 +160,7 @@ impl Projection {
     /// Projects one part's outline, rasterizes its region and measures it.
     fn project_part(&mut self, part: Part, model: &BodyModel, skeleton: &Skeleton) {
         let geometry = model.geometry(part);
-        let (start, end) = (
-            skeleton.point(part, &geometry.start),
-            skeleton.point(part, &geometry.end),
-        );
+        let (start, end) = (skeleton.point(part, &geometry.start), skeleton.point(part, &geometry.end));
         let cone = ProjectedCone::new(
             self.camera.project(&start),
             self.camera.project(&end),
@@ -215,18 +210,13 @@ impl Projection {
     /// The parts drawn after `part`, nearer the camera.
     pub fn nearer(&self, part: Part) -> &'static [Part] {
         let order = painter_order(self.facing);
-        let rank = order
-            .iter()
-            .position(|&p| p == part)
-            .expect("every part is drawn");
+        let rank = order.iter().position(|&p| p == part).expect("every part is drawn");
         &PAINTER_ORDERS[self.facing as usize][rank + 1..]
     }
 
     /// True when pixel `(x, y)` of `part` is covered by a nearer part.
     pub fn is_hidden(&self, part: Part, x: i64, y: i64) -> bool {
-        self.nearer(part)
-            .iter()
-            .any(|other| self.parts[other.index()].region.contains(x, y))
+        self.nearer(part).iter().any(|other| self.parts[other.index()].region.contains(x, y))
     }
 
     /// Writes `part`'s visible outline into `out` (cleared first): the pixels of its region
@@ -271,11 +261,7 @@ impl Projection {
                 for_each_uncovered(x0, x1, covered, |from, to| {
                     for x in from..=to {
                         let outward = cone.outward(&Point2::new(x as f64, y as f64));
-                        out.push(BoundaryPixel {
-                            x: x as u32,
-                            y: y as u32,
-                            outward,
-                        });
+                        out.push(BoundaryPixel { x: x as u32, y: y as u32, outward });
                     }
                 });
             }
@@ -293,21 +279,13 @@ impl Projection {
     pub fn visible_area(&self, part: Part) -> usize {
         let (width, height) = (self.camera.width(), self.camera.height());
         let rows = self.parts[part.index()].region.clipped(width, height);
-        rows.map(|(y, x0, x1)| {
-            (x0..=x1)
-                .filter(|&x| !self.is_hidden(part, x as i64, y as i64))
-                .count()
-        })
-        .sum()
+        rows.map(|(y, x0, x1)| (x0..=x1).filter(|&x| !self.is_hidden(part, x as i64, y as i64)).count()).sum()
     }
 
     /// The visible part at pixel `(x, y)`, if any.
     pub fn label(&self, x: usize, y: usize) -> Option<Part> {
         let order = painter_order(self.facing);
-        order
-            .into_iter()
-            .rev()
-            .find(|part| self.parts[part.index()].region.contains(x as i64, y as i64))
+        order.into_iter().rev().find(|part| self.parts[part.index()].region.contains(x as i64, y as i64))
     }
 
     /// Writes the label image into `labels` (row-major `height × width`): [`BACKGROUND`], or

@@ -25,11 +25,7 @@ const EMPTY: (i64, i64) = (0, -1);
 /// rasterization takes two per row.
 fn floor(x: f64) -> i64 {
     let truncated = x as i64;
-    if (truncated as f64) > x {
-        truncated - 1
-    } else {
-        truncated
-    }
+    if (truncated as f64) > x { truncated - 1 } else { truncated }
 }
 
 /// `⌈x⌉` as an integer, saturating.
@@ -46,9 +42,7 @@ impl Spans {
         let last = floor(y_max.min(height as f64 + 1.0)).min(height as i64);
         self.y0 = first;
         for y in first..=last {
-            let run = cone
-                .row_span(y as f64)
-                .map_or(EMPTY, |(l, r)| (ceil(l), floor(r)));
+            let run = cone.row_span(y as f64).map_or(EMPTY, |(l, r)| (ceil(l), floor(r)));
             self.runs.push(run);
         }
         self.bounds = self.measure_bounds();
@@ -63,11 +57,7 @@ impl Spans {
 
     /// The run of row `y`, empty outside the rasterized rows.
     pub fn run(&self, y: i64) -> (i64, i64) {
-        usize::try_from(y - self.y0)
-            .ok()
-            .and_then(|i| self.runs.get(i))
-            .copied()
-            .unwrap_or(EMPTY)
+        usize::try_from(y - self.y0).ok().and_then(|i| self.runs.get(i)).copied().unwrap_or(EMPTY)
     }
 
     /// True when pixel `(x, y)` belongs to the shape.
@@ -85,12 +75,9 @@ impl Spans {
         })
     }
 
-    /// Every row with its unclipped run.
-    fn rows(&self) -> impl Iterator<Item = (i64, (i64, i64))> + '_ {
-        self.runs
-            .iter()
-            .enumerate()
-            .map(|(i, run)| (self.y0 + i as i64, *run))
+    /// Every rasterized row with its unclipped run (possibly empty).
+    pub fn rows(&self) -> impl Iterator<Item = (i64, (i64, i64))> + '_ {
+        self.runs.iter().enumerate().map(|(i, run)| (self.y0 + i as i64, *run))
     }
 
     /// The shape's outline pixels inside the image: pixels of the shape with a 4-neighbour
@@ -114,11 +101,8 @@ impl Spans {
             let clip = |(from, to): (i64, i64)| (from.max(0), to.min(w - 1));
             let mut runs = [EMPTY; 2];
             let mut count = 0;
-            let pieces = if inner0 > inner1 {
-                [(x0, x1), EMPTY]
-            } else {
-                [(x0, inner0 - 1), (inner1 + 1, x1)]
-            };
+            let pieces =
+                if inner0 > inner1 { [(x0, x1), EMPTY] } else { [(x0, inner0 - 1), (inner1 + 1, x1)] };
             for piece in pieces.map(clip) {
                 if piece.0 <= piece.1 {
                     runs[count] = piece;

@@ -27,10 +27,7 @@ fn walking_pose(x: f64, y: f64) -> Pose {
 fn ray_gap(camera: &Camera, skeleton: &Skeleton, part: Part, geometry: &PartGeometry, u: f64, v: f64) -> f64 {
     let (cx, cy) = camera.principal_point();
     let ray = Vector3::new(u - cx, v - cy, camera.focal()).normalize();
-    let (a, b) = (
-        skeleton.point(part, &geometry.start),
-        skeleton.point(part, &geometry.end),
-    );
+    let (a, b) = (skeleton.point(part, &geometry.start), skeleton.point(part, &geometry.end));
     let gap = |t: f64| {
         let centre: Point3<f64> = a + (b - a) * t;
         let along = centre.coords.dot(&ray);
@@ -55,10 +52,7 @@ fn within_bounding_ball(
     u: f64,
     v: f64,
 ) -> bool {
-    let (a, b) = (
-        skeleton.point(part, &geometry.start),
-        skeleton.point(part, &geometry.end),
-    );
+    let (a, b) = (skeleton.point(part, &geometry.start), skeleton.point(part, &geometry.end));
     let centre = nalgebra::center(&a, &b);
     let radius = (b - a).norm() / 2.0 + geometry.start_radius.max(geometry.end_radius);
     let image = camera.project(&centre);
@@ -119,16 +113,10 @@ fn facing_left_mirrors_facing_right() {
     let (cx, _) = camera.principal_point();
     let pose = walking_pose(cx, 140.0);
     let mut swapped = pose;
-    for (l, r) in [
-        (Joint::HipL, Joint::HipR),
-        (Joint::KneeL, Joint::KneeR),
-        (Joint::AnkleL, Joint::AnkleR),
-    ]
-    .into_iter()
-    .chain([
-        (Joint::ShoulderL, Joint::ShoulderR),
-        (Joint::ElbowL, Joint::ElbowR),
-    ]) {
+    for (l, r) in [(Joint::HipL, Joint::HipR), (Joint::KneeL, Joint::KneeR), (Joint::AnkleL, Joint::AnkleR)]
+        .into_iter()
+        .chain([(Joint::ShoulderL, Joint::ShoulderR), (Joint::ElbowL, Joint::ElbowR)])
+    {
         swapped.set(l, pose.get(r));
         swapped.set(r, pose.get(l));
     }
@@ -156,12 +144,7 @@ fn facing_left_mirrors_facing_right() {
 
 /// The rows a part's region reaches: `(first, last)`.
 fn rows(projection: &Projection, part: Part) -> (usize, usize) {
-    let rows: Vec<usize> = projection
-        .part(part)
-        .region()
-        .clipped(384, 288)
-        .map(|(y, _, _)| y)
-        .collect();
+    let rows: Vec<usize> = projection.part(part).region().clipped(384, 288).map(|(y, _, _)| y).collect();
     (rows[0], *rows.last().unwrap())
 }
 
@@ -173,24 +156,17 @@ fn a_standing_pose_is_as_tall_as_the_stature() {
         let model = BodyModel::new(stature, 1.0).unwrap();
         let pose = Pose::standing(191.5, 143.5 - 0.03 * stature);
         let labels = Projection::render(&model, &pose, &distant, Facing::Right).labels();
-        let body_rows: Vec<usize> = (0..288)
-            .filter(|&v| (0..384).any(|u| labels[v * 384 + u] != BACKGROUND))
-            .collect();
+        let body_rows: Vec<usize> =
+            (0..288).filter(|&v| (0..384).any(|u| labels[v * 384 + u] != BACKGROUND)).collect();
         let height = (body_rows.last().unwrap() - body_rows[0] + 1) as f64;
-        assert!(
-            (height - stature).abs() <= 1.0,
-            "stature {stature}: {height} rows"
-        );
+        assert!((height - stature).abs() <= 1.0, "stature {stature}: {height} rows");
 
         // Through a normal lens the near foot reaches lower and the far foot less low, by
         // the same amount: the walking plane, midway, is the stature below the head.
         let camera = Camera::new(384, 288).unwrap();
         let projection = Projection::render(&model, &pose, &camera, Facing::Right);
         let top = rows(&projection, Part::Head).0 as f64;
-        let (near, far) = (
-            rows(&projection, Part::FootR).1 as f64,
-            rows(&projection, Part::FootL).1 as f64,
-        );
+        let (near, far) = (rows(&projection, Part::FootR).1 as f64, rows(&projection, Part::FootL).1 as f64);
         assert!(near > far, "the near foot is lower");
         assert!(
             ((near + far) / 2.0 - top + 1.0 - stature).abs() <= 1.0,
@@ -208,18 +184,9 @@ fn outlines_are_visible_and_normals_point_outward() {
         let image = projection.part(part);
         for pixel in &projection.boundary(part) {
             let (x, y) = (pixel.x as usize, pixel.y as usize);
-            assert_eq!(
-                projection.label(x, y),
-                Some(part),
-                "{} outline pixel hidden",
-                part.name()
-            );
+            assert_eq!(projection.label(x, y), Some(part), "{} outline pixel hidden", part.name());
             let outside = Point2::new(x as f64, y as f64) + pixel.normal() * 1.5;
-            assert!(
-                !image.cone().contains(&outside),
-                "{} normal points inward",
-                part.name()
-            );
+            assert!(!image.cone().contains(&outside), "{} normal points inward", part.name());
             for other in Part::ALL.iter().filter(|other| part.is_jointed_to(**other)) {
                 assert!(!projection.part(*other).region().contains(x as i64, y as i64));
             }

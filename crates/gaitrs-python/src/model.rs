@@ -19,9 +19,7 @@ impl PyBodyModel {
     #[new]
     #[pyo3(signature = (stature, width = 1.0))]
     fn new(stature: f64, width: f64) -> PyResult<Self> {
-        Ok(PyBodyModel {
-            inner: BodyModel::new(stature, width).map_err(body_error)?,
-        })
+        Ok(PyBodyModel { inner: BodyModel::new(stature, width).map_err(body_error)? })
     }
 
     /// Stature in pixels at the walking plane.
@@ -37,19 +35,12 @@ impl PyBodyModel {
     }
 
     fn __repr__(&self) -> String {
-        format!(
-            "BodyModel(stature={}, width={})",
-            self.inner.stature(),
-            self.inner.width()
-        )
+        format!("BodyModel(stature={}, width={})", self.inner.stature(), self.inner.width())
     }
 
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
         let args = (slf.get().inner.stature(), slf.get().inner.width());
-        Ok((
-            slf.get_type().into_any(),
-            PyTuple::new(slf.py(), [args.0, args.1])?,
-        ))
+        Ok((slf.get_type().into_any(), PyTuple::new(slf.py(), [args.0, args.1])?))
     }
 }
 

@@ -45,9 +45,8 @@ impl PyPose {
         shoulder_r: f64,
         elbow_r: f64,
     ) -> PyResult<Self> {
-        let angles = [
-            hip_l, knee_l, ankle_l, hip_r, knee_r, ankle_r, shoulder_l, elbow_l, shoulder_r, elbow_r,
-        ];
+        let angles =
+            [hip_l, knee_l, ankle_l, hip_r, knee_r, ankle_r, shoulder_l, elbow_l, shoulder_r, elbow_r];
         PyPose::checked(Pose { x, y, angles })
     }
 
@@ -158,16 +157,9 @@ impl PyPose {
     }
 
     fn __repr__(&self) -> String {
-        let angles: Vec<String> = Joint::ALL
-            .iter()
-            .map(|j| format!("{}={}", j.name(), self.inner.get(*j)))
-            .collect();
-        format!(
-            "Pose(x={}, y={}, {})",
-            self.inner.x,
-            self.inner.y,
-            angles.join(", ")
-        )
+        let angles: Vec<String> =
+            Joint::ALL.iter().map(|j| format!("{}={}", j.name(), self.inner.get(*j))).collect();
+        format!("Pose(x={}, y={}, {})", self.inner.x, self.inner.y, angles.join(", "))
     }
 
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {

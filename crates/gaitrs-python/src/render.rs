@@ -28,10 +28,7 @@ pub fn render<'py>(
     let (model, pose, camera) = (&model.inner, &pose.inner, &camera.inner);
     let (mask, labels) = py.detach(|| {
         let labels = Projection::render(model, pose, camera, facing).labels();
-        let mask = labels
-            .iter()
-            .map(|&label| if label == BACKGROUND { 0 } else { 255 })
-            .collect();
+        let mask = labels.iter().map(|&label| if label == BACKGROUND { 0 } else { 255 }).collect();
         (mask, labels)
     });
     let shape = [camera.height(), camera.width()];

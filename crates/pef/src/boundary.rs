@@ -1,0 +1,191 @@
+//! Boundary matching, Eq. (2)–(4): each boundary pixel of the model's projection is tied by a
+//! spring to the nearest edge pixel along its normal.
+
+use gaitrs_body::BoundaryPixel;
+use nalgebra::Vector2;
+
+use crate::config::PefConfig;
+use crate::direction::Direction;
+use crate::observation::Observation;
+
+/// The spring `F_i = q_i − p_i` from boundary pixel `p_i = (x, y)` to the nearest edge pixel
+/// `q_i` on the line through it along its normal (searched both ways, outward winning a tie;
+/// an edge beside a diagonal step is taken at the half step), or `None` where no edge lies
+/// within μ or the pixel is outside the image.
+pub fn spring(
+    observation: &Observation,
+    x: i64,
+    y: i64,
+    outward: Vector2<f64>,
+    mu: f64,
+) -> Option<Vector2<f64>> {
+    let (w, h) = (observation.width() as i64, observation.height() as i64);
+    if x < 0 || y < 0 || x >= w || y >= h {
+        return None;
+    }
+    let (x, y) = (x as usize, y as usize);
+    let out = Direction::nearest(outward);
+    let forward = observation.half_steps_to_edge(x, y, out).map(|k| (k, out));
+    let inward = out.opposite();
+    let backward = observation.half_steps_to_edge(x, y, inward).map(|k| (k, inward));
+    let (steps, direction) = match (forward, backward) {
+        (Some(f), Some(b)) => {
+            if b.0 < f.0 {
+                b
+            } else {
+                f
+            }
+        }
+        (f, b) => f.or(b)?,
+    };
+    let steps = f64::from(steps) / 2.0;
+    if steps * direction.step_length() > mu {
+        return None;
+    }
+    let (dx, dy) = direction.step();
+    Some(Vector2::new(dx as f64 * steps, dy as f64 * steps))
+}
+
+/// Sums over a set of boundary pixels: errors and clipped springs.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct BoundaryMatch {
+    /// Σ min(‖F_i‖, μ), μ for unmatched pixels.
+    pub error_sum: f64,
+    /// Σ f(F_i, ρ F_i/‖F_i‖): each matched spring clipped to length ρ.
+    pub force_sum: Vector2<f64>,
+    /// Number of boundary pixels `c`.
+    pub pixels: usize,
+    /// How many found an edge within μ.
+    pub matched: usize,
+}
+
+impl BoundaryMatch {
+    /// Matches `pixels`, each moved by `shift`, against the observation's edges.
+    pub fn of(
+        observation: &Observation,
+        pixels: &[BoundaryPixel],
+        shift: (i64, i64),
+        config: &PefConfig,
+    ) -> Self {
+        let mut sums = BoundaryMatch::default();
+        sums.add(observation, pixels, shift, config);
+        sums
+    }
+
+    /// Adds `pixels`, each moved by `shift`, to the sums.
+    pub fn add(
+        &mut self,
+        observation: &Observation,
+        pixels: &[BoundaryPixel],
+        shift: (i64, i64),
+        config: &PefConfig,
+    ) {
+        for pixel in pixels {
+            let (x, y) = (i64::from(pixel.x) + shift.0, i64::from(pixel.y) + shift.1);
+            match spring(observation, x, y, pixel.outward, config.mu) {
+                Some(f) => {
+                    let length = f.norm();
+                    self.error_sum += length;
+                    self.force_sum += if length > config.rho { f * (config.rho / length) } else { f };
+                    self.matched += 1;
+                }
+                None => self.error_sum += config.mu,
+            }
+        }
+        self.pixels += pixels.len();
+    }
+
+    /// `E_b`, Eq. (2): the mean error in pixels; μ when there is no boundary pixel at all.
+    pub fn error(&self, config: &PefConfig) -> f64 {
+        if self.pixels == 0 { config.mu } else { self.error_sum / self.pixels as f64 }
+    }
+
+    /// `F_b`, Eq. (4): the mean clipped spring, pixels, image axes.
+    pub fn force(&self) -> Vector2<f64> {
+        if self.pixels == 0 { Vector2::zeros() } else { self.force_sum / self.pixels as f64 }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// The nearest edge along the grid line, found by stepping outward and inward in turn,
+    /// half a step at a time: whole steps land on the line, half steps beside a diagonal.
+    fn brute_force(
+        edges: &[u8],
+        w: usize,
+        h: usize,
+        x: i64,
+        y: i64,
+        outward: Vector2<f64>,
+        mu: f64,
+    ) -> Option<Vector2<f64>> {
+        if x < 0 || y < 0 || x >= w as i64 || y >= h as i64 {
+            return None;
+        }
+        let (dx, dy) = Direction::nearest(outward).step();
+        let edge = |u: i64, v: i64| {
+            (0..w as i64).contains(&u)
+                && (0..h as i64).contains(&v)
+                && edges[v as usize * w + u as usize] != 0
+        };
+        let inside = |u: i64, v: i64| (0..w as i64).contains(&u) && (0..h as i64).contains(&v);
+        let step = ((dx * dx + dy * dy) as f64).sqrt();
+        let mut half = 0i64;
+        while half as f64 * step / 2.0 <= mu {
+            for sign in [1, -1] {
+                let (k, odd) = (half / 2, half % 2 == 1);
+                let (u, v) = (x + sign * k * dx, y + sign * k * dy);
+                let found = if odd {
+                    dx != 0 && dy != 0 && inside(u, v) && (edge(u + sign * dx, v) || edge(u, v + sign * dy))
+                } else {
+                    // The walk stops at the image's edge.
+                    (0..=k).all(|j| inside(x + sign * j * dx, y + sign * j * dy)) && edge(u, v)
+                };
+                let reachable = (0..=k).all(|j| inside(x + sign * j * dx, y + sign * j * dy));
+                if found && reachable {
+                    let f = half as f64 / 2.0;
+                    return Some(Vector2::new((sign * dx) as f64 * f, (sign * dy) as f64 * f));
+                }
+            }
+            half += 1;
+        }
+        None
+    }
+
+    proptest! {
+        #[test]
+        fn the_fast_search_finds_what_stepping_finds(
+            edges in proptest::collection::vec(proptest::bool::weighted(0.05).prop_map(u8::from), 40 * 30),
+            x in -2i64..42, y in -2i64..32, angle in 0.0..std::f64::consts::TAU, mu in 1.0..15.0f64,
+        ) {
+            let observation = Observation::new(&vec![0; 40 * 30], &edges, 40, 30, mu).unwrap();
+            let outward = Vector2::new(angle.cos(), angle.sin()) * 3.0;
+            prop_assert_eq!(spring(&observation, x, y, outward, mu), brute_force(&edges, 40, 30, x, y, outward, mu));
+        }
+    }
+
+    #[test]
+    fn springs_are_clipped_to_rho_and_errors_to_mu() {
+        let (w, h) = (20, 1);
+        let mut edges = vec![0u8; w * h];
+        edges[15] = 1;
+        let config = PefConfig { mu: 10.0, rho: 4.0, ..PefConfig::default() };
+        let observation = Observation::new(&[0; 20], &edges, w, h, config.mu).unwrap();
+        let east = Vector2::new(1.0, 0.0);
+        let pixels = [
+            BoundaryPixel { x: 9, y: 0, outward: east }, // edge 6 px east: clipped pull of 4
+            BoundaryPixel { x: 14, y: 0, outward: east }, // 1 px east
+            BoundaryPixel { x: 2, y: 0, outward: east }, // 13 px away: unmatched
+        ];
+        let sums = BoundaryMatch::of(&observation, &pixels, (0, 0), &config);
+        assert_eq!((sums.pixels, sums.matched), (3, 2));
+        assert!((sums.error(&config) - (6.0 + 1.0 + 10.0) / 3.0).abs() < 1e-12);
+        assert!((sums.force() - Vector2::new((4.0 + 1.0) / 3.0, 0.0)).norm() < 1e-12);
+        // Shifted two pixels right, the first pixel is 4 px from the edge, the third 11.
+        let shifted = BoundaryMatch::of(&observation, &pixels, (2, 0), &config);
+        assert!((shifted.error(&config) - (4.0 + 1.0 + 10.0) / 3.0).abs() < 1e-12);
+    }
+}

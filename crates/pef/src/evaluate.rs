@@ -1,0 +1,135 @@
+//! The pose evaluation function, Eq. (6)–(7): boundary and region matching combined, for each
+//! part and for the whole body.
+
+use gaitrs_body::{BoundaryPixel, PART_COUNT, Part, Projection};
+use nalgebra::Vector2;
+
+use crate::boundary::BoundaryMatch;
+use crate::config::PefConfig;
+use crate::error::PefError;
+use crate::observation::Observation;
+use crate::region::RegionMatch;
+
+/// The PEF of a part or of the whole body.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Score {
+    /// `S = (1 − α) E_b / μ + α E_r`, in [0, 1]: 0 is a perfect match.
+    pub score: f64,
+    /// `E_b`, Eq. (2), in pixels, in [0, μ].
+    pub boundary_error: f64,
+    /// `E_r`, Eq. (5), in [0, 1].
+    pub region_error: f64,
+    /// `F = (1 − α) F_b + α F_r`, pixels, image axes.
+    pub force: Vector2<f64>,
+    /// `F_b`, Eq. (4).
+    pub boundary_force: Vector2<f64>,
+    /// `F_r = c1 − c2`.
+    pub region_force: Vector2<f64>,
+    /// Visible boundary pixels `c`.
+    pub boundary_pixels: usize,
+    /// How many of them found an edge within μ.
+    pub matched_pixels: usize,
+    /// Region pixels inside the image, `|P1| + |P2|`.
+    pub area: u64,
+}
+
+impl Score {
+    /// Combines the two matches with weight `alpha` on the region.
+    pub fn combine(boundary: &BoundaryMatch, region: &RegionMatch, alpha: f64, config: &PefConfig) -> Score {
+        let (boundary_error, region_error) = (boundary.error(config), region.error());
+        let (boundary_force, region_force) = (boundary.force(), region.force());
+        Score {
+            score: (1.0 - alpha) * boundary_error / config.mu + alpha * region_error,
+            boundary_error,
+            region_error,
+            force: boundary_force * (1.0 - alpha) + region_force * alpha,
+            boundary_force,
+            region_force,
+            boundary_pixels: boundary.pixels,
+            matched_pixels: boundary.matched,
+            area: region.area,
+        }
+    }
+}
+
+/// The PEF of a whole pose: the body's and each part's.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Evaluation {
+    /// The whole body, with α for the body.
+    pub body: Score,
+    /// Each part, indexed by [`Part::index`], with its limb class's α.
+    pub parts: [Score; PART_COUNT],
+}
+
+/// Evaluates projections of the body against an observation, holding the visible outlines of
+/// the projection last loaded so that it can be scored many times (shifted, for the global
+/// position search) without projecting it again.
+#[derive(Debug, Clone)]
+pub struct Evaluator {
+    config: PefConfig,
+    outlines: [Vec<BoundaryPixel>; PART_COUNT],
+}
+
+impl Evaluator {
+    /// An evaluator with `config`, checked.
+    pub fn new(config: PefConfig) -> Result<Evaluator, PefError> {
+        config.validate()?;
+        Ok(Evaluator { config, outlines: Default::default() })
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &PefConfig {
+        &self.config
+    }
+
+    /// Takes the visible outlines of every part of `projection`.
+    pub fn load(&mut self, projection: &Projection) {
+        self.load_parts(projection, &Part::ALL);
+    }
+
+    /// Takes the visible outlines of `parts` of `projection` anew, after those were redrawn.
+    pub fn load_parts(&mut self, projection: &Projection, parts: &[Part]) {
+        for &part in parts {
+            projection.visible_outline(part, &mut self.outlines[part.index()]);
+        }
+    }
+
+    /// The loaded visible outline of `part`.
+    pub fn outline(&self, part: Part) -> &[BoundaryPixel] {
+        &self.outlines[part.index()]
+    }
+
+    /// The PEF of `part` of the loaded projection, moved by `shift` pixels.
+    pub fn part(
+        &self,
+        observation: &Observation,
+        projection: &Projection,
+        part: Part,
+        shift: (i64, i64),
+    ) -> Score {
+        let boundary = BoundaryMatch::of(observation, &self.outlines[part.index()], shift, &self.config);
+        let region = RegionMatch::of(observation, projection.part(part).region(), shift);
+        Score::combine(&boundary, &region, self.config.alpha(part.limb_class()), &self.config)
+    }
+
+    /// The PEF of the whole body of the loaded projection, moved by `shift` pixels: every
+    /// visible outline pixel, and the union of the parts' regions.
+    pub fn body(&self, observation: &Observation, projection: &Projection, shift: (i64, i64)) -> Score {
+        let mut boundary = BoundaryMatch::default();
+        for outline in &self.outlines {
+            boundary.add(observation, outline, shift, &self.config);
+        }
+        let regions = Part::ALL.map(|part| projection.part(part).region());
+        let region = RegionMatch::of_union(observation, &regions, shift);
+        Score::combine(&boundary, &region, self.config.alpha_body, &self.config)
+    }
+
+    /// Loads `projection` and evaluates the whole body and every part.
+    pub fn evaluate(&mut self, observation: &Observation, projection: &Projection) -> Evaluation {
+        self.load(projection);
+        Evaluation {
+            body: self.body(observation, projection, (0, 0)),
+            parts: Part::ALL.map(|part| self.part(observation, projection, part, (0, 0))),
+        }
+    }
+}

@@ -1,0 +1,148 @@
+//! Region matching, Eq. (5): how much of the model's projection lies off the foreground.
+//!
+//! `P1` is the model region on the foreground, `P2` the model region off it;
+//! `E_r = |P2| / (|P1| + |P2|)`. The force pulls the region toward its overlap with the
+//! foreground: `F_r = c1 − c2`, from the centroid of `P2` to that of `P1` (method.md §4; the
+//! paper's `c1→c2` points the other way, which raises `E_r`). Only pixels inside the image
+//! count: the foreground outside it is unknown.
+
+use gaitrs_body::Spans;
+use nalgebra::Vector2;
+
+use crate::observation::Observation;
+
+/// Sums over a region's pixels: how many, where, and how many on the foreground.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RegionMatch {
+    /// `|P1| + |P2|`: the region's pixels inside the image.
+    pub area: u64,
+    /// `|P1|`: those on the foreground.
+    pub inside: u64,
+    /// Σx and Σy over the region.
+    pub sum: Vector2<f64>,
+    /// Σx and Σy over `P1`.
+    pub inside_sum: Vector2<f64>,
+}
+
+impl RegionMatch {
+    /// Adds the run `x0 ..= x1` of row `y` (any integers: clipped to the image here).
+    pub fn add_run(&mut self, observation: &Observation, y: i64, x0: i64, x1: i64) {
+        let (w, h) = (observation.width() as i64, observation.height() as i64);
+        let (x0, x1) = (x0.max(0), x1.min(w - 1));
+        if y < 0 || y >= h || x0 > x1 {
+            return;
+        }
+        let n = (x1 - x0 + 1) as u64;
+        let (on, on_x) = observation.foreground_in_run(y as usize, x0 as usize, x1 as usize);
+        self.area += n;
+        self.inside += on;
+        self.sum += Vector2::new((x0 + x1) as f64 * n as f64 / 2.0, (y as u64 * n) as f64);
+        self.inside_sum += Vector2::new(on_x as f64, (y as u64 * on) as f64);
+    }
+
+    /// Matches one part's region, moved by `shift`.
+    pub fn of(observation: &Observation, region: &Spans, shift: (i64, i64)) -> RegionMatch {
+        let mut sums = RegionMatch::default();
+        for (y, (x0, x1)) in region.rows() {
+            sums.add_run(observation, y + shift.1, x0 + shift.0, x1 + shift.0);
+        }
+        sums
+    }
+
+    /// Matches the union of several regions, each moved by `shift`: every pixel counts once
+    /// however many regions cover it.
+    pub fn of_union(observation: &Observation, regions: &[&Spans], shift: (i64, i64)) -> RegionMatch {
+        let mut sums = RegionMatch::default();
+        let rows =
+            regions.iter().filter_map(|region| region.bounds()).map(|((top, bottom), _)| (top, bottom));
+        let Some((top, bottom)) = rows.reduce(|(t0, b0), (t1, b1)| (t0.min(t1), b0.max(b1))) else {
+            return sums;
+        };
+        let mut runs = Vec::with_capacity(regions.len());
+        for y in top..=bottom {
+            runs.clear();
+            runs.extend(regions.iter().map(|region| region.run(y)).filter(|(x0, x1)| x0 <= x1));
+            runs.sort_unstable_by_key(|run| run.0);
+            let mut current: Option<(i64, i64)> = None;
+            for &(x0, x1) in runs.iter() {
+                current = match current {
+                    Some((c0, c1)) if x0 <= c1 + 1 => Some((c0, c1.max(x1))),
+                    Some((c0, c1)) => {
+                        sums.add_run(observation, y + shift.1, c0 + shift.0, c1 + shift.0);
+                        Some((x0, x1))
+                    }
+                    None => Some((x0, x1)),
+                };
+            }
+            if let Some((c0, c1)) = current {
+                sums.add_run(observation, y + shift.1, c0 + shift.0, c1 + shift.0);
+            }
+        }
+        sums
+    }
+
+    /// `|P2|`: the region's pixels off the foreground.
+    pub fn outside(&self) -> u64 {
+        self.area - self.inside
+    }
+
+    /// `E_r`, Eq. (5); 1 for a region with no pixel in the image (nothing supports it).
+    pub fn error(&self) -> f64 {
+        if self.area == 0 { 1.0 } else { self.outside() as f64 / self.area as f64 }
+    }
+
+    /// `F_r = c1 − c2` in pixels, image axes; zero when `P1` or `P2` is empty.
+    pub fn force(&self) -> Vector2<f64> {
+        let outside = self.outside();
+        if self.inside == 0 || outside == 0 {
+            return Vector2::zeros();
+        }
+        let c1 = self.inside_sum / self.inside as f64;
+        let c2 = (self.sum - self.inside_sum) / outside as f64;
+        c1 - c2
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use gaitrs_body::ProjectedCone;
+    use nalgebra::Point2;
+
+    #[test]
+    fn a_region_half_off_the_foreground() {
+        // Foreground: the left half of a 20×10 image.
+        let mask: Vec<u8> = (0..200).map(|i| u8::from(i % 20 < 10)).collect();
+        let observation = Observation::new(&mask, &[0; 200], 20, 10, 5.0).unwrap();
+        let mut sums = RegionMatch::default();
+        for y in 2..6 {
+            sums.add_run(&observation, y, 6, 13); // columns 6..=9 on, 10..=13 off
+        }
+        assert_eq!((sums.area, sums.inside, sums.outside()), (32, 16, 16));
+        assert_eq!(sums.error(), 0.5);
+        assert!((sums.force() - Vector2::new(-4.0, 0.0)).norm() < 1e-12);
+        // Off the image entirely: nothing supports it.
+        let mut gone = RegionMatch::default();
+        gone.add_run(&observation, 20, 0, 5);
+        assert_eq!((gone.area, gone.error()), (0, 1.0));
+    }
+
+    #[test]
+    fn the_union_counts_overlapping_pixels_once() {
+        let mask = vec![1u8; 60 * 40];
+        let observation = Observation::new(&mask, &[0; 60 * 40], 60, 40, 5.0).unwrap();
+        let disc =
+            |x: f64| Spans::of(&ProjectedCone::new(Point2::new(x, 20.0), Point2::new(x, 20.0), 8.0, 8.0), 40);
+        let (a, b) = (disc(25.0), disc(30.0));
+        let union = RegionMatch::of_union(&observation, &[&a, &b], (0, 0));
+        let mut expected = 0;
+        for y in 0..40 {
+            for x in 0..60 {
+                expected += u64::from(a.contains(x, y) || b.contains(x, y));
+            }
+        }
+        assert_eq!(union.area, expected);
+        assert!(union.area < RegionMatch::of(&observation, &a, (0, 0)).area * 2);
+        assert_eq!(union.error(), 0.0);
+    }
+}

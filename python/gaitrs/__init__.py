@@ -1,6 +1,7 @@
 """gaitrs: joint-angle curves and gait identity from side-view video of a person walking.
 
-The body model, its projection and every per-pixel computation are Rust (``gaitrs._native``);
+The body model, its projection, the pose evaluation function and every per-pixel computation
+are Rust (``gaitrs._native``);
 this package adds synthetic walkers (:mod:`gaitrs.synth`), real gait cycles
 (:mod:`gaitrs.gait_cycles`) and the ``gaitrs`` command (:mod:`gaitrs.cli`).
 
@@ -16,8 +17,13 @@ from gaitrs._native import (
     PART_NAMES,
     BodyModel,
     Camera,
+    Evaluation,
+    Observation,
+    PartScore,
+    PefConfig,
     Pose,
     __version__,
+    evaluate,
     landmarks,
     place_on_floor,
     render,
@@ -29,10 +35,15 @@ __all__ = [
     "PART_NAMES",
     "BodyModel",
     "Camera",
+    "Evaluation",
     "GaitrsError",
     "InvalidInputError",
+    "Observation",
+    "PartScore",
+    "PefConfig",
     "Pose",
     "__version__",
+    "evaluate",
     "landmarks",
     "place_on_floor",
     "render",

@@ -91,3 +91,67 @@ def landmarks(
 def place_on_floor(model: BodyModel, pose: Pose, camera: Camera, floor_row: float) -> Pose:
     """The pose moved vertically so its lowest point touches the floor at ``floor_row``."""
 
+
+class PefConfig:
+    """Constants of the pose evaluation function: mu (error cap and search range, px), rho
+    (spring clip, px), alpha per limb class and for the whole body (weight of region matching)."""
+
+    def __init__(
+        self,
+        *,
+        mu: float | None = None,
+        rho: float | None = None,
+        alpha_arm: float | None = None,
+        alpha_leg: float | None = None,
+        alpha_trunk: float | None = None,
+        alpha_body: float | None = None,
+    ) -> None: ...
+    mu: float
+    rho: float
+    alpha_arm: float
+    alpha_leg: float
+    alpha_trunk: float
+    alpha_body: float
+
+class PartScore:
+    """The PEF of one part (or of the whole body)."""
+
+    score: float
+    boundary_error: float
+    region_error: float
+    force: tuple[float, float]
+    boundary_force: tuple[float, float]
+    region_force: tuple[float, float]
+    boundary_pixels: int
+    matched_pixels: int
+    area: int
+
+class Evaluation:
+    """The PEF of a pose: the whole body's score and errors, and each part's by name."""
+
+    score: float
+    boundary_error: float
+    region_error: float
+    body: PartScore
+    parts: dict[str, PartScore]
+
+class Observation:
+    """A frame's mask and edge map (uint8 H×W), prepared once for evaluating many poses."""
+
+    def __init__(
+        self, mask: npt.NDArray[np.uint8], edges: npt.NDArray[np.uint8], config: PefConfig | None = None
+    ) -> None: ...
+    width: int
+    height: int
+    def evaluate(self, pose: Pose, model: BodyModel, camera: Camera, direction: int = 1) -> Evaluation: ...
+
+def evaluate(
+    mask: npt.NDArray[np.uint8],
+    edges: npt.NDArray[np.uint8],
+    pose: Pose,
+    model: BodyModel,
+    camera: Camera,
+    direction: int = 1,
+    config: PefConfig | None = None,
+) -> Evaluation:
+    """The PEF of ``model`` at ``pose`` against one frame's mask and edges."""

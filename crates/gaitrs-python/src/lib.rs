@@ -4,6 +4,8 @@
 use pyo3::prelude::*;
 
 mod errors;
+mod evaluate;
+mod image;
 mod model;
 mod pose;
 mod render;
@@ -17,6 +19,11 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_class::<model::PyBodyModel>()?;
     module.add_class::<model::PyCamera>()?;
     module.add_class::<pose::PyPose>()?;
+    module.add_class::<evaluate::PyPefConfig>()?;
+    module.add_class::<evaluate::PyObservation>()?;
+    module.add_class::<evaluate::PyEvaluation>()?;
+    module.add_class::<evaluate::PyScore>()?;
+    module.add_function(wrap_pyfunction!(evaluate::evaluate, module)?)?;
     module.add_function(wrap_pyfunction!(render::render, module)?)?;
     module.add_function(wrap_pyfunction!(render::landmarks, module)?)?;
     module.add_function(wrap_pyfunction!(render::place_on_floor, module)?)?;

@@ -1,0 +1,302 @@
+//! `PefConfig`, `Observation`, `evaluate` and their results.
+
+use gaitrs_body::{Facing, Part, Projection};
+use gaitrs_pef::{Evaluator, Observation, PefConfig, Score};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::errors::{body_error, invalid, pef_error};
+use crate::image::Image;
+use crate::model::{PyBodyModel, PyCamera};
+use crate::pose::PyPose;
+
+/// The constants of the pose evaluation function: μ and ρ in pixels, α per limb class and for
+/// the whole body.
+#[pyclass(name = "PefConfig", module = "gaitrs", frozen, eq)]
+#[derive(Clone, PartialEq)]
+pub struct PyPefConfig {
+    pub inner: PefConfig,
+}
+
+#[pymethods]
+impl PyPefConfig {
+    #[new]
+    #[pyo3(signature = (*, mu = None, rho = None, alpha_arm = None, alpha_leg = None, alpha_trunk = None, alpha_body = None))]
+    fn new(
+        mu: Option<f64>,
+        rho: Option<f64>,
+        alpha_arm: Option<f64>,
+        alpha_leg: Option<f64>,
+        alpha_trunk: Option<f64>,
+        alpha_body: Option<f64>,
+    ) -> PyResult<Self> {
+        let d = PefConfig::default();
+        let inner = PefConfig {
+            mu: mu.unwrap_or(d.mu),
+            rho: rho.unwrap_or(d.rho),
+            alpha_arm: alpha_arm.unwrap_or(d.alpha_arm),
+            alpha_leg: alpha_leg.unwrap_or(d.alpha_leg),
+            alpha_trunk: alpha_trunk.unwrap_or(d.alpha_trunk),
+            alpha_body: alpha_body.unwrap_or(d.alpha_body),
+        };
+        inner.validate().map_err(pef_error)?;
+        Ok(PyPefConfig { inner })
+    }
+
+    /// μ: cap on a boundary pixel's error and the search range, pixels.
+    #[getter]
+    fn mu(&self) -> f64 {
+        self.inner.mu
+    }
+
+    /// ρ: springs are clipped to this length, pixels.
+    #[getter]
+    fn rho(&self) -> f64 {
+        self.inner.rho
+    }
+
+    /// α for the arms.
+    #[getter]
+    fn alpha_arm(&self) -> f64 {
+        self.inner.alpha_arm
+    }
+
+    /// α for the legs.
+    #[getter]
+    fn alpha_leg(&self) -> f64 {
+        self.inner.alpha_leg
+    }
+
+    /// α for the torso, neck and head.
+    #[getter]
+    fn alpha_trunk(&self) -> f64 {
+        self.inner.alpha_trunk
+    }
+
+    /// α for the whole body.
+    #[getter]
+    fn alpha_body(&self) -> f64 {
+        self.inner.alpha_body
+    }
+
+    fn __repr__(&self) -> String {
+        let c = &self.inner;
+        format!(
+            "PefConfig(mu={}, rho={}, alpha_arm={}, alpha_leg={}, alpha_trunk={}, alpha_body={})",
+            c.mu, c.rho, c.alpha_arm, c.alpha_leg, c.alpha_trunk, c.alpha_body
+        )
+    }
+}
+
+/// The PEF of one part or of the whole body.
+#[pyclass(name = "PartScore", module = "gaitrs", frozen)]
+#[derive(Clone)]
+pub struct PyScore {
+    inner: Score,
+}
+
+#[pymethods]
+impl PyScore {
+    /// `S = (1 − α) E_b / μ + α E_r`, in [0, 1]; 0 is a perfect match.
+    #[getter]
+    fn score(&self) -> f64 {
+        self.inner.score
+    }
+
+    /// `E_b`: mean distance from the visible outline to the nearest edge along its normal,
+    /// pixels, capped at μ.
+    #[getter]
+    fn boundary_error(&self) -> f64 {
+        self.inner.boundary_error
+    }
+
+    /// `E_r`: the fraction of the model's region off the foreground.
+    #[getter]
+    fn region_error(&self) -> f64 {
+        self.inner.region_error
+    }
+
+    /// `F = (1 − α) F_b + α F_r`, `(fx, fy)` in pixels, image axes.
+    #[getter]
+    fn force(&self) -> (f64, f64) {
+        (self.inner.force.x, self.inner.force.y)
+    }
+
+    /// `F_b`, `(fx, fy)`.
+    #[getter]
+    fn boundary_force(&self) -> (f64, f64) {
+        (self.inner.boundary_force.x, self.inner.boundary_force.y)
+    }
+
+    /// `F_r = c1 − c2`, `(fx, fy)`.
+    #[getter]
+    fn region_force(&self) -> (f64, f64) {
+        (self.inner.region_force.x, self.inner.region_force.y)
+    }
+
+    /// Visible outline pixels.
+    #[getter]
+    fn boundary_pixels(&self) -> usize {
+        self.inner.boundary_pixels
+    }
+
+    /// Outline pixels that found an edge within μ.
+    #[getter]
+    fn matched_pixels(&self) -> usize {
+        self.inner.matched_pixels
+    }
+
+    /// Region pixels inside the image.
+    #[getter]
+    fn area(&self) -> u64 {
+        self.inner.area
+    }
+
+    fn __repr__(&self) -> String {
+        let s = &self.inner;
+        format!(
+            "PartScore(score={:.6}, boundary_error={:.4}, region_error={:.4})",
+            s.score, s.boundary_error, s.region_error
+        )
+    }
+}
+
+/// The PEF of a pose: the whole body's numbers, and `parts`, a dict from part name to its
+/// `PartScore`.
+#[pyclass(name = "Evaluation", module = "gaitrs", frozen)]
+pub struct PyEvaluation {
+    body: Score,
+    parts: Py<PyDict>,
+}
+
+#[pymethods]
+impl PyEvaluation {
+    /// The whole body's S.
+    #[getter]
+    fn score(&self) -> f64 {
+        self.body.score
+    }
+
+    /// The whole body's `E_b`, pixels.
+    #[getter]
+    fn boundary_error(&self) -> f64 {
+        self.body.boundary_error
+    }
+
+    /// The whole body's `E_r`.
+    #[getter]
+    fn region_error(&self) -> f64 {
+        self.body.region_error
+    }
+
+    /// The whole body as a `PartScore`.
+    #[getter]
+    fn body(&self) -> PyScore {
+        PyScore { inner: self.body }
+    }
+
+    /// Each part's `PartScore`, by name (see `gaitrs.PART_NAMES`).
+    #[getter]
+    fn parts(&self, py: Python<'_>) -> Py<PyDict> {
+        self.parts.clone_ref(py)
+    }
+
+    fn __repr__(&self) -> String {
+        let b = &self.body;
+        format!(
+            "Evaluation(score={:.6}, boundary_error={:.4}, region_error={:.4})",
+            b.score, b.boundary_error, b.region_error
+        )
+    }
+}
+
+/// A frame prepared for evaluation: its foreground mask and edge map (uint8 `H × W`, nonzero
+/// meaning foreground and edge), prepared once and evaluated against any number of poses.
+#[pyclass(name = "Observation", module = "gaitrs", frozen)]
+pub struct PyObservation {
+    inner: Observation,
+    config: PefConfig,
+}
+
+#[pymethods]
+impl PyObservation {
+    #[new]
+    #[pyo3(signature = (mask, edges, config = None))]
+    fn new(
+        mask: &Bound<'_, PyAny>,
+        edges: &Bound<'_, PyAny>,
+        config: Option<&PyPefConfig>,
+    ) -> PyResult<Self> {
+        let config = config.map_or_else(PefConfig::default, |c| c.inner);
+        let (mask, edges) = (Image::extract("mask", mask)?, Image::extract("edges", edges)?);
+        let (shape, other) = (mask.shape(), edges.shape());
+        if shape != other {
+            return Err(invalid(format!("mask is {shape:?} (height, width) but edges is {other:?}")));
+        }
+        let (height, width) = shape;
+        let inner =
+            Observation::new(&mask.pixels(), &edges.pixels(), width, height, config.mu).map_err(pef_error)?;
+        Ok(PyObservation { inner, config })
+    }
+
+    /// Image width in pixels.
+    #[getter]
+    fn width(&self) -> usize {
+        self.inner.width()
+    }
+
+    /// Image height in pixels.
+    #[getter]
+    fn height(&self) -> usize {
+        self.inner.height()
+    }
+
+    /// The PEF of `model` at `pose`, facing `direction`, seen by `camera`.
+    #[pyo3(signature = (pose, model, camera, direction = 1))]
+    fn evaluate(
+        &self,
+        py: Python<'_>,
+        pose: &PyPose,
+        model: &PyBodyModel,
+        camera: &PyCamera,
+        direction: i64,
+    ) -> PyResult<PyEvaluation> {
+        let facing = Facing::from_direction(direction).map_err(body_error)?;
+        let camera = camera.inner;
+        let frame = (self.inner.width(), self.inner.height());
+        if frame != (camera.width(), camera.height()) {
+            let camera = (camera.width(), camera.height());
+            return Err(invalid(format!(
+                "the frame is {frame:?} (width, height) but the camera's image is {camera:?}"
+            )));
+        }
+        let (pose, model) = (pose.inner, &model.inner);
+        let evaluation = py.detach(|| {
+            let projection = Projection::render(model, &pose, &camera, facing);
+            Evaluator::new(self.config).map(|mut evaluator| evaluator.evaluate(&self.inner, &projection))
+        });
+        let evaluation = evaluation.map_err(pef_error)?;
+        let parts = PyDict::new(py);
+        for part in Part::ALL {
+            parts.set_item(part.name(), PyScore { inner: evaluation.parts[part.index()] })?;
+        }
+        Ok(PyEvaluation { body: evaluation.body, parts: parts.unbind() })
+    }
+}
+
+/// The PEF of `model` at `pose` against one frame's `mask` and `edges` (uint8 `H × W`).
+#[pyfunction]
+#[pyo3(signature = (mask, edges, pose, model, camera, direction = 1, config = None))]
+#[allow(clippy::too_many_arguments)]
+pub fn evaluate(
+    py: Python<'_>,
+    mask: &Bound<'_, PyAny>,
+    edges: &Bound<'_, PyAny>,
+    pose: &PyPose,
+    model: &PyBodyModel,
+    camera: &PyCamera,
+    direction: i64,
+    config: Option<&PyPefConfig>,
+) -> PyResult<PyEvaluation> {
+    PyObservation::new(mask, edges, config)?.evaluate(py, pose, model, camera, direction)
+}

@@ -115,6 +115,7 @@ impl ProjectedCone {
     }
 
     /// The tangent on the side of the axis where `p` lies (`normal` is the axis's normal).
+    #[inline]
     fn tangent_for<'a>(
         &self,
         normal: &Vector2<f64>,
@@ -150,6 +151,7 @@ impl ProjectedCone {
     /// A vector along the outward normal of the outline nearest `p`, not of unit length: from
     /// the disc's centre to `p` on the arcs, the tangent's unit normal along the sides. Its
     /// direction is all a search along the normal needs, and it costs no square root.
+    #[inline]
     pub fn outward(&self, p: &Point2<f64>) -> Vector2<f64> {
         let radial = |centre: &Point2<f64>, fallback: Vector2<f64>| {
             let d = p - centre;
@@ -177,6 +179,7 @@ impl ProjectedCone {
     }
 
     /// The `x` interval where the horizontal line at height `y` crosses the shape.
+    #[inline]
     pub fn row_span(&self, y: f64) -> Option<(f64, f64)> {
         match &self.shape {
             Shape::Disc { centre, radius } => disc_span(centre, *radius, y),

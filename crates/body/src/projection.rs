@@ -219,62 +219,6 @@ impl Projection {
         self.nearer(part).iter().any(|other| self.parts[other.index()].region.contains(x, y))
     }
 
-    /// Writes `part`'s visible outline into `out` (cleared first): the pixels of its region
-    /// with a 4-neighbour outside it, less those hidden by a nearer part and those inside a
-    /// part it is jointed to (where two parts meet at a joint, neither's outline is an edge of
-    /// the body), each with the outward normal of the outline.
-    pub fn visible_outline(&self, part: Part, out: &mut Vec<BoundaryPixel>) {
-        out.clear();
-        let (width, height) = (self.camera.width(), self.camera.height());
-        let projection = &self.parts[part.index()];
-        let Some(((top, bottom), (left, right))) = projection.region.bounds() else {
-            return;
-        };
-        // The parts that may cover some of this one: nearer or jointed, and overlapping its box.
-        let mut candidates = [(Part::Head, (0, -1)); PART_COUNT];
-        let mut count = 0;
-        for &other in self.nearer(part).iter().chain(part.jointed()) {
-            if let Some(((t, b), (l, r))) = self.parts[other.index()].region.bounds()
-                && t <= bottom
-                && b >= top
-                && l <= right
-                && r >= left
-            {
-                candidates[count] = (other, (t, b));
-                count += 1;
-            }
-        }
-        let candidates = &candidates[..count];
-        let cone = &projection.cone;
-        projection.region.for_each_outline_row(width, height, |y, runs| {
-            let mut covered = [(0i64, -1i64); PART_COUNT];
-            let mut n = 0;
-            for &(other, (t, b)) in candidates {
-                if t <= y && y <= b {
-                    covered[n] = self.parts[other.index()].region.run(y);
-                    n += 1;
-                }
-            }
-            let covered = &mut covered[..n];
-            covered.sort_unstable_by_key(|run| run.0);
-            for &(x0, x1) in runs {
-                for_each_uncovered(x0, x1, covered, |from, to| {
-                    for x in from..=to {
-                        let outward = cone.outward(&Point2::new(x as f64, y as f64));
-                        out.push(BoundaryPixel { x: x as u32, y: y as u32, outward });
-                    }
-                });
-            }
-        });
-    }
-
-    /// `part`'s visible outline in a new buffer (see [`Projection::visible_outline`]).
-    pub fn boundary(&self, part: Part) -> Vec<BoundaryPixel> {
-        let mut out = Vec::new();
-        self.visible_outline(part, &mut out);
-        out
-    }
-
     /// Number of `part`'s pixels not hidden by a nearer part.
     pub fn visible_area(&self, part: Part) -> usize {
         let (width, height) = (self.camera.width(), self.camera.height());
@@ -309,26 +253,9 @@ impl Projection {
     }
 }
 
-/// Calls `visit(from, to)` for each maximal run of `x0 ..= x1` outside every run of `covered`
-/// (inclusive runs sorted by start; empty runs have start > end).
-fn for_each_uncovered(x0: i64, x1: i64, covered: &[(i64, i64)], mut visit: impl FnMut(i64, i64)) {
-    let mut next = x0;
-    for &(c0, c1) in covered.iter().filter(|(c0, c1)| c0 <= c1) {
-        if c0 > x1 {
-            break;
-        }
-        if c0 > next {
-            visit(next, c0 - 1);
-        }
-        next = next.max(c1 + 1);
-    }
-    if next <= x1 {
-        visit(next, x1);
-    }
-}
-
 /// Painter's orders, indexed by `Facing as usize`.
-const PAINTER_ORDERS: [[Part; PART_COUNT]; 2] = [painter_order(Facing::Right), painter_order(Facing::Left)];
+pub(crate) const PAINTER_ORDERS: [[Part; PART_COUNT]; 2] =
+    [painter_order(Facing::Right), painter_order(Facing::Left)];
 
 /// The order parts are drawn in, far to near, for a walker facing `facing`: the far arm, the
 /// far leg, the trunk, the near leg, the near arm. Facing right, the right side is near.
@@ -343,27 +270,5 @@ pub const fn painter_order(facing: Facing) -> [Part; PART_COUNT] {
             UpperArmR, ForearmR, ThighR, ShankR, FootR, LowerTorso, UpperTorso, Neck, Head, ThighL, ShankL,
             FootL, UpperArmL, ForearmL,
         ],
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::for_each_uncovered;
-    use proptest::prelude::*;
-
-    proptest! {
-        #[test]
-        fn uncovered_runs_are_the_pixels_no_run_covers(
-            x0 in -5i64..30, len in 0i64..30, covered in proptest::collection::vec((-10i64..40, -3i64..12), 0..6)
-        ) {
-            let mut runs: Vec<(i64, i64)> = covered.into_iter().map(|(start, extent)| (start, start + extent)).collect();
-            runs.sort_unstable_by_key(|run| run.0);
-            let x1 = x0 + len;
-            let mut got = Vec::new();
-            for_each_uncovered(x0, x1, &runs, |from, to| got.extend(from..=to));
-            let expected: Vec<i64> =
-                (x0..=x1).filter(|x| runs.iter().all(|&(c0, c1)| *x < c0 || *x > c1)).collect();
-            prop_assert_eq!(got, expected);
-        }
     }
 }

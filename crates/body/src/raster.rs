@@ -23,12 +23,15 @@ const EMPTY: (i64, i64) = (0, -1);
 
 /// `⌊x⌋` as an integer, saturating; without SSE4.1 `f64::floor` is a call into libm, and
 /// rasterization takes two per row.
+#[inline]
 fn floor(x: f64) -> i64 {
     let truncated = x as i64;
-    if (truncated as f64) > x { truncated - 1 } else { truncated }
+    // Branch-free: whether truncation rounded up is as likely as not.
+    truncated - i64::from((truncated as f64) > x)
 }
 
 /// `⌈x⌉` as an integer, saturating.
+#[inline]
 fn ceil(x: f64) -> i64 {
     -floor(-x)
 }
@@ -56,11 +59,13 @@ impl Spans {
     }
 
     /// The run of row `y`, empty outside the rasterized rows.
+    #[inline]
     pub fn run(&self, y: i64) -> (i64, i64) {
         usize::try_from(y - self.y0).ok().and_then(|i| self.runs.get(i)).copied().unwrap_or(EMPTY)
     }
 
     /// True when pixel `(x, y)` belongs to the shape.
+    #[inline]
     pub fn contains(&self, x: i64, y: i64) -> bool {
         let (x0, x1) = self.run(y);
         x0 <= x && x <= x1

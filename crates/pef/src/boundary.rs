@@ -8,42 +8,58 @@ use crate::config::PefConfig;
 use crate::direction::Direction;
 use crate::observation::Observation;
 
-/// The spring `F_i = q_i − p_i` from boundary pixel `p_i = (x, y)` to the nearest edge pixel
-/// `q_i` on the line through it along its normal (searched both ways, outward winning a tie;
-/// an edge beside a diagonal step is taken at the half step), or `None` where no edge lies
-/// within μ or the pixel is outside the image.
+/// A boundary pixel as the search sees it: where it is and the grid direction nearest its
+/// outward normal, found once however often the pixel is matched.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Probe {
+    /// Column.
+    pub x: i64,
+    /// Row.
+    pub y: i64,
+    /// The grid direction nearest the outward normal.
+    pub direction: Direction,
+}
+
+impl Probe {
+    /// The probe of a boundary pixel of the model's projection.
+    pub fn new(pixel: &BoundaryPixel) -> Probe {
+        Probe { x: i64::from(pixel.x), y: i64::from(pixel.y), direction: Direction::nearest(pixel.outward) }
+    }
+}
+
+/// The spring `F_i = q_i − p_i` from `probe` moved by `shift` to the nearest edge pixel `q_i`
+/// on the line through it along its normal (searched both ways, outward winning a tie; an edge
+/// beside a diagonal step is taken at the half step), with its length; `None` where no edge
+/// lies within μ or the pixel is outside the image.
+#[inline]
 pub fn spring(
     observation: &Observation,
-    x: i64,
-    y: i64,
-    outward: Vector2<f64>,
+    probe: &Probe,
+    shift: (i64, i64),
     mu: f64,
-) -> Option<Vector2<f64>> {
+) -> Option<(Vector2<f64>, f64)> {
+    let (x, y) = (probe.x + shift.0, probe.y + shift.1);
     let (w, h) = (observation.width() as i64, observation.height() as i64);
     if x < 0 || y < 0 || x >= w || y >= h {
         return None;
     }
     let (x, y) = (x as usize, y as usize);
-    let out = Direction::nearest(outward);
-    let forward = observation.half_steps_to_edge(x, y, out).map(|k| (k, out));
-    let inward = out.opposite();
-    let backward = observation.half_steps_to_edge(x, y, inward).map(|k| (k, inward));
-    let (steps, direction) = match (forward, backward) {
-        (Some(f), Some(b)) => {
-            if b.0 < f.0 {
-                b
-            } else {
-                f
-            }
-        }
-        (f, b) => f.or(b)?,
+    let out = probe.direction;
+    let forward = observation.half_steps_to_edge(x, y, out);
+    let backward = observation.half_steps_to_edge(x, y, out.opposite());
+    let (half_steps, sign) = match (forward, backward) {
+        (Some(f), Some(b)) if b < f => (b, -1.0),
+        (Some(f), _) => (f, 1.0),
+        (None, Some(b)) => (b, -1.0),
+        (None, None) => return None,
     };
-    let steps = f64::from(steps) / 2.0;
-    if steps * direction.step_length() > mu {
+    let steps = f64::from(half_steps) / 2.0;
+    let length = steps * out.step_length();
+    if length > mu {
         return None;
     }
-    let (dx, dy) = direction.step();
-    Some(Vector2::new(dx as f64 * steps, dy as f64 * steps))
+    let (dx, dy) = out.step();
+    Some((Vector2::new(dx as f64, dy as f64) * (sign * steps), length))
 }
 
 /// Sums over a set of boundary pixels: errors and clipped springs.
@@ -60,31 +76,24 @@ pub struct BoundaryMatch {
 }
 
 impl BoundaryMatch {
-    /// Matches `pixels`, each moved by `shift`, against the observation's edges.
-    pub fn of(
-        observation: &Observation,
-        pixels: &[BoundaryPixel],
-        shift: (i64, i64),
-        config: &PefConfig,
-    ) -> Self {
+    /// Matches `probes`, each moved by `shift`, against the observation's edges.
+    pub fn of(observation: &Observation, probes: &[Probe], shift: (i64, i64), config: &PefConfig) -> Self {
         let mut sums = BoundaryMatch::default();
-        sums.add(observation, pixels, shift, config);
+        sums.add(observation, probes, shift, config);
         sums
     }
 
-    /// Adds `pixels`, each moved by `shift`, to the sums.
+    /// Adds `probes`, each moved by `shift`, to the sums.
     pub fn add(
         &mut self,
         observation: &Observation,
-        pixels: &[BoundaryPixel],
+        probes: &[Probe],
         shift: (i64, i64),
         config: &PefConfig,
     ) {
-        for pixel in pixels {
-            let (x, y) = (i64::from(pixel.x) + shift.0, i64::from(pixel.y) + shift.1);
-            match spring(observation, x, y, pixel.outward, config.mu) {
-                Some(f) => {
-                    let length = f.norm();
+        for probe in probes {
+            match spring(observation, probe, shift, config.mu) {
+                Some((f, length)) => {
                     self.error_sum += length;
                     self.force_sum += if length > config.rho { f * (config.rho / length) } else { f };
                     self.matched += 1;
@@ -92,7 +101,7 @@ impl BoundaryMatch {
                 None => self.error_sum += config.mu,
             }
         }
-        self.pixels += pixels.len();
+        self.pixels += probes.len();
     }
 
     /// `E_b`, Eq. (2): the mean error in pixels; μ when there is no boundary pixel at all.
@@ -163,7 +172,13 @@ mod tests {
         ) {
             let observation = Observation::new(&vec![0; 40 * 30], &edges, 40, 30, mu).unwrap();
             let outward = Vector2::new(angle.cos(), angle.sin()) * 3.0;
-            prop_assert_eq!(spring(&observation, x, y, outward, mu), brute_force(&edges, 40, 30, x, y, outward, mu));
+            let probe = Probe { x, y, direction: Direction::nearest(outward) };
+            let found = spring(&observation, &probe, (0, 0), mu);
+            let expected = brute_force(&edges, 40, 30, x, y, outward, mu);
+            prop_assert_eq!(found.map(|(f, _)| f), expected);
+            if let Some((f, length)) = found {
+                prop_assert!((f.norm() - length).abs() < 1e-12);
+            }
         }
     }
 
@@ -180,12 +195,13 @@ mod tests {
             BoundaryPixel { x: 14, y: 0, outward: east }, // 1 px east
             BoundaryPixel { x: 2, y: 0, outward: east }, // 13 px away: unmatched
         ];
-        let sums = BoundaryMatch::of(&observation, &pixels, (0, 0), &config);
+        let probes: Vec<Probe> = pixels.iter().map(Probe::new).collect();
+        let sums = BoundaryMatch::of(&observation, &probes, (0, 0), &config);
         assert_eq!((sums.pixels, sums.matched), (3, 2));
         assert!((sums.error(&config) - (6.0 + 1.0 + 10.0) / 3.0).abs() < 1e-12);
         assert!((sums.force() - Vector2::new((4.0 + 1.0) / 3.0, 0.0)).norm() < 1e-12);
         // Shifted two pixels right, the first pixel is 4 px from the edge, the third 11.
-        let shifted = BoundaryMatch::of(&observation, &pixels, (2, 0), &config);
+        let shifted = BoundaryMatch::of(&observation, &probes, (2, 0), &config);
         assert!((shifted.error(&config) - (4.0 + 1.0 + 10.0) / 3.0).abs() < 1e-12);
     }
 }

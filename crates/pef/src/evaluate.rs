@@ -1,10 +1,10 @@
 //! The pose evaluation function, Eq. (6)–(7): boundary and region matching combined, for each
 //! part and for the whole body.
 
-use gaitrs_body::{BoundaryPixel, PART_COUNT, Part, Projection};
+use gaitrs_body::{BoundaryPixel, Outlines, PART_COUNT, Part, Projection};
 use nalgebra::Vector2;
 
-use crate::boundary::BoundaryMatch;
+use crate::boundary::{BoundaryMatch, Probe};
 use crate::config::PefConfig;
 use crate::error::PefError;
 use crate::observation::Observation;
@@ -67,14 +67,19 @@ pub struct Evaluation {
 #[derive(Debug, Clone)]
 pub struct Evaluator {
     config: PefConfig,
-    outlines: [Vec<BoundaryPixel>; PART_COUNT],
+    /// Scratch for the visible outlines.
+    outlines: Outlines,
+    /// Scratch for one part's visible outline.
+    outline: Vec<BoundaryPixel>,
+    /// Each part's visible outline as probes.
+    probes: [Vec<Probe>; PART_COUNT],
 }
 
 impl Evaluator {
     /// An evaluator with `config`, checked.
     pub fn new(config: PefConfig) -> Result<Evaluator, PefError> {
         config.validate()?;
-        Ok(Evaluator { config, outlines: Default::default() })
+        Ok(Evaluator { config, outlines: Outlines::new(), outline: Vec::new(), probes: Default::default() })
     }
 
     /// The configuration.
@@ -84,19 +89,27 @@ impl Evaluator {
 
     /// Takes the visible outlines of every part of `projection`.
     pub fn load(&mut self, projection: &Projection) {
-        self.load_parts(projection, &Part::ALL);
+        self.outlines.extract(projection);
+        for part in Part::ALL {
+            let probes = &mut self.probes[part.index()];
+            probes.clear();
+            probes.extend(self.outlines.part(part).iter().map(Probe::new));
+        }
     }
 
     /// Takes the visible outlines of `parts` of `projection` anew, after those were redrawn.
     pub fn load_parts(&mut self, projection: &Projection, parts: &[Part]) {
         for &part in parts {
-            projection.visible_outline(part, &mut self.outlines[part.index()]);
+            projection.visible_outline(part, &mut self.outline);
+            let probes = &mut self.probes[part.index()];
+            probes.clear();
+            probes.extend(self.outline.iter().map(Probe::new));
         }
     }
 
-    /// The loaded visible outline of `part`.
-    pub fn outline(&self, part: Part) -> &[BoundaryPixel] {
-        &self.outlines[part.index()]
+    /// The loaded visible outline of `part`, as probes.
+    pub fn probes(&self, part: Part) -> &[Probe] {
+        &self.probes[part.index()]
     }
 
     /// The PEF of `part` of the loaded projection, moved by `shift` pixels.
@@ -107,7 +120,7 @@ impl Evaluator {
         part: Part,
         shift: (i64, i64),
     ) -> Score {
-        let boundary = BoundaryMatch::of(observation, &self.outlines[part.index()], shift, &self.config);
+        let boundary = BoundaryMatch::of(observation, &self.probes[part.index()], shift, &self.config);
         let region = RegionMatch::of(observation, projection.part(part).region(), shift);
         Score::combine(&boundary, &region, self.config.alpha(part.limb_class()), &self.config)
     }
@@ -116,8 +129,8 @@ impl Evaluator {
     /// visible outline pixel, and the union of the parts' regions.
     pub fn body(&self, observation: &Observation, projection: &Projection, shift: (i64, i64)) -> Score {
         let mut boundary = BoundaryMatch::default();
-        for outline in &self.outlines {
-            boundary.add(observation, outline, shift, &self.config);
+        for probes in &self.probes {
+            boundary.add(observation, probes, shift, &self.config);
         }
         let regions = Part::ALL.map(|part| projection.part(part).region());
         let region = RegionMatch::of_union(observation, &regions, shift);

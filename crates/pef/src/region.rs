@@ -6,7 +6,7 @@
 //! paper's `c1→c2` points the other way, which raises `E_r`). Only pixels inside the image
 //! count: the foreground outside it is unknown.
 
-use gaitrs_body::Spans;
+use gaitrs_body::{PART_COUNT, Spans};
 use nalgebra::Vector2;
 
 use crate::observation::Observation;
@@ -49,8 +49,8 @@ impl RegionMatch {
         sums
     }
 
-    /// Matches the union of several regions, each moved by `shift`: every pixel counts once
-    /// however many regions cover it.
+    /// Matches the union of up to [`PART_COUNT`] regions, each moved by `shift`: every pixel
+    /// counts once however many regions cover it.
     pub fn of_union(observation: &Observation, regions: &[&Spans], shift: (i64, i64)) -> RegionMatch {
         let mut sums = RegionMatch::default();
         let rows =
@@ -58,13 +58,21 @@ impl RegionMatch {
         let Some((top, bottom)) = rows.reduce(|(t0, b0), (t1, b1)| (t0.min(t1), b0.max(b1))) else {
             return sums;
         };
-        let mut runs = Vec::with_capacity(regions.len());
+        let mut spans = [(0i64, -1i64); PART_COUNT];
+        let live: Vec<(&Spans, (i64, i64))> =
+            regions.iter().filter_map(|region| Some((*region, region.bounds()?.0))).collect();
         for y in top..=bottom {
-            runs.clear();
-            runs.extend(regions.iter().map(|region| region.run(y)).filter(|(x0, x1)| x0 <= x1));
+            let mut count = 0;
+            for (region, (t, b)) in &live {
+                if *t <= y && y <= *b {
+                    spans[count] = region.run(y);
+                    count += 1;
+                }
+            }
+            let runs = &mut spans[..count];
             runs.sort_unstable_by_key(|run| run.0);
             let mut current: Option<(i64, i64)> = None;
-            for &(x0, x1) in runs.iter() {
+            for &(x0, x1) in runs.iter().filter(|(x0, x1)| x0 <= x1) {
                 current = match current {
                     Some((c0, c1)) if x0 <= c1 + 1 => Some((c0, c1.max(x1))),
                     Some((c0, c1)) => {

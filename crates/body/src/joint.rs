@@ -81,6 +81,32 @@ impl Joint {
         }
     }
 
+    /// The part the joint turns: the segment below it (the foot for the ankle).
+    pub const fn part(self) -> crate::Part {
+        use crate::Part;
+        match self {
+            Joint::HipL => Part::ThighL,
+            Joint::KneeL => Part::ShankL,
+            Joint::AnkleL => Part::FootL,
+            Joint::HipR => Part::ThighR,
+            Joint::KneeR => Part::ShankR,
+            Joint::AnkleR => Part::FootR,
+            Joint::ShoulderL => Part::UpperArmL,
+            Joint::ElbowL => Part::ForearmL,
+            Joint::ShoulderR => Part::UpperArmR,
+            Joint::ElbowR => Part::ForearmR,
+        }
+    }
+
+    /// How the part's segment angle φ changes with the joint angle: +1, but −1 for the knee,
+    /// whose flexion turns the shank backward (method.md §7).
+    pub const fn segment_sign(self) -> f64 {
+        match self {
+            Joint::KneeL | Joint::KneeR => -1.0,
+            _ => 1.0,
+        }
+    }
+
     /// Looks a joint up by its contract name.
     pub fn from_name(name: &str) -> Option<Joint> {
         Joint::ALL.into_iter().find(|joint| joint.name() == name)
@@ -103,5 +129,21 @@ mod tests {
             assert_eq!(Joint::from_name(joint.name()), Some(*joint));
         }
         assert_eq!(Joint::from_name("hip"), None);
+    }
+
+    #[test]
+    fn each_joint_turns_its_own_part_by_the_contract() {
+        use crate::kinematics::segment_angle;
+        for joint in Joint::ALL {
+            let mut pose = crate::Pose::standing(0.0, 0.0);
+            let before = segment_angle(joint.part(), &pose);
+            pose.set(joint, 5.0);
+            assert_eq!(
+                segment_angle(joint.part(), &pose) - before,
+                5.0 * joint.segment_sign(),
+                "{}",
+                joint.name()
+            );
+        }
     }
 }

@@ -40,7 +40,7 @@ pub use joint::{JOINT_COUNT, Joint};
 pub use kinematics::Skeleton;
 pub use landmarks::{Landmarks, SideLandmarks, segment_phi};
 pub use model::{BodyModel, PartGeometry};
-pub use outline::Outlines;
+pub use outline::{JointZones, Outlines};
 pub use part::{LimbClass, PART_COUNT, Part, Side};
 pub use pose::{Facing, MAX_POSITION, Pose};
 pub use projection::{BACKGROUND, BoundaryPixel, PartProjection, Projection, painter_order};

@@ -1,5 +1,7 @@
 //! Visible outlines: the pixels of each part's outline that no nearer part hides and that do
-//! not lie inside a part it is jointed to.
+//! not lie where it overlaps a part it is jointed to, around their common joint (there the two
+//! parts are one piece of body, and neither's outline is an edge of it; elsewhere an arm's
+//! outline over the torso is a true occluding edge and counts).
 //!
 //! Two ways to the same pixels. [`Projection::visible_outline`] tests one part's outline
 //! against the runs of the parts that may cover it, so it stays right after a partial redraw;
@@ -13,9 +15,9 @@ use crate::projection::{BACKGROUND, BoundaryPixel, PAINTER_ORDERS, Projection};
 
 impl Projection {
     /// Writes `part`'s visible outline into `out` (cleared first): the pixels of its region
-    /// with a 4-neighbour outside it, less those hidden by a nearer part and those inside a
-    /// part it is jointed to (where two parts meet at a joint, neither's outline is an edge of
-    /// the body), each with the outward normal of the outline.
+    /// with a 4-neighbour outside it, less those hidden by a nearer part and those in the
+    /// overlap with a jointed part around their joint (see [`JointZones`]), each with the
+    /// outward normal of the outline.
     pub fn visible_outline(&self, part: Part, out: &mut Vec<BoundaryPixel>) {
         out.clear();
         let (width, height) = (self.camera().width(), self.camera().height());
@@ -23,10 +25,10 @@ impl Projection {
         let Some(((top, bottom), (left, right))) = projection.region().bounds() else {
             return;
         };
-        // The parts that may cover some of this one: nearer or jointed, and overlapping its box.
+        // The nearer parts that may cover some of this one: those overlapping its box.
         let mut candidates = [(Part::Head, (0, -1)); PART_COUNT];
         let mut count = 0;
-        for &other in self.nearer(part).iter().chain(part.jointed()) {
+        for &other in self.nearer(part) {
             if let Some(((t, b), (l, r))) = self.part(other).region().bounds()
                 && t <= bottom
                 && b >= top
@@ -38,6 +40,7 @@ impl Projection {
             }
         }
         let candidates = &candidates[..count];
+        let zones = JointZones::of(self, part);
         let cone = projection.cone();
         projection.region().for_each_outline_row(width, height, |y, runs| {
             let mut covered = [(0i64, -1i64); PART_COUNT];
@@ -53,8 +56,10 @@ impl Projection {
             for &(x0, x1) in runs {
                 for_each_uncovered(x0, x1, covered, |from, to| {
                     for x in from..=to {
-                        let outward = cone.outward(&Point2::new(x as f64, y as f64));
-                        out.push(BoundaryPixel { x: x as u32, y: y as u32, outward });
+                        if !zones.covers(self, x, y) {
+                            let outward = cone.outward(&Point2::new(x as f64, y as f64));
+                            out.push(BoundaryPixel { x: x as u32, y: y as u32, outward });
+                        }
                     }
                 });
             }
@@ -110,35 +115,16 @@ impl Outlines {
                 self.labels[row + a..=row + b].fill(label);
             }
         }
-        for (rank, &part) in order.iter().enumerate() {
-            // Nearer parts hide through the labels; jointed parts drawn before this one do not.
-            let mut under = [(Part::Head, (0, -1)); 4];
-            let mut count = 0;
-            for &other in part.jointed() {
-                if order[..rank].contains(&other)
-                    && let Some(((t, b), _)) = projection.part(other).region().bounds()
-                {
-                    under[count] = (other, (t, b));
-                    count += 1;
-                }
-            }
-            let under = &under[..count];
+        for &part in order {
+            let zones = JointZones::of(projection, part);
             let label = part.index() as u8 + 1;
             let (labels, out) = (&self.labels, &mut self.parts[part.index()]);
             let image = projection.part(part);
             image.region().for_each_outline_row(width, height, |y, runs| {
-                let mut jointed = [(0i64, -1i64); 4];
-                for (run, (other, (t, b))) in jointed.iter_mut().zip(under) {
-                    if *t <= y && y <= *b {
-                        *run = projection.part(*other).region().run(y);
-                    }
-                }
                 let row = &labels[(y - top) as usize * stride..];
                 for &(x0, x1) in runs {
                     for x in x0..=x1 {
-                        if row[(x - left) as usize] == label
-                            && jointed.iter().all(|&(j0, j1)| x < j0 || x > j1)
-                        {
+                        if row[(x - left) as usize] == label && !zones.covers(projection, x, y) {
                             let outward = image.cone().outward(&Point2::new(x as f64, y as f64));
                             out.push(BoundaryPixel { x: x as u32, y: y as u32, outward });
                         }
@@ -146,6 +132,50 @@ impl Outlines {
                 }
             });
         }
+    }
+}
+
+/// Where a part overlaps the parts it is jointed to around their common joints: for each, the
+/// disc about the joint's image of radius 1.5 r + 1 px, r the smaller of the two parts' radii
+/// there (the child's proximal one, the parent's distal one), within the other part's region.
+#[derive(Debug, Clone, Copy)]
+pub struct JointZones {
+    zones: [(Part, Point2<f64>, f64); 4],
+    count: usize,
+}
+
+impl JointZones {
+    /// The joint zones of `part` in `projection`.
+    pub fn of(projection: &Projection, part: Part) -> JointZones {
+        let mut zones = [(part, Point2::origin(), 0.0); 4];
+        let mut count = 0;
+        for &other in part.jointed() {
+            let (child, parent) = if other.parent() == Some(part) { (other, part) } else { (part, other) };
+            let (child_image, parent_image) = (projection.part(child), projection.part(parent));
+            let radius = child_image.cone().radii().0.min(parent_image.cone().radii().1);
+            let reach = 1.5 * radius + 1.0;
+            zones[count] = (other, child_image.joint(), reach * reach);
+            count += 1;
+        }
+        JointZones { zones, count }
+    }
+
+    /// True when pixel `(x, y)` lies within the disc about the joint shared with `other`
+    /// (whether or not inside `other`'s region); false when the two are not jointed.
+    pub fn near(&self, other: Part, x: i64, y: i64) -> bool {
+        self.zones[..self.count].iter().any(|(part, joint, reach_squared)| {
+            let (dx, dy) = (x as f64 - joint.x, y as f64 - joint.y);
+            *part == other && dx * dx + dy * dy <= *reach_squared
+        })
+    }
+
+    /// True when pixel `(x, y)` lies in one of the zones.
+    #[inline]
+    pub fn covers(&self, projection: &Projection, x: i64, y: i64) -> bool {
+        self.zones[..self.count].iter().any(|(other, joint, reach_squared)| {
+            let (dx, dy) = (x as f64 - joint.x, y as f64 - joint.y);
+            dx * dx + dy * dy <= *reach_squared && projection.part(*other).region().contains(x, y)
+        })
     }
 }
 

@@ -2,7 +2,7 @@
 //! mirroring and stature.
 
 use gaitrs_body::{
-    BACKGROUND, BodyModel, Camera, Facing, Joint, Part, PartGeometry, Pose, Projection, Skeleton,
+    BACKGROUND, BodyModel, Camera, Facing, Joint, JointZones, Part, PartGeometry, Pose, Projection, Skeleton,
     painter_order,
 };
 use nalgebra::{Point2, Point3, Vector3};
@@ -187,9 +187,8 @@ fn outlines_are_visible_and_normals_point_outward() {
             assert_eq!(projection.label(x, y), Some(part), "{} outline pixel hidden", part.name());
             let outside = Point2::new(x as f64, y as f64) + pixel.normal() * 1.5;
             assert!(!image.cone().contains(&outside), "{} normal points inward", part.name());
-            for other in Part::ALL.iter().filter(|other| part.is_jointed_to(**other)) {
-                assert!(!projection.part(*other).region().contains(x as i64, y as i64));
-            }
+            let zones = JointZones::of(&projection, part);
+            assert!(!zones.covers(&projection, x as i64, y as i64), "{} outline inside a joint", part.name());
         }
     }
     // Only its own foot, drawn after it, covers any of the near shank.

@@ -67,6 +67,9 @@ pub struct Observation {
     searched: Window,
     /// Per direction, over `searched` with a one-pixel border: half steps to the nearest edge.
     half_steps: [Vec<u8>; 8],
+    /// Foreground pixels, and the sums of their x and y.
+    area: u64,
+    sum: (f64, f64),
 }
 
 impl Observation {
@@ -95,7 +98,14 @@ impl Observation {
         let padded = padded_edges(edges, width, searched);
         let half_steps =
             Direction::ALL.map(|direction| half_steps_to_edge(&padded, searched, direction, max_half_steps));
-        Ok(Observation { width, height, foreground, count, sum_x, searched, half_steps })
+        let (mut area, mut sum) = (0u64, (0.0, 0.0));
+        let stride = foreground.width + 1;
+        for row in 0..foreground.height {
+            let (n, sx) = (count[row * stride + foreground.width], sum_x[row * stride + foreground.width]);
+            area += u64::from(n);
+            sum = (sum.0 + f64::from(sx), sum.1 + f64::from(n) * (foreground.y0 + row) as f64);
+        }
+        Ok(Observation { width, height, foreground, count, sum_x, searched, half_steps, area, sum })
     }
 
     /// Image width in pixels.
@@ -106,6 +116,16 @@ impl Observation {
     /// Image height in pixels.
     pub fn height(&self) -> usize {
         self.height
+    }
+
+    /// Number of foreground pixels.
+    pub fn foreground_area(&self) -> u64 {
+        self.area
+    }
+
+    /// Centroid `(x, y)` of the foreground, `None` when there is none.
+    pub fn foreground_centroid(&self) -> Option<(f64, f64)> {
+        (self.area > 0).then(|| (self.sum.0 / self.area as f64, self.sum.1 / self.area as f64))
     }
 
     /// The number of foreground pixels in row `y`, columns `x0 ..= x1` (clipped to the
@@ -274,6 +294,19 @@ mod tests {
             let on: Vec<usize> = (x0..=x1.min(30)).filter(|&x| mask[y * 31 + x] != 0).collect();
             prop_assert_eq!(observation.foreground_in_run(y, x0, x1), (on.len() as u64, on.iter().sum::<usize>() as u64));
         }
+    }
+
+    #[test]
+    fn the_foreground_centroid_is_its_mean_pixel() {
+        let mut mask = vec![0u8; 10 * 8];
+        for (x, y) in [(2, 3), (3, 3), (7, 5)] {
+            mask[y * 10 + x] = 1;
+        }
+        let observation = Observation::new(&mask, &[0; 80], 10, 8, 5.0).unwrap();
+        assert_eq!(observation.foreground_area(), 3);
+        assert_eq!(observation.foreground_centroid(), Some((4.0, 11.0 / 3.0)));
+        let empty = Observation::new(&[0; 80], &[0; 80], 10, 8, 5.0).unwrap();
+        assert_eq!(empty.foreground_centroid(), None);
     }
 
     #[test]

@@ -1,0 +1,70 @@
+//! The tracker's constants, in one place.
+
+use gaitrs_pef::PefConfig;
+use thiserror::Error;
+
+/// A configuration value outside its valid range.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[error("config {name} = {value} is outside its valid range [{min}, {max}]")]
+pub struct ConfigError {
+    /// The field's name.
+    pub name: &'static str,
+    /// The value given.
+    pub value: f64,
+    /// Smallest valid value.
+    pub min: f64,
+    /// Largest valid value.
+    pub max: f64,
+}
+
+/// The constants of the hierarchical search (method.md §5; the paper's Sec. 5). The paper
+/// gives none of their values; ours are stated with each field.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrackConfig {
+    /// r: the global position is searched over a (2r + 1)² pixel window around its prediction,
+    /// Eq. (8). The paper found prediction errors mostly under 3 px; ours: 3.
+    pub search_radius: u32,
+    /// γ: Algorithm 1's step is `γ/(k+1) · Δθ` at iteration k. Ours: 1.5, so that a part's
+    /// first step covers one and a half times what its force asks.
+    pub gamma: f64,
+    /// ε: Algorithm 1 stops when a step is smaller than this, degrees. Ours: 0.05°.
+    pub epsilon: f64,
+    /// δ: Algorithm 1 stops when the part's S is below this. Ours: 0.005.
+    pub delta: f64,
+    /// K: Algorithm 1 stops after this many iterations. Ours: 8.
+    pub max_iterations: u32,
+    /// The pose evaluation function's constants.
+    pub pef: PefConfig,
+}
+
+impl Default for TrackConfig {
+    fn default() -> Self {
+        TrackConfig {
+            search_radius: 3,
+            gamma: 1.5,
+            epsilon: 0.05,
+            delta: 0.005,
+            max_iterations: 8,
+            pef: PefConfig::default(),
+        }
+    }
+}
+
+impl TrackConfig {
+    /// Checks every field lies in its valid range.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        let check = |name, value: f64, min, max| {
+            if value.is_finite() && (min..=max).contains(&value) {
+                Ok(())
+            } else {
+                Err(ConfigError { name, value, min, max })
+            }
+        };
+        check("search_radius", f64::from(self.search_radius), 0.0, 50.0)?;
+        check("gamma", self.gamma, 0.0, 10.0)?;
+        check("epsilon", self.epsilon, 0.0, 10.0)?;
+        check("delta", self.delta, 0.0, 1.0)?;
+        check("max_iterations", f64::from(self.max_iterations), 0.0, 1000.0)?;
+        self.pef.validate().map_err(|_| ConfigError { name: "pef", value: f64::NAN, min: 0.0, max: 0.0 })
+    }
+}

@@ -1,0 +1,12 @@
+//! The tracker of gaitrs: the hierarchical search of Ning et al. (2004), Sec. 5 — the global
+//! position first, from the foreground centroid and an exhaustive window search, then each
+//! joint angle along each chain from the root by force-driven refinement (Algorithm 1).
+//! Method and decisions: method.md §5.
+
+mod config;
+pub mod position;
+pub mod refine;
+mod tracker;
+
+pub use config::{ConfigError, TrackConfig};
+pub use tracker::{Status, Step, Tracker};

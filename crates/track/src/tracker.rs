@@ -1,0 +1,152 @@
+//! The hierarchical search frame by frame: predict, search the global position, refine each
+//! joint along each chain from the root (Sec. 5).
+
+use gaitrs_body::{BodyModel, Camera, Facing, Joint, Pose, Projection};
+use gaitrs_pef::{Evaluator, Observation};
+
+use crate::config::{ConfigError, TrackConfig};
+use crate::position::{predict_position, search_position};
+use crate::refine::refine_joint;
+
+/// How a frame went.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Status {
+    /// Tracked from the previous frame.
+    Tracked,
+    /// The given starting pose, refined.
+    Started,
+    /// No foreground in the frame.
+    NoPerson,
+}
+
+/// The outcome of one frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Step {
+    /// The pose found, `None` without a person.
+    pub pose: Option<Pose>,
+    /// Its whole-body S.
+    pub score: Option<f64>,
+    /// How the frame went.
+    pub status: Status,
+}
+
+/// The last tracked frames: what Eq. (8) and (9) predict from.
+#[derive(Debug, Clone, Copy)]
+struct History {
+    pose: Pose,
+    before: Option<Pose>,
+    centroid: (f64, f64),
+}
+
+/// The refinement order: each chain from the root, near leg, far leg, near arm, far arm.
+fn chains(facing: Facing) -> [&'static [Joint]; 4] {
+    use Joint::*;
+    let (right_leg, left_leg): (&[Joint], &[Joint]) = (&[HipR, KneeR, AnkleR], &[HipL, KneeL, AnkleL]);
+    let (right_arm, left_arm): (&[Joint], &[Joint]) = (&[ShoulderR, ElbowR], &[ShoulderL, ElbowL]);
+    match facing {
+        Facing::Right => [right_leg, left_leg, right_arm, left_arm],
+        Facing::Left => [left_leg, right_leg, left_arm, right_arm],
+    }
+}
+
+/// Tracks one walker through a sequence of observations.
+#[derive(Debug, Clone)]
+pub struct Tracker {
+    model: BodyModel,
+    config: TrackConfig,
+    facing: Facing,
+    projection: Projection,
+    evaluator: Evaluator,
+    history: Option<History>,
+}
+
+impl Tracker {
+    /// A tracker for `model` seen by `camera`.
+    pub fn new(model: BodyModel, camera: &Camera, config: TrackConfig) -> Result<Tracker, ConfigError> {
+        config.validate()?;
+        let evaluator = Evaluator::new(config.pef).expect("validated with the config");
+        Ok(Tracker {
+            model,
+            config,
+            facing: Facing::Right,
+            projection: Projection::new(camera),
+            evaluator,
+            history: None,
+        })
+    }
+
+    /// The walker's facing.
+    pub fn facing(&self) -> Facing {
+        self.facing
+    }
+
+    /// Starts from a known pose and facing in `observation`: refines it and takes it as the
+    /// first tracked frame.
+    pub fn start(&mut self, pose: Pose, facing: Facing, observation: &Observation) -> Step {
+        self.facing = facing;
+        self.history = None;
+        match observation.foreground_centroid() {
+            None => Step { pose: None, score: None, status: Status::NoPerson },
+            Some(centroid) => self.fit(pose, centroid, observation, Status::Started),
+        }
+    }
+
+    /// Tracks the next frame: Eq. (8) and (9) predict, the position is searched and each joint
+    /// refined. Without a started track it reports no pose.
+    pub fn step(&mut self, observation: &Observation) -> Step {
+        let (Some(history), Some(centroid)) = (self.history, observation.foreground_centroid()) else {
+            self.history = None;
+            return Step { pose: None, score: None, status: Status::NoPerson };
+        };
+        let mut predicted = history.pose;
+        (predicted.x, predicted.y) =
+            predict_position((history.pose.x, history.pose.y), history.centroid, centroid);
+        if let Some(before) = history.before {
+            for joint in Joint::ALL {
+                let (min, max) = joint.range();
+                let rate = history.pose.get(joint) - before.get(joint);
+                predicted.set(joint, (history.pose.get(joint) + rate).clamp(min, max));
+            }
+        }
+        self.fit(predicted, centroid, observation, Status::Tracked)
+    }
+
+    /// Position search, then Algorithm 1 joint by joint, from `predicted`.
+    fn fit(
+        &mut self,
+        predicted: Pose,
+        centroid: (f64, f64),
+        observation: &Observation,
+        status: Status,
+    ) -> Step {
+        let (model, config, facing) = (&self.model, &self.config, self.facing);
+        let (mut pose, _) = search_position(
+            model,
+            &predicted,
+            facing,
+            config.search_radius,
+            observation,
+            &mut self.projection,
+            &mut self.evaluator,
+        );
+        for chain in chains(facing) {
+            for &joint in chain {
+                refine_joint(
+                    joint,
+                    model,
+                    &mut pose,
+                    config,
+                    observation,
+                    &mut self.projection,
+                    &mut self.evaluator,
+                );
+            }
+        }
+        self.projection.draw(model, &pose, facing);
+        self.evaluator.load(&self.projection);
+        let score = self.evaluator.body(observation, &self.projection, (0, 0)).score;
+        let before = self.history.map(|history| history.pose);
+        self.history = Some(History { pose, before, centroid });
+        Step { pose: Some(pose), score: Some(score), status }
+    }
+}

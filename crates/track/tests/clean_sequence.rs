@@ -1,0 +1,124 @@
+//! The tracker on clean renderings of the model walking: started from the true first pose,
+//! it follows the pose frame by frame.
+
+use gaitrs_body::{BodyModel, Camera, Facing, Joint, JointZones, Part, Pose, Projection, floor};
+use gaitrs_pef::{Observation, PefConfig};
+use gaitrs_track::{Status, TrackConfig, Tracker};
+
+const W: usize = 384;
+const H: usize = 288;
+
+/// A smooth normal-looking gait: right heel strike at phase 0, the left side half a cycle on.
+fn gait(phase: f64) -> [f64; 10] {
+    let side = |p: f64| {
+        let c = |shift: f64| (std::f64::consts::TAU * (p - shift)).cos();
+        let hip = 10.0 + 20.0 * c(0.0);
+        let knee = 32.0 - 27.0 * c(0.72);
+        let ankle = 2.0 + 8.0 * c(0.45);
+        let shoulder = -2.0 - 14.0 * c(0.0);
+        let elbow = 30.0 - 10.0 * c(0.0);
+        [hip, knee, ankle, shoulder, elbow]
+    };
+    let ([hr, kr, ar, sr, er], [hl, kl, al, sl, el]) = (side(phase), side(phase + 0.5));
+    [hl, kl, al, hr, kr, ar, sl, el, sr, er]
+}
+
+/// The true poses of a walker crossing the image facing `facing`.
+fn walk(model: &BodyModel, camera: &Camera, facing: Facing, frames: usize) -> Vec<Pose> {
+    (0..frames)
+        .map(|i| {
+            let t = i as f64 / 25.0;
+            let x = if facing == Facing::Right { 80.0 + 130.0 * t } else { 300.0 - 130.0 * t };
+            let mut pose = Pose { x, y: 0.0, angles: gait(0.9 * t) };
+            pose.y = floor::pose_y_on_floor(model, &pose, camera, 270.0);
+            pose
+        })
+        .collect()
+}
+
+/// A clean frame: the silhouette, and edges where two 4-neighbours belong to different parts
+/// or one to the background (not around the joint of two parts jointed to each other).
+fn observe(model: &BodyModel, pose: &Pose, camera: &Camera, facing: Facing) -> Observation {
+    let projection = Projection::render(model, pose, camera, facing);
+    let labels = projection.labels();
+    let part = |label: u8| label.checked_sub(1).and_then(|i| Part::from_index(i as usize));
+    let zones = Part::ALL.map(|p| JointZones::of(&projection, p));
+    let differs = |a: u8, b: u8, x: usize, y: usize| match (part(a), part(b)) {
+        (Some(p), Some(q)) => p != q && !zones[p.index()].near(q, x as i64, y as i64),
+        (None, None) => false,
+        _ => true,
+    };
+    let mask: Vec<u8> = labels.iter().map(|&l| u8::from(l != 0)).collect();
+    let edges: Vec<u8> = (0..W * H)
+        .map(|i| {
+            let (x, y, here) = (i % W, i / W, labels[i]);
+            let neighbours = [(x.wrapping_sub(1), y), (x + 1, y), (x, y.wrapping_sub(1)), (x, y + 1)];
+            u8::from(
+                here != 0
+                    && neighbours
+                        .iter()
+                        .any(|&(u, v)| u < W && v < H && differs(here, labels[v * W + u], x, y)),
+            )
+        })
+        .collect();
+    Observation::new(&mask, &edges, W, H, PefConfig::default().mu).unwrap()
+}
+
+/// Mean absolute errors: pelvis (px), and per joint (degrees).
+fn track(facing: Facing) -> (f64, [f64; 10], usize) {
+    let (model, camera) = (BodyModel::new(180.0, 1.0).unwrap(), Camera::new(W, H).unwrap());
+    let truth = walk(&model, &camera, facing, 36);
+    let mut tracker = Tracker::new(model.clone(), &camera, TrackConfig::default()).unwrap();
+    let (mut pelvis, mut joints, mut tracked) = (0.0, [0.0; 10], 0);
+    for (i, true_pose) in truth.iter().enumerate() {
+        let observation = observe(&model, true_pose, &camera, facing);
+        let step =
+            if i == 0 { tracker.start(*true_pose, facing, &observation) } else { tracker.step(&observation) };
+        let pose = step.pose.expect("a person in every frame");
+        tracked += usize::from(step.status == if i == 0 { Status::Started } else { Status::Tracked });
+        pelvis += ((pose.x - true_pose.x).powi(2) + (pose.y - true_pose.y).powi(2)).sqrt();
+        for joint in Joint::ALL {
+            joints[joint.index()] += (pose.get(joint) - true_pose.get(joint)).abs();
+        }
+    }
+    let n = truth.len() as f64;
+    (pelvis / n, joints.map(|e| e / n), tracked)
+}
+
+/// Started from the truth, the tracker keeps the pelvis and the near hip over a walking
+/// cycle. (The rest drift: the work of the tracker's issue goes on; see the README.)
+#[test]
+fn the_pelvis_and_the_near_hip_are_followed_over_a_cycle() {
+    let (pelvis, joints, tracked) = track(Facing::Right);
+    for joint in Joint::ALL {
+        eprintln!("{:12} {:.2}°", joint.name(), joints[joint.index()]);
+    }
+    eprintln!("pelvis {pelvis:.2} px, tracked {tracked}");
+    assert_eq!(tracked, 36);
+    assert!(pelvis < 2.5, "pelvis error {pelvis:.2} px");
+    assert!(joints[Joint::HipR.index()] < 2.5, "near hip error {:.2}°", joints[Joint::HipR.index()]);
+}
+
+/// Algorithm 1 alone: each near-leg joint of a clean frame, turned 6° off the truth either way,
+/// comes back to within a degree.
+#[test]
+fn algorithm_1_brings_a_near_leg_joint_back() {
+    use gaitrs_pef::Evaluator;
+    use gaitrs_track::refine::refine_joint;
+    let facing = Facing::Right;
+    let (model, camera) = (BodyModel::new(180.0, 1.0).unwrap(), Camera::new(W, H).unwrap());
+    let truth = walk(&model, &camera, facing, 6)[5];
+    let observation = observe(&model, &truth, &camera, facing);
+    let config = TrackConfig::default();
+    for joint in [Joint::HipR, Joint::KneeR, Joint::AnkleR] {
+        for delta in [-6.0, 6.0] {
+            let mut pose = truth;
+            pose.set(joint, truth.get(joint) + delta);
+            let mut projection = Projection::render(&model, &pose, &camera, facing);
+            let mut evaluator = Evaluator::new(config.pef).unwrap();
+            refine_joint(joint, &model, &mut pose, &config, &observation, &mut projection, &mut evaluator);
+            let error = pose.get(joint) - truth.get(joint);
+            assert!(error.abs() < 1.0, "{} started {delta:+}° off ends {error:+.2}° off", joint.name());
+        }
+    }
+}

@@ -4,7 +4,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use gaitrs_body::{BodyModel, Camera, Facing, Joint, Part, Pose, Projection};
+use gaitrs_body::{BodyModel, Camera, Facing, Joint, Outlines, Part, Pose, Projection};
 
 /// A mid-swing pose: right leg swinging forward, left leg in stance, arms counter-swinging.
 fn mid_swing() -> Pose {
@@ -44,6 +44,14 @@ fn render(c: &mut Criterion) {
                 pixels += outline.len();
             }
             black_box(pixels)
+        })
+    });
+    let mut outlines = Outlines::new();
+    c.bench_function("full body: 14 parts, all outlines at once from a label image", |b| {
+        b.iter(|| {
+            projection.draw(black_box(&model), black_box(&pose), Facing::Right);
+            outlines.extract(&projection);
+            black_box(outlines.part(Part::ThighR).len())
         })
     });
     c.bench_function("one part re-projected with its outline (right shank)", |b| {

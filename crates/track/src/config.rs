@@ -17,6 +17,10 @@ pub struct ConfigError {
     pub max: f64,
 }
 
+/// Passes of the hierarchical search per frame: two, measured on clean synthetic walks (one
+/// leaves the near limbs drifting; three let the far leg swap with the near one more often).
+const PASSES_DEFAULT: u32 = 2;
+
 /// The constants of the hierarchical search (method.md §5; the paper's Sec. 5). The paper
 /// gives none of their values; ours are stated with each field.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -33,6 +37,9 @@ pub struct TrackConfig {
     pub delta: f64,
     /// K: Algorithm 1 stops after this many iterations. Ours: 8.
     pub max_iterations: u32,
+    /// How many times per frame the whole hierarchy is searched (position, then every joint);
+    /// the paper searches it once. Ours: 2.
+    pub passes: u32,
     /// The pose evaluation function's constants.
     pub pef: PefConfig,
 }
@@ -45,6 +52,7 @@ impl Default for TrackConfig {
             epsilon: 0.05,
             delta: 0.005,
             max_iterations: 8,
+            passes: PASSES_DEFAULT,
             pef: PefConfig::default(),
         }
     }
@@ -65,6 +73,7 @@ impl TrackConfig {
         check("epsilon", self.epsilon, 0.0, 10.0)?;
         check("delta", self.delta, 0.0, 1.0)?;
         check("max_iterations", f64::from(self.max_iterations), 0.0, 1000.0)?;
+        check("passes", f64::from(self.passes), 1.0, 20.0)?;
         self.pef.validate().map_err(|_| ConfigError { name: "pef", value: f64::NAN, min: 0.0, max: 0.0 })
     }
 }

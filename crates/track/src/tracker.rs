@@ -120,26 +120,29 @@ impl Tracker {
         status: Status,
     ) -> Step {
         let (model, config, facing) = (&self.model, &self.config, self.facing);
-        let (mut pose, _) = search_position(
-            model,
-            &predicted,
-            facing,
-            config.search_radius,
-            observation,
-            &mut self.projection,
-            &mut self.evaluator,
-        );
-        for chain in chains(facing) {
-            for &joint in chain {
-                refine_joint(
-                    joint,
-                    model,
-                    &mut pose,
-                    config,
-                    observation,
-                    &mut self.projection,
-                    &mut self.evaluator,
-                );
+        let mut pose = predicted;
+        for _ in 0..config.passes {
+            (pose, _) = search_position(
+                model,
+                &pose,
+                facing,
+                config.search_radius,
+                observation,
+                &mut self.projection,
+                &mut self.evaluator,
+            );
+            for chain in chains(facing) {
+                for &joint in chain {
+                    refine_joint(
+                        joint,
+                        model,
+                        &mut pose,
+                        config,
+                        observation,
+                        &mut self.projection,
+                        &mut self.evaluator,
+                    );
+                }
             }
         }
         self.projection.draw(model, &pose, facing);

@@ -20,6 +20,7 @@
 
 pub mod camera;
 pub mod cone;
+mod edges;
 mod error;
 pub mod floor;
 mod joint;

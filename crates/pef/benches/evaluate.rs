@@ -29,24 +29,10 @@ fn walking_pose() -> Pose {
     pose
 }
 
-/// The silhouette of the true pose and its outline as the edge map.
+/// The silhouette of the true pose and its ideal edge map.
 fn frame(model: &BodyModel, camera: &Camera) -> (Vec<u8>, Vec<u8>) {
-    let labels = Projection::render(model, &walking_pose(), camera, Facing::Right).labels();
-    let mask: Vec<u8> = labels.iter().map(|&l| u8::from(l != 0)).collect();
-    let edges = (0..W * H)
-        .map(|i| {
-            let (x, y) = (i % W, i / W);
-            let on = |u: usize, v: usize| u < W && v < H && mask[v * W + u] != 0;
-            u8::from(
-                on(x, y)
-                    && !(on(x + 1, y)
-                        && on(x.wrapping_sub(1), y)
-                        && on(x, y + 1)
-                        && on(x, y.wrapping_sub(1))),
-            )
-        })
-        .collect();
-    (mask, edges)
+    let projection = Projection::render(model, &walking_pose(), camera, Facing::Right);
+    (projection.mask(), projection.edges())
 }
 
 fn evaluate(c: &mut Criterion) {

@@ -1,7 +1,7 @@
 //! The PEF on a clean rendering of the model itself: the paper's Fig. 6 as a test, and the
 //! forces pointing downhill.
 
-use gaitrs_body::{BodyModel, Camera, Facing, Joint, JointZones, Part, Pose, Projection};
+use gaitrs_body::{BodyModel, Camera, Facing, Joint, Part, Pose, Projection};
 use gaitrs_pef::{Evaluator, Observation, PefConfig, Score};
 
 const W: usize = 384;
@@ -27,32 +27,10 @@ fn walking_pose() -> Pose {
     pose
 }
 
-/// A clean frame of the model at `pose`: its silhouette, and edges wherever two 4-neighbours
-/// belong to different parts (or one to the background), as a picture with a colour per part
-/// would show, except around the joint of two parts jointed to each other, where they are one
-/// piece of body.
+/// A clean frame of the model at `pose`: its silhouette and its ideal edge map.
 fn clean_frame(model: &BodyModel, pose: &Pose, camera: &Camera, facing: Facing) -> Observation {
     let projection = Projection::render(model, pose, camera, facing);
-    let labels = projection.labels();
-    let part = |label: u8| label.checked_sub(1).and_then(|i| Part::from_index(i as usize));
-    let zones = Part::ALL.map(|p| JointZones::of(&projection, p));
-    let differs = |a: u8, b: u8, x: usize, y: usize| match (part(a), part(b)) {
-        (Some(p), Some(q)) => p != q && !zones[p.index()].near(q, x as i64, y as i64),
-        (None, None) => false,
-        _ => true,
-    };
-    let mask: Vec<u8> = labels.iter().map(|&l| u8::from(l != 0)).collect();
-    let mut edges = vec![0u8; W * H];
-    for y in 0..H {
-        for x in 0..W {
-            let here = labels[y * W + x];
-            let neighbours = [(x.wrapping_sub(1), y), (x + 1, y), (x, y.wrapping_sub(1)), (x, y + 1)];
-            let on_edge =
-                neighbours.iter().any(|&(u, v)| u < W && v < H && differs(here, labels[v * W + u], x, y));
-            edges[y * W + x] = u8::from(on_edge && here != 0);
-        }
-    }
-    Observation::new(&mask, &edges, W, H, PefConfig::default().mu).unwrap()
+    Observation::new(&projection.mask(), &projection.edges(), W, H, PefConfig::default().mu).unwrap()
 }
 
 struct Scene {

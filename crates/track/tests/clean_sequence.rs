@@ -1,7 +1,7 @@
 //! The tracker on clean renderings of the model walking: started from the true first pose,
 //! it follows the pose frame by frame.
 
-use gaitrs_body::{BodyModel, Camera, Facing, Joint, JointZones, Part, Pose, Projection, floor};
+use gaitrs_body::{BodyModel, Camera, Facing, Joint, Pose, Projection, floor};
 use gaitrs_pef::{Observation, PefConfig};
 use gaitrs_track::{Status, TrackConfig, Tracker};
 
@@ -36,32 +36,10 @@ fn walk(model: &BodyModel, camera: &Camera, facing: Facing, frames: usize) -> Ve
         .collect()
 }
 
-/// A clean frame: the silhouette, and edges where two 4-neighbours belong to different parts
-/// or one to the background (not around the joint of two parts jointed to each other).
+/// A clean frame: the silhouette and the ideal edge map.
 fn observe(model: &BodyModel, pose: &Pose, camera: &Camera, facing: Facing) -> Observation {
     let projection = Projection::render(model, pose, camera, facing);
-    let labels = projection.labels();
-    let part = |label: u8| label.checked_sub(1).and_then(|i| Part::from_index(i as usize));
-    let zones = Part::ALL.map(|p| JointZones::of(&projection, p));
-    let differs = |a: u8, b: u8, x: usize, y: usize| match (part(a), part(b)) {
-        (Some(p), Some(q)) => p != q && !zones[p.index()].near(q, x as i64, y as i64),
-        (None, None) => false,
-        _ => true,
-    };
-    let mask: Vec<u8> = labels.iter().map(|&l| u8::from(l != 0)).collect();
-    let edges: Vec<u8> = (0..W * H)
-        .map(|i| {
-            let (x, y, here) = (i % W, i / W, labels[i]);
-            let neighbours = [(x.wrapping_sub(1), y), (x + 1, y), (x, y.wrapping_sub(1)), (x, y + 1)];
-            u8::from(
-                here != 0
-                    && neighbours
-                        .iter()
-                        .any(|&(u, v)| u < W && v < H && differs(here, labels[v * W + u], x, y)),
-            )
-        })
-        .collect();
-    Observation::new(&mask, &edges, W, H, PefConfig::default().mu).unwrap()
+    Observation::new(&projection.mask(), &projection.edges(), W, H, PefConfig::default().mu).unwrap()
 }
 
 /// Mean absolute errors: pelvis (px), and per joint (degrees).

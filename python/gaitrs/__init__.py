@@ -3,7 +3,8 @@
 The body model, its projection, the pose evaluation function and every per-pixel computation
 are Rust (``gaitrs._native``);
 this package adds synthetic walkers (:mod:`gaitrs.synth`), real gait cycles
-(:mod:`gaitrs.gait_cycles`) and the ``gaitrs`` command (:mod:`gaitrs.cli`).
+(:mod:`gaitrs.gait_cycles`), the six key poses the tracker starts from (:mod:`gaitrs.key_poses`),
+``pose.csv`` (:mod:`gaitrs.posecsv`) and the ``gaitrs`` command (:mod:`gaitrs.cli`).
 
 >>> import gaitrs
 >>> model = gaitrs.BodyModel(stature=200)

@@ -123,6 +123,12 @@ impl Observation {
         self.area
     }
 
+    /// The first and last rows holding foreground, `None` when there is none.
+    pub fn foreground_rows(&self) -> Option<(usize, usize)> {
+        let f = self.foreground;
+        (f.height > 0).then(|| (f.y0, f.y0 + f.height - 1))
+    }
+
     /// Centroid `(x, y)` of the foreground, `None` when there is none.
     pub fn foreground_centroid(&self) -> Option<(f64, f64)> {
         (self.area > 0).then(|| (self.sum.0 / self.area as f64, self.sum.1 / self.area as f64))
@@ -305,6 +311,7 @@ mod tests {
         let observation = Observation::new(&mask, &[0; 80], 10, 8, 5.0).unwrap();
         assert_eq!(observation.foreground_area(), 3);
         assert_eq!(observation.foreground_centroid(), Some((4.0, 11.0 / 3.0)));
+        assert_eq!(observation.foreground_rows(), Some((3, 5)));
         let empty = Observation::new(&[0; 80], &[0; 80], 10, 8, 5.0).unwrap();
         assert_eq!(empty.foreground_centroid(), None);
     }

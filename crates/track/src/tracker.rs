@@ -1,7 +1,7 @@
 //! The hierarchical search frame by frame: predict, search the global position, refine each
 //! joint along each chain from the root (Sec. 5).
 
-use gaitrs_body::{BodyModel, Camera, Facing, Joint, Pose, Projection};
+use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Joint, Pose, Projection, floor};
 use gaitrs_pef::{Evaluator, Observation};
 
 use crate::config::{ConfigError, TrackConfig};
@@ -15,6 +15,8 @@ pub enum Status {
     Tracked,
     /// The given starting pose, refined.
     Started,
+    /// Initialized from the key poses (Sec. 5.3).
+    Initialized,
     /// No foreground in the frame.
     NoPerson,
 }
@@ -89,6 +91,38 @@ impl Tracker {
             None => Step { pose: None, score: None, status: Status::NoPerson },
             Some(centroid) => self.fit(pose, centroid, observation, Status::Started),
         }
+    }
+
+    /// Initializes from `key_poses` (Sec. 5.3): each is placed at the foreground's centroid,
+    /// standing on its lowest row, in both facings; the one with the least whole-body S is
+    /// refined by the hierarchical search and becomes the first tracked frame.
+    pub fn initialize(&mut self, key_poses: &[[f64; JOINT_COUNT]], observation: &Observation) -> Step {
+        let (Some(centroid), Some((_, bottom))) =
+            (observation.foreground_centroid(), observation.foreground_rows())
+        else {
+            self.history = None;
+            return Step { pose: None, score: None, status: Status::NoPerson };
+        };
+        let camera = *self.projection.camera();
+        let mut best: Option<(f64, Pose, Facing)> = None;
+        for facing in Facing::BOTH {
+            for angles in key_poses {
+                let mut pose = Pose { x: centroid.0, y: 0.0, angles: *angles };
+                pose.y = floor::pose_y_on_floor(&self.model, &pose, &camera, bottom as f64);
+                self.projection.draw(&self.model, &pose, facing);
+                self.evaluator.load(&self.projection);
+                let score = self.evaluator.body(observation, &self.projection, (0, 0)).score;
+                if best.is_none_or(|(s, _, _)| score < s) {
+                    best = Some((score, pose, facing));
+                }
+            }
+        }
+        let Some((_, pose, facing)) = best else {
+            return Step { pose: None, score: None, status: Status::NoPerson };
+        };
+        self.facing = facing;
+        self.history = None;
+        self.fit(pose, centroid, observation, Status::Initialized)
     }
 
     /// Tracks the next frame: Eq. (8) and (9) predict, the position is searched and each joint

@@ -100,3 +100,35 @@ fn algorithm_1_brings_a_near_leg_joint_back() {
         }
     }
 }
+
+/// The mean gait of this test's walker at six phases: stand-ins for the shipped key poses.
+fn key_poses() -> Vec<[f64; 10]> {
+    (0..6).map(|k| gait(k as f64 / 6.0 + 1.0 / 12.0)).collect()
+}
+
+/// From the key poses alone the tracker finds the walker's facing and a pose near the truth.
+#[test]
+fn initialization_finds_the_facing_and_the_pose() {
+    let (model, camera) = (BodyModel::new(180.0, 1.0).unwrap(), Camera::new(W, H).unwrap());
+    for facing in Facing::BOTH {
+        for frame in [3, 10, 17] {
+            let truth = walk(&model, &camera, facing, 20)[frame];
+            let observation = observe(&model, &truth, &camera, facing);
+            let mut tracker = Tracker::new(model.clone(), &camera, TrackConfig::default()).unwrap();
+            let step = tracker.initialize(&key_poses(), &observation);
+            let pose = step.pose.unwrap();
+            assert_eq!(step.status, Status::Initialized);
+            assert_eq!(tracker.facing(), facing, "frame {frame}");
+            assert!(
+                (pose.x - truth.x).abs() < 3.0 && (pose.y - truth.y).abs() < 3.0,
+                "frame {frame}: {pose:?}"
+            );
+            let near = if facing == Facing::Right { Joint::HipR } else { Joint::HipL };
+            assert!(
+                (pose.get(near) - truth.get(near)).abs() < 6.0,
+                "frame {frame}: near hip {}",
+                pose.get(near)
+            );
+        }
+    }
+}

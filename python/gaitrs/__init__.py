@@ -30,6 +30,7 @@ from gaitrs._native import (
     render,
 )
 from gaitrs.errors import GaitrsError, InvalidInputError
+from gaitrs.tracking import TrackedFrame, Tracker
 
 __all__ = [
     "JOINT_NAMES",
@@ -43,6 +44,8 @@ __all__ = [
     "PartScore",
     "PefConfig",
     "Pose",
+    "TrackedFrame",
+    "Tracker",
     "__version__",
     "evaluate",
     "landmarks",

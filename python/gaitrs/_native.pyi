@@ -155,3 +155,13 @@ def evaluate(
     config: PefConfig | None = None,
 ) -> Evaluation:
     """The PEF of ``model`` at ``pose`` against one frame's mask and edges."""
+
+class _Tracker:
+    """The native tracker behind gaitrs.Tracker."""
+
+    def __init__(self, key_poses: list[list[float]], model: BodyModel | None = None, camera: Camera | None = None) -> None: ...
+    def step(self, mask: npt.NDArray[np.uint8], edges: npt.NDArray[np.uint8]) -> Pose | None: ...
+    status: str
+    score: float | None
+    model: BodyModel | None
+    direction: int | None

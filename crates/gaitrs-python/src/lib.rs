@@ -9,6 +9,7 @@ mod image;
 mod model;
 mod pose;
 mod render;
+mod track;
 
 /// The private native module under the `gaitrs` package.
 #[pymodule]
@@ -19,6 +20,7 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_class::<model::PyBodyModel>()?;
     module.add_class::<model::PyCamera>()?;
     module.add_class::<pose::PyPose>()?;
+    module.add_class::<track::PyTracker>()?;
     module.add_class::<evaluate::PyPefConfig>()?;
     module.add_class::<evaluate::PyObservation>()?;
     module.add_class::<evaluate::PyEvaluation>()?;

@@ -1,0 +1,143 @@
+//! `Tracker`: the hierarchical search frame by frame, from Python.
+
+use gaitrs_body::{BodyModel, Camera, JOINT_COUNT};
+use gaitrs_pef::Observation;
+use gaitrs_track::{Status, TrackConfig, Tracker};
+use pyo3::prelude::*;
+
+use crate::errors::{body_error, invalid, pef_error};
+use crate::image::Image;
+use crate::model::{PyBodyModel, PyCamera};
+use crate::pose::PyPose;
+
+/// Tracks one walker through frames of (mask, edges), uint8 `H × W` each.
+///
+/// `key_poses` are the six poses to initialize from (rows of ten angles in the contract's
+/// order; `gaitrs.key_poses.as_array()`). Without `model`, the stature is taken from the first
+/// frame's silhouette height; without `camera`, a default camera for the frame's size.
+#[pyclass(name = "_Tracker", module = "gaitrs")]
+pub struct PyTracker {
+    key_poses: Vec<[f64; JOINT_COUNT]>,
+    model: Option<BodyModel>,
+    camera: Option<Camera>,
+    tracker: Option<Tracker>,
+    status: &'static str,
+    score: Option<f64>,
+}
+
+#[pymethods]
+impl PyTracker {
+    #[new]
+    #[pyo3(signature = (key_poses, model = None, camera = None))]
+    fn new(
+        key_poses: Vec<Vec<f64>>,
+        model: Option<&PyBodyModel>,
+        camera: Option<&PyCamera>,
+    ) -> PyResult<Self> {
+        let key_poses = key_poses
+            .into_iter()
+            .map(|row| {
+                <[f64; JOINT_COUNT]>::try_from(row.as_slice())
+                    .map_err(|_| invalid(format!("a key pose has ten angles, got {}", row.len())))
+            })
+            .collect::<PyResult<Vec<_>>>()?;
+        if key_poses.is_empty() {
+            return Err(invalid("at least one key pose is needed".to_string()));
+        }
+        Ok(PyTracker {
+            key_poses,
+            model: model.map(|m| m.inner.clone()),
+            camera: camera.map(|c| c.inner),
+            tracker: None,
+            status: "not started",
+            score: None,
+        })
+    }
+
+    /// Tracks one frame; returns its `Pose`, or `None` when no person is seen.
+    fn step(
+        &mut self,
+        py: Python<'_>,
+        mask: &Bound<'_, PyAny>,
+        edges: &Bound<'_, PyAny>,
+    ) -> PyResult<Option<PyPose>> {
+        let (mask, edges) = (Image::extract("mask", mask)?, Image::extract("edges", edges)?);
+        let (shape, other) = (mask.shape(), edges.shape());
+        if shape != other {
+            return Err(invalid(format!("mask is {shape:?} (height, width) but edges is {other:?}")));
+        }
+        let (height, width) = shape;
+        let (mask, edges) = (mask.pixels().into_owned(), edges.pixels().into_owned());
+        let camera = match self.camera {
+            Some(camera) if (camera.width(), camera.height()) != (width, height) => {
+                let camera = (camera.width(), camera.height());
+                return Err(invalid(format!(
+                    "the frame is {:?} (width, height) but the camera's is {camera:?}",
+                    (width, height)
+                )));
+            }
+            Some(camera) => camera,
+            None => Camera::new(width, height).map_err(body_error)?,
+        };
+        self.camera = Some(camera);
+        let (tracker, key_poses, model) = (&mut self.tracker, &self.key_poses, &mut self.model);
+        let result = py.detach(move || -> Result<_, String> {
+            let observation = Observation::new(&mask, &edges, width, height, TrackConfig::default().pef.mu)
+                .map_err(|e| pef_error(e).to_string())?;
+            if tracker.is_none() {
+                let Some((top, bottom)) = observation.foreground_rows() else { return Ok(None) };
+                if model.is_none() {
+                    *model = Some(BodyModel::new((bottom - top + 1) as f64, 1.0).map_err(|e| e.to_string())?);
+                }
+                let model = model.clone().expect("set above");
+                *tracker =
+                    Some(Tracker::new(model, &camera, TrackConfig::default()).map_err(|e| e.to_string())?);
+            }
+            let tracker = tracker.as_mut().expect("set above");
+            let step = tracker.step(&observation);
+            let step = if step.status == Status::NoPerson && observation.foreground_area() > 0 {
+                tracker.initialize(key_poses, &observation)
+            } else {
+                step
+            };
+            Ok(Some(step))
+        });
+        let step = result.map_err(invalid)?;
+        let Some(step) = step else {
+            (self.status, self.score) = ("no person", None);
+            return Ok(None);
+        };
+        self.status = match step.status {
+            Status::Tracked => "tracked",
+            Status::Started => "started",
+            Status::Initialized => "initialized",
+            Status::NoPerson => "no person",
+        };
+        self.score = step.score;
+        step.pose.map(PyPose::checked).transpose()
+    }
+
+    /// How the last frame went: "tracked", "initialized", "no person" (or "not started").
+    #[getter]
+    fn status(&self) -> &'static str {
+        self.status
+    }
+
+    /// The last frame's whole-body S, `None` without a pose.
+    #[getter]
+    fn score(&self) -> Option<f64> {
+        self.score
+    }
+
+    /// The body model in use (`None` before the first frame when it is estimated).
+    #[getter]
+    fn model(&self) -> Option<PyBodyModel> {
+        self.model.clone().map(|inner| PyBodyModel { inner })
+    }
+
+    /// The walker's facing: +1 image right, -1 image left (`None` before a pose).
+    #[getter]
+    fn direction(&self) -> Option<i64> {
+        self.tracker.as_ref().filter(|_| self.score.is_some()).map(|t| t.facing().direction())
+    }
+}

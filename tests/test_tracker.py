@@ -1,0 +1,60 @@
+"""The tracker from Python, on synthetic walkers rendered from real motion."""
+
+import numpy as np
+import pytest
+
+import gaitrs
+from gaitrs import InvalidInputError, Tracker, synth
+
+
+def clean_frames(walker, frames):
+    """Clean observations of a synthetic walk: the true silhouette and the model's ideal edges
+    (edges from real images come with the video issue)."""
+    scene = synth.Scene(noise=0.0, blur=0.0)
+    model, camera = gaitrs.BodyModel(walker.stature, walker.width), scene.camera()
+    for frame in synth.render_sequence(walker, scene, frames=frames):
+        mask, labels = gaitrs.render(model, frame.pose, camera, walker.direction)
+        edges = np.zeros_like(mask)
+        change = (labels[1:, :] != labels[:-1, :])
+        edges[1:, :] |= change & (labels[1:, :] > 0)
+        edges[:-1, :] |= change & (labels[:-1, :] > 0)
+        change = (labels[:, 1:] != labels[:, :-1])
+        edges[:, 1:] |= change & (labels[:, 1:] > 0)
+        edges[:, :-1] |= change & (labels[:, :-1] > 0)
+        yield frame, (mask, edges)
+
+
+@pytest.mark.parametrize("direction", [1, -1])
+def test_the_tracker_initializes_by_itself_and_finds_the_facing(direction):
+    walker = synth.Walker(stature=180, direction=direction)
+    tracker = Tracker(model=gaitrs.BodyModel(180))
+    shots = list(clean_frames(walker, 8))
+    results = list(tracker.track(observation for _, observation in shots))
+    assert results[0].status == "initialized"
+    assert all(r.status == "tracked" for r in results[1:])
+    assert tracker.direction == direction
+    errors = [abs(r.pose.x - shot.pose.x) for r, (shot, _) in zip(results, shots)]
+    assert max(errors) < 4.0, errors
+
+
+def test_the_stature_is_taken_from_the_first_silhouette():
+    walker = synth.Walker(stature=150)
+    tracker = Tracker()
+    (shot, (mask, edges)), = list(clean_frames(walker, 1))
+    assert tracker.step(mask, edges) is not None
+    assert tracker.model.stature == pytest.approx(150, abs=12)
+
+
+def test_an_empty_frame_has_no_person():
+    tracker = Tracker()
+    empty = np.zeros((288, 384), np.uint8)
+    assert tracker.step(empty, empty) is None
+    assert tracker.status == "no person" and tracker.score is None
+
+
+def test_bad_frames_are_refused():
+    tracker = Tracker()
+    with pytest.raises(InvalidInputError, match="mask must be"):
+        tracker.step(np.zeros((10, 10), np.float32), np.zeros((10, 10), np.uint8))
+    with pytest.raises(InvalidInputError, match="edges is"):
+        tracker.step(np.zeros((10, 10), np.uint8), np.zeros((10, 11), np.uint8))

@@ -8,7 +8,7 @@ use crate::boundary::{BoundaryMatch, Probe};
 use crate::config::PefConfig;
 use crate::error::PefError;
 use crate::observation::Observation;
-use crate::region::RegionMatch;
+use crate::region::{RegionMatch, union_runs};
 
 /// The PEF of a part or of the whole body.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -73,13 +73,23 @@ pub struct Evaluator {
     outline: Vec<BoundaryPixel>,
     /// Each part's visible outline as probes.
     probes: [Vec<Probe>; PART_COUNT],
+    /// The union of the parts' regions as runs, and whether it is that of the loaded parts.
+    union: Vec<(i64, i64, i64)>,
+    union_fresh: bool,
 }
 
 impl Evaluator {
     /// An evaluator with `config`, checked.
     pub fn new(config: PefConfig) -> Result<Evaluator, PefError> {
         config.validate()?;
-        Ok(Evaluator { config, outlines: Outlines::new(), outline: Vec::new(), probes: Default::default() })
+        Ok(Evaluator {
+            config,
+            outlines: Outlines::new(),
+            outline: Vec::new(),
+            probes: Default::default(),
+            union: Vec::new(),
+            union_fresh: false,
+        })
     }
 
     /// The configuration.
@@ -95,6 +105,7 @@ impl Evaluator {
             probes.clear();
             probes.extend(self.outlines.part(part).iter().map(Probe::new));
         }
+        self.union_fresh = false;
     }
 
     /// Takes the visible outlines of `parts` of `projection` anew, after those were redrawn.
@@ -105,6 +116,7 @@ impl Evaluator {
             probes.clear();
             probes.extend(self.outline.iter().map(Probe::new));
         }
+        self.union_fresh = false;
     }
 
     /// The loaded visible outline of `part`, as probes.
@@ -126,14 +138,19 @@ impl Evaluator {
     }
 
     /// The PEF of the whole body of the loaded projection, moved by `shift` pixels: every
-    /// visible outline pixel, and the union of the parts' regions.
-    pub fn body(&self, observation: &Observation, projection: &Projection, shift: (i64, i64)) -> Score {
+    /// visible outline pixel, and the union of the parts' regions (merged once per load, so
+    /// that scoring the same projection at many shifts costs only the look-ups).
+    pub fn body(&mut self, observation: &Observation, projection: &Projection, shift: (i64, i64)) -> Score {
         let mut boundary = BoundaryMatch::default();
         for probes in &self.probes {
             boundary.add(observation, probes, shift, &self.config);
         }
-        let regions = Part::ALL.map(|part| projection.part(part).region());
-        let region = RegionMatch::of_union(observation, &regions, shift);
+        if !self.union_fresh {
+            let regions = Part::ALL.map(|part| projection.part(part).region());
+            union_runs(&regions, &mut self.union);
+            self.union_fresh = true;
+        }
+        let region = RegionMatch::of_runs(observation, &self.union, shift);
         Score::combine(&boundary, &region, self.config.alpha_body, &self.config)
     }
 

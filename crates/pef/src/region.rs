@@ -52,39 +52,16 @@ impl RegionMatch {
     /// Matches the union of up to [`PART_COUNT`] regions, each moved by `shift`: every pixel
     /// counts once however many regions cover it.
     pub fn of_union(observation: &Observation, regions: &[&Spans], shift: (i64, i64)) -> RegionMatch {
+        let mut runs = Vec::new();
+        union_runs(regions, &mut runs);
+        RegionMatch::of_runs(observation, &runs, shift)
+    }
+
+    /// Matches runs `(y, x0, x1)`, each moved by `shift`.
+    pub fn of_runs(observation: &Observation, runs: &[(i64, i64, i64)], shift: (i64, i64)) -> RegionMatch {
         let mut sums = RegionMatch::default();
-        let rows =
-            regions.iter().filter_map(|region| region.bounds()).map(|((top, bottom), _)| (top, bottom));
-        let Some((top, bottom)) = rows.reduce(|(t0, b0), (t1, b1)| (t0.min(t1), b0.max(b1))) else {
-            return sums;
-        };
-        let mut spans = [(0i64, -1i64); PART_COUNT];
-        let live: Vec<(&Spans, (i64, i64))> =
-            regions.iter().filter_map(|region| Some((*region, region.bounds()?.0))).collect();
-        for y in top..=bottom {
-            let mut count = 0;
-            for (region, (t, b)) in &live {
-                if *t <= y && y <= *b {
-                    spans[count] = region.run(y);
-                    count += 1;
-                }
-            }
-            let runs = &mut spans[..count];
-            runs.sort_unstable_by_key(|run| run.0);
-            let mut current: Option<(i64, i64)> = None;
-            for &(x0, x1) in runs.iter().filter(|(x0, x1)| x0 <= x1) {
-                current = match current {
-                    Some((c0, c1)) if x0 <= c1 + 1 => Some((c0, c1.max(x1))),
-                    Some((c0, c1)) => {
-                        sums.add_run(observation, y + shift.1, c0 + shift.0, c1 + shift.0);
-                        Some((x0, x1))
-                    }
-                    None => Some((x0, x1)),
-                };
-            }
-            if let Some((c0, c1)) = current {
-                sums.add_run(observation, y + shift.1, c0 + shift.0, c1 + shift.0);
-            }
+        for &(y, x0, x1) in runs {
+            sums.add_run(observation, y + shift.1, x0 + shift.0, x1 + shift.0);
         }
         sums
     }
@@ -108,6 +85,45 @@ impl RegionMatch {
         let c1 = self.inside_sum / self.inside as f64;
         let c2 = (self.sum - self.inside_sum) / outside as f64;
         c1 - c2
+    }
+}
+
+/// The union of up to [`PART_COUNT`] regions as disjoint runs `(y, x0, x1)`, row by row, left
+/// to right, into `out` (cleared first).
+pub fn union_runs(regions: &[&Spans], out: &mut Vec<(i64, i64, i64)>) {
+    out.clear();
+    let live: Vec<(&Spans, (i64, i64))> =
+        regions.iter().filter_map(|region| Some((*region, region.bounds()?.0))).collect();
+    let Some((top, bottom)) =
+        live.iter().map(|(_, rows)| *rows).reduce(|(t0, b0), (t1, b1)| (t0.min(t1), b0.max(b1)))
+    else {
+        return;
+    };
+    let mut spans = [(0i64, -1i64); PART_COUNT];
+    for y in top..=bottom {
+        let mut count = 0;
+        for (region, (t, b)) in &live {
+            if *t <= y && y <= *b {
+                spans[count] = region.run(y);
+                count += 1;
+            }
+        }
+        let runs = &mut spans[..count];
+        runs.sort_unstable_by_key(|run| run.0);
+        let mut current: Option<(i64, i64)> = None;
+        for &(x0, x1) in runs.iter().filter(|(x0, x1)| x0 <= x1) {
+            current = match current {
+                Some((c0, c1)) if x0 <= c1 + 1 => Some((c0, c1.max(x1))),
+                Some((c0, c1)) => {
+                    out.push((y, c0, c1));
+                    Some((x0, x1))
+                }
+                None => Some((x0, x1)),
+            };
+        }
+        if let Some((c0, c1)) = current {
+            out.push((y, c0, c1));
+        }
     }
 }
 

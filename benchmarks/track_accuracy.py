@@ -1,0 +1,100 @@
+"""Tracking accuracy on synthetic walkers rendered from real motion (not a test).
+
+Renders sequences with gaitrs.synth (both directions, statures 100–250 px, 352×240 and
+384×288, several real gaits, sensor noise), observes each frame by its true silhouette and the
+Sobel edges of the masked frame (the video pipeline's own segmentation comes with its issue),
+tracks them with gaitrs.Tracker initialized by itself, and prints per-joint mean absolute error,
+near and far side apart, the pelvis error, the fraction of frames tracked and frames per second.
+
+    python benchmarks/track_accuracy.py [--sequences 12] [--frames 60]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import cv2
+import numpy as np
+
+import gaitrs
+from gaitrs import synth
+
+JOINTS = ("hip", "knee", "ankle", "shoulder", "elbow")
+
+
+def sobel_edges(image: np.ndarray, mask: np.ndarray, threshold: float = 40.0) -> np.ndarray:
+    """Sobel magnitude of the masked grey frame above a threshold, uint8 0/1."""
+    grey = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY).astype(np.float32) * (mask > 0)
+    magnitude = np.hypot(cv2.Sobel(grey, cv2.CV_32F, 1, 0), cv2.Sobel(grey, cv2.CV_32F, 0, 1))
+    return (magnitude > threshold).astype(np.uint8)
+
+
+def sequences(count: int) -> list[tuple[synth.Walker, synth.Scene]]:
+    """``count`` walker/scene pairs cycling through directions, statures, sizes and gaits."""
+    gaits = gaitrs.gait_cycles.available()
+    statures, sizes = (100, 150, 200, 250), ((352, 240), (384, 288))
+    pairs = []
+    for i in range(count):
+        width, height = sizes[i % 2]
+        stature = min(statures[(i // 2) % 4], 0.85 * height)
+        walker = synth.Walker(stature=stature, direction=1 if i % 3 else -1, gait=gaits[i % len(gaits)],
+                              phase=(0.37 * i) % 1.0)
+        pairs.append((walker, synth.Scene(width, height, seed=i)))
+    return pairs
+
+
+def run(walker: synth.Walker, scene: synth.Scene, frames: int) -> dict:
+    """Track one sequence; errors per joint name, pelvis errors, statuses and time."""
+    shots = list(synth.render_sequence(walker, scene, frames=frames))
+    observations = [(shot.mask, sobel_edges(shot.image, shot.mask)) for shot in shots]
+    tracker = gaitrs.Tracker(model=gaitrs.BodyModel(walker.stature), camera=scene.camera())
+    start = time.perf_counter()
+    results = list(tracker.track(observations))
+    elapsed = time.perf_counter() - start
+    errors: dict[str, list[float]] = {name: [] for name in gaitrs.JOINT_NAMES}
+    pelvis = []
+    for shot, result in zip(shots, results):
+        if result.pose is None:
+            continue
+        pelvis.append(np.hypot(result.pose.x - shot.pose.x, result.pose.y - shot.pose.y))
+        for name in gaitrs.JOINT_NAMES:
+            errors[name].append(abs(getattr(result.pose, name) - getattr(shot.pose, name)))
+    tracked = sum(r.pose is not None for r in results) / len(results)
+    return {"errors": errors, "pelvis": pelvis, "tracked": tracked, "seconds": elapsed, "frames": len(results),
+            "near": "r" if walker.direction > 0 else "l", "facing_found": tracker.direction == walker.direction}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--sequences", type=int, default=12)
+    parser.add_argument("--frames", type=int, default=60)
+    arguments = parser.parse_args()
+    near = {joint: [] for joint in JOINTS}
+    far = {joint: [] for joint in JOINTS}
+    pelvis, tracked, seconds, frames, facing = [], [], 0.0, 0, 0
+    for walker, scene in sequences(arguments.sequences):
+        result = run(walker, scene, arguments.frames)
+        for joint in JOINTS:
+            for side, bucket in ((result["near"], near), ("l" if result["near"] == "r" else "r", far)):
+                bucket[joint].extend(result["errors"][f"{joint}_{side}"])
+        pelvis.extend(result["pelvis"])
+        tracked.append(result["tracked"])
+        seconds += result["seconds"]
+        frames += result["frames"]
+        facing += result["facing_found"]
+        near_hip = np.mean(result["errors"]["hip_" + result["near"]])
+        print(f"{walker.gait:24} {walker.stature:5.0f} px dir {walker.direction:+d} {scene.width}x{scene.height}: "
+              f"pelvis {np.mean(result['pelvis']):5.2f} px, near hip {near_hip:5.2f}°, "
+              f"tracked {result['tracked']:.0%}, facing {'found' if result['facing_found'] else 'WRONG'}")
+    print(f"\n{arguments.sequences} sequences × {arguments.frames} frames; mean absolute error (degrees):")
+    print(f"{'joint':10} {'near':>7} {'far':>7}")
+    for joint in JOINTS:
+        print(f"{joint:10} {np.mean(near[joint]):7.2f} {np.mean(far[joint]):7.2f}")
+    print(f"pelvis     {np.mean(pelvis):7.2f} px")
+    print(f"tracked    {np.mean(tracked):7.1%} of frames; facing found in {facing}/{arguments.sequences} sequences")
+    print(f"speed      {frames / seconds:7.1f} frames/s (tracking only, this process, one core)")
+
+
+if __name__ == "__main__":
+    main()

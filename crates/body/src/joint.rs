@@ -81,6 +81,20 @@ impl Joint {
         }
     }
 
+    /// The joint's range of motion, degrees: what a person's joint can do (normative active
+    /// ranges, e.g. AAOS, rounded outward): hip −40…+125, knee −10…+150, ankle −50…+35,
+    /// shoulder −60…+180, elbow −5…+150. A tracker keeps its estimates within it; a pose may
+    /// hold more ([`Joint::range`]).
+    pub const fn motion_range(self) -> (f64, f64) {
+        match self {
+            Joint::HipL | Joint::HipR => (-40.0, 125.0),
+            Joint::KneeL | Joint::KneeR => (-10.0, 150.0),
+            Joint::AnkleL | Joint::AnkleR => (-50.0, 35.0),
+            Joint::ShoulderL | Joint::ShoulderR => (-60.0, 180.0),
+            Joint::ElbowL | Joint::ElbowR => (-5.0, 150.0),
+        }
+    }
+
     /// The part the joint turns: the segment below it (the foot for the ankle).
     pub const fn part(self) -> crate::Part {
         use crate::Part;
@@ -129,6 +143,14 @@ mod tests {
             assert_eq!(Joint::from_name(joint.name()), Some(*joint));
         }
         assert_eq!(Joint::from_name("hip"), None);
+    }
+
+    #[test]
+    fn the_range_of_motion_lies_within_the_range_a_pose_may_hold() {
+        for joint in Joint::ALL {
+            let ((lo, hi), (min, max)) = (joint.motion_range(), joint.range());
+            assert!(min <= lo && lo < 0.0 && 0.0 < hi && hi <= max, "{}", joint.name());
+        }
     }
 
     #[test]

@@ -56,7 +56,7 @@ pub fn refine_joint(
     evaluator: &mut Evaluator,
 ) -> Refinement {
     let part = joint.part();
-    let (min, max) = joint.range();
+    let (min, max) = joint.motion_range();
     let facing_sign = projection.facing().sign();
     evaluator.load_parts(projection, &[part]);
     let mut score = evaluator.part(observation, projection, part, (0, 0));

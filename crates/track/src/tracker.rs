@@ -137,7 +137,7 @@ impl Tracker {
             predict_position((history.pose.x, history.pose.y), history.centroid, centroid);
         if let Some(before) = history.before {
             for joint in Joint::ALL {
-                let (min, max) = joint.range();
+                let (min, max) = joint.motion_range();
                 let rate = history.pose.get(joint) - before.get(joint);
                 predicted.set(joint, (history.pose.get(joint) + rate).clamp(min, max));
             }

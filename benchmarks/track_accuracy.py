@@ -83,9 +83,9 @@ def main() -> None:
         seconds += result["seconds"]
         frames += result["frames"]
         facing += result["facing_found"]
-        near_hip = np.mean(result["errors"]["hip_" + result["near"]])
-        print(f"{walker.gait:24} {walker.stature:5.0f} px dir {walker.direction:+d} {scene.width}x{scene.height}: "
-              f"pelvis {np.mean(result['pelvis']):5.2f} px, near hip {near_hip:5.2f}°, "
+        near_joints = " ".join(f"{joint} {np.mean(result['errors'][f'{joint}_' + result['near']]):5.1f}" for joint in JOINTS)
+        print(f"{walker.gait:24} {walker.stature:4.0f} px {walker.direction:+d} {scene.width}x{scene.height}: "
+              f"pelvis {np.mean(result['pelvis']):5.2f} px, near° {near_joints}, "
               f"tracked {result['tracked']:.0%}, facing {'found' if result['facing_found'] else 'WRONG'}")
     print(f"\n{arguments.sequences} sequences × {arguments.frames} frames; mean absolute error (degrees):")
     print(f"{'joint':10} {'near':>7} {'far':>7}")

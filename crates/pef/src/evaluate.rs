@@ -119,11 +119,6 @@ impl Evaluator {
         self.union_fresh = false;
     }
 
-    /// The loaded visible outline of `part`, as probes.
-    pub fn probes(&self, part: Part) -> &[Probe] {
-        &self.probes[part.index()]
-    }
-
     /// The PEF of `part` of the loaded projection, moved by `shift` pixels.
     pub fn part(
         &self,

@@ -49,14 +49,6 @@ impl RegionMatch {
         sums
     }
 
-    /// Matches the union of up to [`PART_COUNT`] regions, each moved by `shift`: every pixel
-    /// counts once however many regions cover it.
-    pub fn of_union(observation: &Observation, regions: &[&Spans], shift: (i64, i64)) -> RegionMatch {
-        let mut runs = Vec::new();
-        union_runs(regions, &mut runs);
-        RegionMatch::of_runs(observation, &runs, shift)
-    }
-
     /// Matches runs `(y, x0, x1)`, each moved by `shift`.
     pub fn of_runs(observation: &Observation, runs: &[(i64, i64, i64)], shift: (i64, i64)) -> RegionMatch {
         let mut sums = RegionMatch::default();
@@ -158,7 +150,9 @@ mod tests {
         let disc =
             |x: f64| Spans::of(&ProjectedCone::new(Point2::new(x, 20.0), Point2::new(x, 20.0), 8.0, 8.0), 40);
         let (a, b) = (disc(25.0), disc(30.0));
-        let union = RegionMatch::of_union(&observation, &[&a, &b], (0, 0));
+        let mut runs = Vec::new();
+        union_runs(&[&a, &b], &mut runs);
+        let union = RegionMatch::of_runs(&observation, &runs, (0, 0));
         let mut expected = 0;
         for y in 0..40 {
             for x in 0..60 {

@@ -31,7 +31,7 @@ def test_the_tracker_initializes_by_itself_and_finds_the_facing(direction):
     shots = list(clean_frames(walker, 8))
     results = list(tracker.track(observation for _, observation in shots))
     assert results[0].status == "initialized"
-    assert all(r.status == "tracked" for r in results[1:])
+    assert all(r.status in ("tracked", "recovered") for r in results[1:])
     assert tracker.direction == direction
     errors = [abs(r.pose.x - shot.pose.x) for r, (shot, _) in zip(results, shots)]
     assert max(errors) < 4.0, errors

@@ -24,7 +24,8 @@ __all__ = ["TrackedFrame", "Tracker"]
 @dataclass(frozen=True)
 class TrackedFrame:
     """One frame's result: its index, the pose (``None`` when no person is seen), how the frame
-    went (``tracked``, ``initialized`` or ``no person``) and the whole-body PEF ``S``."""
+    went (``tracked``, ``initialized``, ``recovered`` or ``no person``) and the whole-body PEF
+    ``S``."""
 
     index: int
     pose: Pose | None

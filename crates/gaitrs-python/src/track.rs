@@ -90,17 +90,11 @@ impl PyTracker {
                     *model = Some(BodyModel::new((bottom - top + 1) as f64, 1.0).map_err(|e| e.to_string())?);
                 }
                 let model = model.clone().expect("set above");
+                let config = TrackConfig::default();
                 *tracker =
-                    Some(Tracker::new(model, &camera, TrackConfig::default()).map_err(|e| e.to_string())?);
+                    Some(Tracker::new(model, &camera, config, key_poses.clone()).map_err(|e| e.to_string())?);
             }
-            let tracker = tracker.as_mut().expect("set above");
-            let step = tracker.step(&observation);
-            let step = if step.status == Status::NoPerson && observation.foreground_area() > 0 {
-                tracker.initialize(key_poses, &observation)
-            } else {
-                step
-            };
-            Ok(Some(step))
+            Ok(Some(tracker.as_mut().expect("set above").step(&observation)))
         });
         let step = result.map_err(invalid)?;
         let Some(step) = step else {
@@ -111,13 +105,15 @@ impl PyTracker {
             Status::Tracked => "tracked",
             Status::Started => "started",
             Status::Initialized => "initialized",
+            Status::Recovered => "recovered",
             Status::NoPerson => "no person",
         };
         self.score = step.score;
         step.pose.map(PyPose::checked).transpose()
     }
 
-    /// How the last frame went: "tracked", "initialized", "no person" (or "not started").
+    /// How the last frame went: "tracked", "initialized", "recovered", "no person" (or "not
+    /// started").
     #[getter]
     fn status(&self) -> &'static str {
         self.status

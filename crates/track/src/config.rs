@@ -21,6 +21,10 @@ pub struct ConfigError {
 /// leaves the near limbs drifting; three let the far leg swap with the near one more often).
 const PASSES_DEFAULT: u32 = 2;
 
+/// The failure threshold: measured with benchmarks/track_accuracy.py, lower is more accurate
+/// and slower; at 0.02 the near knee is 2.9° against 28.6° without recovery.
+const FAILURE_DEFAULT: f64 = 0.02;
+
 /// The constants of the hierarchical search (method.md §5; the paper's Sec. 5). The paper
 /// gives none of their values; ours are stated with each field.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -40,6 +44,9 @@ pub struct TrackConfig {
     /// How many times per frame the whole hierarchy is searched (position, then every joint);
     /// the paper searches it once. Ours: 2.
     pub passes: u32,
+    /// Failure threshold (Sec. 5.3): a tracked frame whose whole-body S exceeds it is
+    /// initialized again from the key poses, and the better of the two kept. Ours: 0.02.
+    pub failure_score: f64,
     /// The pose evaluation function's constants.
     pub pef: PefConfig,
 }
@@ -53,6 +60,7 @@ impl Default for TrackConfig {
             delta: 0.005,
             max_iterations: 8,
             passes: PASSES_DEFAULT,
+            failure_score: FAILURE_DEFAULT,
             pef: PefConfig::default(),
         }
     }
@@ -74,6 +82,7 @@ impl TrackConfig {
         check("delta", self.delta, 0.0, 1.0)?;
         check("max_iterations", f64::from(self.max_iterations), 0.0, 1000.0)?;
         check("passes", f64::from(self.passes), 1.0, 20.0)?;
+        check("failure_score", self.failure_score, 0.0, 1.0)?;
         self.pef.validate().map_err(|_| ConfigError { name: "pef", value: f64::NAN, min: 0.0, max: 0.0 })
     }
 }

@@ -17,6 +17,8 @@ pub enum Status {
     Started,
     /// Initialized from the key poses (Sec. 5.3).
     Initialized,
+    /// Tracking failed (S above the failure threshold); initialized again, which fitted better.
+    Recovered,
     /// No foreground in the frame.
     NoPerson,
 }
@@ -55,6 +57,7 @@ fn chains(facing: Facing) -> [&'static [Joint]; 4] {
 #[derive(Debug, Clone)]
 pub struct Tracker {
     model: BodyModel,
+    key_poses: Vec<[f64; JOINT_COUNT]>,
     config: TrackConfig,
     facing: Facing,
     projection: Projection,
@@ -63,12 +66,19 @@ pub struct Tracker {
 }
 
 impl Tracker {
-    /// A tracker for `model` seen by `camera`.
-    pub fn new(model: BodyModel, camera: &Camera, config: TrackConfig) -> Result<Tracker, ConfigError> {
+    /// A tracker for `model` seen by `camera`, initializing from `key_poses` (angles in
+    /// [`Joint::ALL`] order).
+    pub fn new(
+        model: BodyModel,
+        camera: &Camera,
+        config: TrackConfig,
+        key_poses: Vec<[f64; JOINT_COUNT]>,
+    ) -> Result<Tracker, ConfigError> {
         config.validate()?;
         let evaluator = Evaluator::new(config.pef).expect("validated with the config");
         Ok(Tracker {
             model,
+            key_poses,
             config,
             facing: Facing::Right,
             projection: Projection::new(camera),
@@ -96,7 +106,7 @@ impl Tracker {
     /// Initializes from `key_poses` (Sec. 5.3): each is placed at the foreground's centroid,
     /// standing on its lowest row, in both facings; the one with the least whole-body S is
     /// refined by the hierarchical search and becomes the first tracked frame.
-    pub fn initialize(&mut self, key_poses: &[[f64; JOINT_COUNT]], observation: &Observation) -> Step {
+    pub fn initialize(&mut self, observation: &Observation) -> Step {
         let (Some(centroid), Some((_, bottom))) =
             (observation.foreground_centroid(), observation.foreground_rows())
         else {
@@ -106,7 +116,7 @@ impl Tracker {
         let camera = *self.projection.camera();
         let mut best: Option<(f64, Pose, Facing)> = None;
         for facing in Facing::BOTH {
-            for angles in key_poses {
+            for angles in &self.key_poses {
                 let mut pose = Pose { x: centroid.0, y: 0.0, angles: *angles };
                 pose.y = floor::pose_y_on_floor(&self.model, &pose, &camera, bottom as f64);
                 self.projection.draw(&self.model, &pose, facing);
@@ -126,12 +136,32 @@ impl Tracker {
     }
 
     /// Tracks the next frame: Eq. (8) and (9) predict, the position is searched and each joint
-    /// refined. Without a started track it reports no pose.
+    /// refined. The first frame with a person, and a frame whose S passes the failure
+    /// threshold, are initialized from the key poses (for a failure, only if that fits better).
     pub fn step(&mut self, observation: &Observation) -> Step {
-        let (Some(history), Some(centroid)) = (self.history, observation.foreground_centroid()) else {
+        let Some(centroid) = observation.foreground_centroid() else {
             self.history = None;
             return Step { pose: None, score: None, status: Status::NoPerson };
         };
+        let Some(history) = self.history else {
+            return self.initialize(observation);
+        };
+        let tracked = self.track(history, centroid, observation);
+        if tracked.score.is_some_and(|s| s <= self.config.failure_score) {
+            return tracked;
+        }
+        let (facing, kept) = (self.facing, self.history);
+        let recovered = self.initialize(observation);
+        if recovered.score < tracked.score {
+            Step { status: Status::Recovered, ..recovered }
+        } else {
+            (self.facing, self.history) = (facing, kept);
+            tracked
+        }
+    }
+
+    /// One frame tracked from `history`.
+    fn track(&mut self, history: History, centroid: (f64, f64), observation: &Observation) -> Step {
         let mut predicted = history.pose;
         (predicted.x, predicted.y) =
             predict_position((history.pose.x, history.pose.y), history.centroid, centroid);

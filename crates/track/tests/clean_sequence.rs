@@ -46,14 +46,16 @@ fn observe(model: &BodyModel, pose: &Pose, camera: &Camera, facing: Facing) -> O
 fn track(facing: Facing) -> (f64, [f64; 10], usize) {
     let (model, camera) = (BodyModel::new(180.0, 1.0).unwrap(), Camera::new(W, H).unwrap());
     let truth = walk(&model, &camera, facing, 36);
-    let mut tracker = Tracker::new(model.clone(), &camera, TrackConfig::default()).unwrap();
+    let mut tracker = Tracker::new(model.clone(), &camera, TrackConfig::default(), key_poses()).unwrap();
     let (mut pelvis, mut joints, mut tracked) = (0.0, [0.0; 10], 0);
     for (i, true_pose) in truth.iter().enumerate() {
         let observation = observe(&model, true_pose, &camera, facing);
         let step =
             if i == 0 { tracker.start(*true_pose, facing, &observation) } else { tracker.step(&observation) };
         let pose = step.pose.expect("a person in every frame");
-        tracked += usize::from(step.status == if i == 0 { Status::Started } else { Status::Tracked });
+        let expected: &[Status] =
+            if i == 0 { &[Status::Started] } else { &[Status::Tracked, Status::Recovered] };
+        tracked += usize::from(expected.contains(&step.status));
         pelvis += ((pose.x - true_pose.x).powi(2) + (pose.y - true_pose.y).powi(2)).sqrt();
         for joint in Joint::ALL {
             joints[joint.index()] += (pose.get(joint) - true_pose.get(joint)).abs();
@@ -63,18 +65,20 @@ fn track(facing: Facing) -> (f64, [f64; 10], usize) {
     (pelvis / n, joints.map(|e| e / n), tracked)
 }
 
-/// Started from the truth, the tracker keeps the pelvis and the near hip over a walking
-/// cycle. (The rest drift: the work of the tracker's issue goes on; see the README.)
+/// Started from the truth, the tracker follows a walking cycle: every joint within 5° on
+/// average (near and far, legs and arms; measured 0.7–4.4°) and the pelvis within 1.2 px.
 #[test]
-fn the_pelvis_and_the_near_hip_are_followed_over_a_cycle() {
+fn a_walker_is_followed_over_a_cycle() {
     let (pelvis, joints, tracked) = track(Facing::Right);
     for joint in Joint::ALL {
         eprintln!("{:12} {:.2}°", joint.name(), joints[joint.index()]);
     }
     eprintln!("pelvis {pelvis:.2} px, tracked {tracked}");
     assert_eq!(tracked, 36);
-    assert!(pelvis < 2.5, "pelvis error {pelvis:.2} px");
-    assert!(joints[Joint::HipR.index()] < 2.5, "near hip error {:.2}°", joints[Joint::HipR.index()]);
+    assert!(pelvis < 1.2, "pelvis error {pelvis:.2} px");
+    for joint in Joint::ALL {
+        assert!(joints[joint.index()] < 5.0, "{} error {:.2}°", joint.name(), joints[joint.index()]);
+    }
 }
 
 /// Algorithm 1 alone: each near-leg joint of a clean frame, turned 6° off the truth either way,
@@ -114,8 +118,9 @@ fn initialization_finds_the_facing_and_the_pose() {
         for frame in [3, 10, 17] {
             let truth = walk(&model, &camera, facing, 20)[frame];
             let observation = observe(&model, &truth, &camera, facing);
-            let mut tracker = Tracker::new(model.clone(), &camera, TrackConfig::default()).unwrap();
-            let step = tracker.initialize(&key_poses(), &observation);
+            let mut tracker =
+                Tracker::new(model.clone(), &camera, TrackConfig::default(), key_poses()).unwrap();
+            let step = tracker.step(&observation);
             let pose = step.pose.unwrap();
             assert_eq!(step.status, Status::Initialized);
             assert_eq!(tracker.facing(), facing, "frame {frame}");

@@ -58,3 +58,28 @@ def test_bad_frames_are_refused():
         tracker.step(np.zeros((10, 10), np.float32), np.zeros((10, 10), np.uint8))
     with pytest.raises(InvalidInputError, match="edges is"):
         tracker.step(np.zeros((10, 10), np.uint8), np.zeros((10, 11), np.uint8))
+
+
+def test_a_pickled_tracker_continues_exactly_as_the_original():
+    import pickle
+
+    walker = synth.Walker(stature=160)
+    frames = [observation for _, observation in clean_frames(walker, 10)]
+    tracker = Tracker(model=gaitrs.BodyModel(160))
+    for mask, edges in frames[:5]:
+        tracker.step(mask, edges)
+    copy = pickle.loads(pickle.dumps(tracker))
+    assert copy.direction == tracker.direction and copy.score == tracker.score
+    for mask, edges in frames[5:]:
+        assert copy.step(mask, edges) == tracker.step(mask, edges)
+        assert copy.status == tracker.status
+
+
+def test_a_tracker_pickled_before_its_first_frame_starts_like_a_new_one():
+    import pickle
+
+    walker = synth.Walker(stature=160)
+    (mask, edges), = [observation for _, observation in clean_frames(walker, 1)]
+    fresh, copy = Tracker(), pickle.loads(pickle.dumps(Tracker()))
+    assert copy.step(mask, edges) == fresh.step(mask, edges)
+    assert copy.status == "initialized"

@@ -1,21 +1,41 @@
 //! `Tracker`: the hierarchical search frame by frame, from Python.
 
-use gaitrs_body::{BodyModel, Camera, JOINT_COUNT};
+use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Pose};
 use gaitrs_pef::Observation;
-use gaitrs_track::{Status, TrackConfig, Tracker};
+use gaitrs_track::{History, Status, TrackConfig, Tracker};
 use pyo3::prelude::*;
+use pyo3::types::PyTuple;
 
 use crate::errors::{body_error, invalid, pef_error};
 use crate::image::Image;
 use crate::model::{PyBodyModel, PyCamera};
 use crate::pose::PyPose;
 
+/// A pickled tracker's state: last status, score, facing and history (pose, pose before, as
+/// `[x, y, ten angles]`, and the foreground centroid).
+type State = (String, Option<f64>, Option<i64>, Option<(Vec<f64>, Option<Vec<f64>>, (f64, f64))>);
+
+/// A pose as `[x, y, ten angles]`.
+fn to_fields(pose: &Pose) -> Vec<f64> {
+    [pose.x, pose.y].into_iter().chain(pose.angles).collect()
+}
+
+/// A pose from `[x, y, ten angles]`, validated.
+fn from_fields(fields: &[f64]) -> PyResult<Pose> {
+    let angles = <[f64; JOINT_COUNT]>::try_from(fields.get(2..).unwrap_or_default())
+        .map_err(|_| invalid(format!("a pickled pose has 12 numbers, got {}", fields.len())))?;
+    Ok(PyPose::checked(Pose { x: fields[0], y: fields[1], angles })?.inner)
+}
+
+/// The status names, as Python sees them.
+const STATUSES: [&str; 6] = ["not started", "tracked", "started", "initialized", "recovered", "no person"];
+
 /// Tracks one walker through frames of (mask, edges), uint8 `H × W` each.
 ///
 /// `key_poses` are the six poses to initialize from (rows of ten angles in the contract's
 /// order; `gaitrs.key_poses.as_array()`). Without `model`, the stature is taken from the first
 /// frame's silhouette height; without `camera`, a default camera for the frame's size.
-#[pyclass(name = "_Tracker", module = "gaitrs")]
+#[pyclass(name = "_Tracker", module = "gaitrs._native")]
 pub struct PyTracker {
     key_poses: Vec<[f64; JOINT_COUNT]>,
     model: Option<BodyModel>,
@@ -135,5 +155,43 @@ impl PyTracker {
     #[getter]
     fn direction(&self) -> Option<i64> {
         self.tracker.as_ref().filter(|_| self.score.is_some()).map(|t| t.facing().direction())
+    }
+
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>, State)> {
+        let this = slf.borrow();
+        let key_poses: Vec<Vec<f64>> = this.key_poses.iter().map(|row| row.to_vec()).collect();
+        let model = this.model.clone().map(|inner| PyBodyModel { inner });
+        let camera = this.camera.map(|inner| PyCamera { inner });
+        let args = (key_poses, model, camera).into_pyobject(slf.py())?;
+        let (facing, history) = match this.tracker.as_ref().map(Tracker::state) {
+            Some((facing, history)) => (Some(facing.direction()), history),
+            None => (None, None),
+        };
+        let history = history.map(|h| (to_fields(&h.pose), h.before.as_ref().map(to_fields), h.centroid));
+        let state = (this.status.to_string(), this.score, facing, history);
+        Ok((slf.get_type().into_any(), args, state))
+    }
+
+    fn __setstate__(&mut self, state: State) -> PyResult<()> {
+        let (status, score, facing, history) = state;
+        self.status = STATUSES
+            .into_iter()
+            .find(|known| *known == status)
+            .ok_or_else(|| invalid(format!("unknown tracker status {status:?}")))?;
+        self.score = score;
+        if let (Some(direction), Some(model), Some(camera)) = (facing, self.model.clone(), self.camera) {
+            let facing = Facing::from_direction(direction).map_err(body_error)?;
+            let history = history
+                .map(|(pose, before, centroid)| -> PyResult<History> {
+                    let before = before.as_deref().map(from_fields).transpose()?;
+                    Ok(History { pose: from_fields(&pose)?, before, centroid })
+                })
+                .transpose()?;
+            let mut tracker = Tracker::new(model, &camera, TrackConfig::default(), self.key_poses.clone())
+                .map_err(|e| invalid(e.to_string()))?;
+            tracker.restore(facing, history);
+            self.tracker = Some(tracker);
+        }
+        Ok(())
     }
 }

@@ -9,4 +9,4 @@ pub mod refine;
 mod tracker;
 
 pub use config::{ConfigError, TrackConfig};
-pub use tracker::{Status, Step, Tracker};
+pub use tracker::{History, Status, Step, Tracker};

@@ -35,11 +35,14 @@ pub struct Step {
 }
 
 /// The last tracked frames: what Eq. (8) and (9) predict from.
-#[derive(Debug, Clone, Copy)]
-struct History {
-    pose: Pose,
-    before: Option<Pose>,
-    centroid: (f64, f64),
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct History {
+    /// The last frame's pose.
+    pub pose: Pose,
+    /// The frame before's, if it was tracked too.
+    pub before: Option<Pose>,
+    /// The last frame's foreground centroid.
+    pub centroid: (f64, f64),
 }
 
 /// The refinement order: each chain from the root, near leg, far leg, near arm, far arm.
@@ -90,6 +93,17 @@ impl Tracker {
     /// The walker's facing.
     pub fn facing(&self) -> Facing {
         self.facing
+    }
+
+    /// What the next frame is predicted from: the facing and the last frames, `None` when the
+    /// next frame will be initialized. With [`Tracker::restore`] a long job can be split.
+    pub fn state(&self) -> (Facing, Option<History>) {
+        (self.facing, self.history)
+    }
+
+    /// Continues from a [`Tracker::state`].
+    pub fn restore(&mut self, facing: Facing, history: Option<History>) {
+        (self.facing, self.history) = (facing, history);
     }
 
     /// Starts from a known pose and facing in `observation`: refines it and takes it as the

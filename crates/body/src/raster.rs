@@ -44,11 +44,17 @@ impl Spans {
         let first = ceil(y_min.max(-2.0)).max(-1);
         let last = floor(y_max.min(height as f64 + 1.0)).min(height as i64);
         self.y0 = first;
+        self.bounds = None;
         for y in first..=last {
             let run = cone.row_span(y as f64).map_or(EMPTY, |(l, r)| (ceil(l), floor(r)));
             self.runs.push(run);
+            if run.0 <= run.1 {
+                self.bounds = Some(match self.bounds {
+                    None => ((y, y), run),
+                    Some(((top, _), (left, right))) => ((top, y), (left.min(run.0), right.max(run.1))),
+                });
+            }
         }
-        self.bounds = self.measure_bounds();
     }
 
     /// The pixels of `cone`, in a new buffer.
@@ -124,17 +130,6 @@ impl Spans {
     /// `None` when it holds no pixel.
     pub fn bounds(&self) -> Option<((i64, i64), (i64, i64))> {
         self.bounds
-    }
-
-    /// The bounds of the rasterized runs.
-    fn measure_bounds(&self) -> Option<((i64, i64), (i64, i64))> {
-        let mut rows = self.rows().filter(|(_, (x0, x1))| x0 <= x1);
-        let (first, run) = rows.next()?;
-        let (mut last, mut left, mut right) = (first, run.0, run.1);
-        for (y, (x0, x1)) in rows {
-            (last, left, right) = (y, left.min(x0), right.max(x1));
-        }
-        Some(((first, last), (left, right)))
     }
 }
 

@@ -4,7 +4,8 @@ Renders sequences with gaitrs.synth (both directions, statures 100–250 px, 352
 384×288, several real gaits, sensor noise), observes each frame by its true silhouette and the
 Sobel edges of the masked frame (the video pipeline's own segmentation comes with its issue),
 tracks them with gaitrs.Tracker initialized by itself, and prints per-joint mean absolute error,
-near and far side apart, the pelvis error, the fraction of frames tracked and frames per second.
+near and far side apart, the pelvis error, the fraction of frames tracked, frames per second and
+PEF evaluations per frame.
 
     python benchmarks/track_accuracy.py [--sequences 12] [--frames 60]
 """
@@ -62,6 +63,7 @@ def run(walker: synth.Walker, scene: synth.Scene, frames: int) -> dict:
             errors[name].append(abs(getattr(result.pose, name) - getattr(shot.pose, name)))
     tracked = sum(r.pose is not None for r in results) / len(results)
     return {"errors": errors, "pelvis": pelvis, "tracked": tracked, "seconds": elapsed, "frames": len(results),
+            "evaluations": tracker.evaluations,
             "near": "r" if walker.direction > 0 else "l", "facing_found": tracker.direction == walker.direction}
 
 
@@ -72,7 +74,7 @@ def main() -> None:
     arguments = parser.parse_args()
     near = {joint: [] for joint in JOINTS}
     far = {joint: [] for joint in JOINTS}
-    pelvis, tracked, seconds, frames, facing = [], [], 0.0, 0, 0
+    pelvis, tracked, seconds, frames, facing, evaluations = [], [], 0.0, 0, 0, 0
     for walker, scene in sequences(arguments.sequences):
         result = run(walker, scene, arguments.frames)
         for joint in JOINTS:
@@ -82,6 +84,7 @@ def main() -> None:
         tracked.append(result["tracked"])
         seconds += result["seconds"]
         frames += result["frames"]
+        evaluations += result["evaluations"]
         facing += result["facing_found"]
         near_joints = " ".join(f"{joint} {np.mean(result['errors'][f'{joint}_' + result['near']]):5.1f}" for joint in JOINTS)
         print(f"{walker.gait:24} {walker.stature:4.0f} px {walker.direction:+d} {scene.width}x{scene.height}: "
@@ -94,6 +97,7 @@ def main() -> None:
     print(f"pelvis     {np.mean(pelvis):7.2f} px")
     print(f"tracked    {np.mean(tracked):7.1%} of frames; facing found in {facing}/{arguments.sequences} sequences")
     print(f"speed      {frames / seconds:7.1f} frames/s (tracking only, this process, one core)")
+    print(f"PEF        {evaluations / frames:7.1f} evaluations per frame (a part or the whole body scored)")
 
 
 if __name__ == "__main__":

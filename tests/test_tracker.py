@@ -83,3 +83,16 @@ def test_a_tracker_pickled_before_its_first_frame_starts_like_a_new_one():
     fresh, copy = Tracker(), pickle.loads(pickle.dumps(Tracker()))
     assert copy.step(mask, edges) == fresh.step(mask, edges)
     assert copy.status == "initialized"
+
+
+def test_the_pef_evaluations_are_counted():
+    walker = synth.Walker(stature=160)
+    tracker = Tracker(model=gaitrs.BodyModel(160))
+    assert tracker.evaluations == 0
+    counts = []
+    for _, (mask, edges) in clean_frames(walker, 3):
+        tracker.step(mask, edges)
+        counts.append(tracker.evaluations)
+    # Initialization alone scores 12 candidates and then searches a 7x7 window twice.
+    assert counts[0] > 12 + 2 * 49
+    assert counts[0] < counts[1] < counts[2]

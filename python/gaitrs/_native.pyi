@@ -165,3 +165,4 @@ class _Tracker:
     score: float | None
     model: BodyModel | None
     direction: int | None
+    evaluations: int

@@ -64,6 +64,11 @@ class Tracker:
         return self._native.direction
 
     @property
+    def evaluations(self) -> int:
+        """How many times the PEF has scored a part or the whole body so far."""
+        return self._native.evaluations
+
+    @property
     def model(self) -> BodyModel | None:
         """The body model in use."""
         return self._native.model

@@ -139,6 +139,12 @@ impl PyTracker {
         self.status
     }
 
+    /// How many times the PEF has scored a part or the whole body so far.
+    #[getter]
+    fn evaluations(&self) -> u64 {
+        self.tracker.as_ref().map_or(0, Tracker::evaluations)
+    }
+
     /// The last frame's whole-body S, `None` without a pose.
     #[getter]
     fn score(&self) -> Option<f64> {

@@ -1,6 +1,8 @@
 //! The pose evaluation function, Eq. (6)–(7): boundary and region matching combined, for each
 //! part and for the whole body.
 
+use std::sync::atomic::{AtomicU64, Ordering};
+
 use gaitrs_body::{BoundaryPixel, Outlines, PART_COUNT, Part, Projection};
 use nalgebra::Vector2;
 
@@ -64,7 +66,7 @@ pub struct Evaluation {
 /// Evaluates projections of the body against an observation, holding the visible outlines of
 /// the projection last loaded so that it can be scored many times (shifted, for the global
 /// position search) without projecting it again.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct Evaluator {
     config: PefConfig,
     /// Scratch for the visible outlines.
@@ -76,6 +78,8 @@ pub struct Evaluator {
     /// The union of the parts' regions as runs, and whether it is that of the loaded parts.
     union: Vec<(i64, i64, i64)>,
     union_fresh: bool,
+    /// How many part and body scores have been computed.
+    evaluations: AtomicU64,
 }
 
 impl Evaluator {
@@ -89,12 +93,18 @@ impl Evaluator {
             probes: Default::default(),
             union: Vec::new(),
             union_fresh: false,
+            evaluations: AtomicU64::new(0),
         })
     }
 
     /// The configuration.
     pub fn config(&self) -> &PefConfig {
         &self.config
+    }
+
+    /// How many times a part or the whole body has been scored by this evaluator.
+    pub fn evaluations(&self) -> u64 {
+        self.evaluations.load(Ordering::Relaxed)
     }
 
     /// Takes the visible outlines of every part of `projection`.
@@ -127,6 +137,7 @@ impl Evaluator {
         part: Part,
         shift: (i64, i64),
     ) -> Score {
+        self.evaluations.fetch_add(1, Ordering::Relaxed);
         let boundary = BoundaryMatch::of(observation, &self.probes[part.index()], shift, &self.config);
         let region = RegionMatch::of(observation, projection.part(part).region(), shift);
         Score::combine(&boundary, &region, self.config.alpha(part.limb_class()), &self.config)
@@ -136,6 +147,7 @@ impl Evaluator {
     /// visible outline pixel, and the union of the parts' regions (merged once per load, so
     /// that scoring the same projection at many shifts costs only the look-ups).
     pub fn body(&mut self, observation: &Observation, projection: &Projection, shift: (i64, i64)) -> Score {
+        self.evaluations.fetch_add(1, Ordering::Relaxed);
         let mut boundary = BoundaryMatch::default();
         for probes in &self.probes {
             boundary.add(observation, probes, shift, &self.config);

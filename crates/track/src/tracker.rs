@@ -57,7 +57,7 @@ fn chains(facing: Facing) -> [&'static [Joint]; 4] {
 }
 
 /// Tracks one walker through a sequence of observations.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct Tracker {
     model: BodyModel,
     key_poses: Vec<[f64; JOINT_COUNT]>,
@@ -93,6 +93,11 @@ impl Tracker {
     /// The walker's facing.
     pub fn facing(&self) -> Facing {
         self.facing
+    }
+
+    /// How many times the PEF has scored a part or the whole body for this tracker.
+    pub fn evaluations(&self) -> u64 {
+        self.evaluator.evaluations()
     }
 
     /// What the next frame is predicted from: the facing and the last frames, `None` when the

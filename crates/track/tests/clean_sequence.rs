@@ -137,3 +137,46 @@ fn initialization_finds_the_facing_and_the_pose() {
         }
     }
 }
+
+/// Started from a wrong pose (the legs exchanged, the arms 25° off, 6 px away), the tracker finds
+/// the walker again at once: its S passes the failure threshold, the key poses fit better, and
+/// from the next frame on the near hip stays within 5°, the pelvis within 2 px, and the near
+/// leg's joints average under 6° (measured: a single frame's knee swings off and back).
+#[test]
+fn a_wrong_initial_pose_is_recovered() {
+    let facing = Facing::Right;
+    let (model, camera) = (BodyModel::new(180.0, 1.0).unwrap(), Camera::new(W, H).unwrap());
+    let truth = walk(&model, &camera, facing, 16);
+    let mut wrong = truth[0];
+    for (l, r) in [(Joint::HipL, Joint::HipR), (Joint::KneeL, Joint::KneeR), (Joint::AnkleL, Joint::AnkleR)] {
+        wrong.set(l, truth[0].get(r));
+        wrong.set(r, truth[0].get(l));
+    }
+    for arm in [Joint::ShoulderL, Joint::ShoulderR] {
+        wrong.set(arm, truth[0].get(arm) + 25.0);
+    }
+    wrong.x += 6.0;
+    let mut tracker = Tracker::new(model.clone(), &camera, TrackConfig::default(), key_poses()).unwrap();
+    let near_leg = [Joint::HipR, Joint::KneeR, Joint::AnkleR];
+    let mut errors = [0.0; 3];
+    for (i, true_pose) in truth.iter().enumerate() {
+        let observation = observe(&model, true_pose, &camera, facing);
+        let step =
+            if i == 0 { tracker.start(wrong, facing, &observation) } else { tracker.step(&observation) };
+        let pose = step.pose.unwrap();
+        if i == 1 {
+            assert_eq!(step.status, Status::Recovered);
+        }
+        if i >= 1 {
+            let hip = (pose.get(Joint::HipR) - true_pose.get(Joint::HipR)).abs();
+            assert!(hip < 5.0, "frame {i}: near hip off by {hip:.1}°");
+            assert!((pose.x - true_pose.x).hypot(pose.y - true_pose.y) < 2.0, "frame {i}: pelvis");
+            for (error, joint) in errors.iter_mut().zip(near_leg) {
+                *error += (pose.get(joint) - true_pose.get(joint)).abs() / (truth.len() - 1) as f64;
+            }
+        }
+    }
+    for (error, joint) in errors.iter().zip(near_leg) {
+        assert!(*error < 6.0, "{} off by {error:.1}° on average", joint.name());
+    }
+}

@@ -96,3 +96,20 @@ def test_the_pef_evaluations_are_counted():
     # Initialization alone scores 12 candidates and then searches a 7x7 window twice.
     assert counts[0] > 12 + 2 * 49
     assert counts[0] < counts[1] < counts[2]
+
+
+def test_track_estimates_the_stature_over_the_first_frames():
+    walker = synth.Walker(stature=170, gait="rajagopal")
+    tracker = Tracker()
+    results = list(tracker.track(observation for _, observation in clean_frames(walker, 30)))
+    assert len(results) == 30 and results[0].status == "initialized"
+    assert tracker.model.stature == pytest.approx(170, rel=0.015)
+
+
+def test_silhouette_height_ignores_a_person_cut_by_the_image():
+    mask = np.zeros((50, 20), np.uint8)
+    mask[10:40, 5:8] = 1
+    assert gaitrs.tracking.silhouette_height(mask) == 30
+    mask[0:5, 5] = 1
+    assert gaitrs.tracking.silhouette_height(mask) is None
+    assert gaitrs.tracking.silhouette_height(np.zeros((5, 5), np.uint8)) is None

@@ -9,6 +9,7 @@ A tracker pickles, so a long job can be split. Its measured accuracy is in the R
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 
@@ -17,7 +18,20 @@ import numpy as np
 from gaitrs import key_poses
 from gaitrs._native import BodyModel, Camera, Pose, _Tracker
 
-__all__ = ["TrackedFrame", "Tracker"]
+__all__ = ["STATURE_FRAMES", "TrackedFrame", "Tracker", "silhouette_height"]
+
+STATURE_FRAMES = 25
+"""How many first frames :meth:`Tracker.track` reads to estimate the stature: about one gait
+cycle at 25 frames/s, over which a walker's silhouette height varies by about ±2 %."""
+
+
+def silhouette_height(mask: np.ndarray) -> int | None:
+    """Rows from the silhouette's top to its bottom, ``None`` when it is empty or touches the
+    image's top or bottom edge (a person partly out of view)."""
+    rows = np.flatnonzero(np.asarray(mask).any(axis=1))
+    if rows.size == 0 or rows[0] == 0 or rows[-1] == mask.shape[0] - 1:
+        return None
+    return int(rows[-1] - rows[0] + 1)
 
 
 @dataclass(frozen=True)
@@ -36,13 +50,16 @@ class Tracker:
     """Tracks one walker through frames of (mask, edges), uint8 ``H × W`` arrays.
 
     Args:
-        model: the walker's body model; ``None`` takes the stature from the first frame's
-            silhouette height.
+        model: the walker's body model; ``None`` estimates the stature from the silhouettes:
+            :meth:`track` takes the median height over the first :data:`STATURE_FRAMES` frames
+            that show the whole person, :meth:`step` the first frame's.
         camera: the camera; ``None`` makes a default one for the frames' size.
     """
 
     def __init__(self, model: BodyModel | None = None, camera: Camera | None = None) -> None:
-        self._native = _Tracker(np.asarray(key_poses.as_array(), dtype=float).tolist(), model, camera)
+        self._key_poses = np.asarray(key_poses.as_array(), dtype=float).tolist()
+        self._camera = camera
+        self._native = _Tracker(self._key_poses, model, camera)
 
     def step(self, mask: np.ndarray, edges: np.ndarray) -> Pose | None:
         """Track one frame; the pose, or ``None`` when no person is seen."""
@@ -75,6 +92,14 @@ class Tracker:
 
     def track(self, frames: Iterable[tuple[np.ndarray, np.ndarray]]) -> Iterator[TrackedFrame]:
         """Track every (mask, edges) of ``frames``, yielding a :class:`TrackedFrame` each."""
-        for index, (mask, edges) in enumerate(frames):
+        frames = iter(frames)
+        first: list[tuple[np.ndarray, np.ndarray]] = []
+        if self._native.model is None:
+            first = list(itertools.islice(frames, STATURE_FRAMES))
+            heights = [h for mask, _ in first if (h := silhouette_height(mask)) is not None]
+            if heights:
+                model = BodyModel(float(np.median(heights)))
+                self._native = _Tracker(self._key_poses, model, self._camera)
+        for index, (mask, edges) in enumerate(itertools.chain(first, frames)):
             pose = self.step(mask, edges)
             yield TrackedFrame(index, pose, self.status, self.score)

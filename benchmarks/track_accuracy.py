@@ -4,8 +4,8 @@ Renders sequences with gaitrs.synth (both directions, statures 100–250 px, 352
 384×288, several real gaits, sensor noise), observes each frame by its true silhouette and the
 Sobel edges of the masked frame (the video pipeline's own segmentation comes with its issue),
 tracks them with gaitrs.Tracker initialized by itself, and prints per-joint mean absolute error,
-near and far side apart, the pelvis error, the fraction of frames tracked, frames per second and
-PEF evaluations per frame.
+near and far side apart, the pelvis error, the fraction of frames tracked (of those where some of
+the walker is in view), frames per second and PEF evaluations per frame.
 
     python benchmarks/track_accuracy.py [--sequences 12] [--frames 60]
 """
@@ -61,7 +61,8 @@ def run(walker: synth.Walker, scene: synth.Scene, frames: int) -> dict:
         pelvis.append(np.hypot(result.pose.x - shot.pose.x, result.pose.y - shot.pose.y))
         for name in gaitrs.JOINT_NAMES:
             errors[name].append(abs(getattr(result.pose, name) - getattr(shot.pose, name)))
-    tracked = sum(r.pose is not None for r in results) / len(results)
+    present = [r for shot, r in zip(shots, results) if shot.status != "outside"]
+    tracked = sum(r.pose is not None for r in present) / len(present)
     return {"errors": errors, "pelvis": pelvis, "tracked": tracked, "seconds": elapsed, "frames": len(results),
             "evaluations": tracker.evaluations,
             "near": "r" if walker.direction > 0 else "l", "facing_found": tracker.direction == walker.direction}

@@ -5,7 +5,8 @@ Renders sequences with gaitrs.synth (both directions, statures 100–250 px, 352
 Sobel edges of the masked frame (the video pipeline's own segmentation comes with its issue),
 tracks them with gaitrs.Tracker initialized by itself, and prints per-joint mean absolute error,
 near and far side apart, the pelvis error, the fraction of frames tracked (of those where some of
-the walker is in view), frames per second and PEF evaluations per frame.
+the walker is in view), how often the facing found is the true one, frames per second and PEF
+evaluations per frame.
 
     python benchmarks/track_accuracy.py [--sequences 12] [--frames 60]
 """
@@ -51,7 +52,10 @@ def run(walker: synth.Walker, scene: synth.Scene, frames: int) -> dict:
     observations = [(shot.mask, sobel_edges(shot.image, shot.mask)) for shot in shots]
     tracker = gaitrs.Tracker(model=gaitrs.BodyModel(walker.stature), camera=scene.camera())
     start = time.perf_counter()
-    results = list(tracker.track(observations))
+    results, facings = [], []
+    for result in tracker.track(observations):
+        results.append(result)
+        facings.append(tracker.direction)
     elapsed = time.perf_counter() - start
     errors: dict[str, list[float]] = {name: [] for name in gaitrs.JOINT_NAMES}
     pelvis = []
@@ -65,7 +69,8 @@ def run(walker: synth.Walker, scene: synth.Scene, frames: int) -> dict:
     tracked = sum(r.pose is not None for r in present) / len(present)
     return {"errors": errors, "pelvis": pelvis, "tracked": tracked, "seconds": elapsed, "frames": len(results),
             "evaluations": tracker.evaluations,
-            "near": "r" if walker.direction > 0 else "l", "facing_found": tracker.direction == walker.direction}
+            "near": "r" if walker.direction > 0 else "l",
+            "facing": np.mean([f == walker.direction for f, r in zip(facings, results) if r.pose is not None])}
 
 
 def main() -> None:
@@ -75,7 +80,7 @@ def main() -> None:
     arguments = parser.parse_args()
     near = {joint: [] for joint in JOINTS}
     far = {joint: [] for joint in JOINTS}
-    pelvis, tracked, seconds, frames, facing, evaluations = [], [], 0.0, 0, 0, 0
+    pelvis, tracked, seconds, frames, facing, evaluations = [], [], 0.0, 0, [], 0
     for walker, scene in sequences(arguments.sequences):
         result = run(walker, scene, arguments.frames)
         for joint in JOINTS:
@@ -86,17 +91,18 @@ def main() -> None:
         seconds += result["seconds"]
         frames += result["frames"]
         evaluations += result["evaluations"]
-        facing += result["facing_found"]
+        facing.append(result["facing"])
         near_joints = " ".join(f"{joint} {np.mean(result['errors'][f'{joint}_' + result['near']]):5.1f}" for joint in JOINTS)
         print(f"{walker.gait:24} {walker.stature:4.0f} px {walker.direction:+d} {scene.width}x{scene.height}: "
               f"pelvis {np.mean(result['pelvis']):5.2f} px, near° {near_joints}, "
-              f"tracked {result['tracked']:.0%}, facing {'found' if result['facing_found'] else 'WRONG'}")
+              f"tracked {result['tracked']:.0%}, facing right in {result['facing']:.0%}")
     print(f"\n{arguments.sequences} sequences × {arguments.frames} frames; mean absolute error (degrees):")
     print(f"{'joint':10} {'near':>7} {'far':>7}")
     for joint in JOINTS:
         print(f"{joint:10} {np.mean(near[joint]):7.2f} {np.mean(far[joint]):7.2f}")
     print(f"pelvis     {np.mean(pelvis):7.2f} px")
-    print(f"tracked    {np.mean(tracked):7.1%} of frames; facing found in {facing}/{arguments.sequences} sequences")
+    print(f"tracked    {np.mean(tracked):7.1%} of frames with the walker in view; "
+          f"facing right in {np.mean(facing):.1%} of tracked frames")
     print(f"speed      {frames / seconds:7.1f} frames/s (tracking only, this process, one core)")
     print(f"PEF        {evaluations / frames:7.1f} evaluations per frame (a part or the whole body scored)")
 

@@ -101,11 +101,14 @@ impl Spans {
         mut visit: impl FnMut(i64, &[(i64, i64)]),
     ) {
         let (w, h) = (width as i64, height as i64);
-        for (y, (x0, x1)) in self.rows() {
+        let runs = &self.runs;
+        for (i, &(x0, x1)) in runs.iter().enumerate() {
+            let y = self.y0 + i as i64;
             if y < 0 || y >= h || x0 > x1 {
                 continue;
             }
-            let (above, below) = (self.run(y - 1), self.run(y + 1));
+            let above = if i > 0 { runs[i - 1] } else { EMPTY };
+            let below = runs.get(i + 1).copied().unwrap_or(EMPTY);
             // Interior pixels have both horizontal neighbours and both vertical ones inside.
             let inner0 = (x0 + 1).max(above.0).max(below.0);
             let inner1 = (x1 - 1).min(above.1).min(below.1);

@@ -18,6 +18,8 @@
 //! assert!((angles[Joint::HipR.index()] - 25.0).abs() < 1e-9);
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod camera;
 pub mod cone;
 mod edges;

@@ -19,6 +19,8 @@
 //! assert_eq!(evaluation.body.region_error, 0.0); // the model lies wholly on its own mask
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod boundary;
 mod config;
 pub mod direction;

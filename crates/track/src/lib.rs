@@ -3,6 +3,8 @@
 //! joint angle along each chain from the root by force-driven refinement (Algorithm 1).
 //! Method and decisions: method.md §5.
 
+#![warn(missing_docs)]
+
 mod config;
 pub mod position;
 pub mod refine;

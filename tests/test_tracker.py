@@ -113,3 +113,29 @@ def test_silhouette_height_ignores_a_person_cut_by_the_image():
     mask[0:5, 5] = 1
     assert gaitrs.tracking.silhouette_height(mask) is None
     assert gaitrs.tracking.silhouette_height(np.zeros((5, 5), np.uint8)) is None
+
+
+def test_a_walker_who_reappears_is_initialized_again():
+    walker = synth.Walker(stature=170)
+    frames = [observation for _, observation in clean_frames(walker, 12)]
+    blank = (np.zeros_like(frames[0][0]), np.zeros_like(frames[0][1]))
+    tracker = Tracker(model=gaitrs.BodyModel(170))
+    statuses = [r.status for r in tracker.track(frames[:5] + [blank, blank] + frames[7:])]
+    assert statuses[5:7] == ["no person", "no person"]
+    assert statuses[7] == "initialized"
+    assert all(s in ("tracked", "recovered") for s in statuses[8:])
+
+
+def test_a_walker_who_turns_round_is_followed_in_the_new_facing():
+    right = synth.Walker(stature=170, direction=1, x0=150.0)
+    left = synth.Walker(stature=170, direction=-1, x0=200.0, phase=0.5)
+    first = list(clean_frames(right, 8))
+    second = list(clean_frames(left, 10))
+    tracker = Tracker(model=gaitrs.BodyModel(170))
+    facings = []
+    for _, (mask, edges) in first + second:
+        tracker.step(mask, edges)
+        facings.append(tracker.direction)
+    assert facings[:8] == [1] * 8
+    # The turn is caught on the first frame after it (measured); a frame of latency is allowed.
+    assert facings[9:] == [-1] * 9, facings

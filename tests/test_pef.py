@@ -113,3 +113,13 @@ def test_a_frame_of_another_size_than_the_camera_is_refused():
     mask = np.zeros((240, 352), np.uint8)
     with pytest.raises(InvalidInputError, match="camera"):
         gaitrs.evaluate(mask, mask, Pose(192, 150), MODEL, CAMERA)
+
+
+def test_configs_pickle():
+    import pickle
+
+    config = gaitrs.PefConfig(mu=8.0, alpha_arm=0.5)
+    assert pickle.loads(pickle.dumps(config)) == config
+    track = gaitrs.TrackConfig(passes=3, pef=config)
+    back = pickle.loads(pickle.dumps(track))
+    assert back == track and back.pef.mu == 8.0

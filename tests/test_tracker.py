@@ -139,3 +139,20 @@ def test_a_walker_who_turns_round_is_followed_in_the_new_facing():
     assert facings[:8] == [1] * 8
     # The turn is caught on the first frame after it (measured); a frame of latency is allowed.
     assert facings[9:] == [-1] * 9, facings
+
+
+def test_the_config_is_taken_checked_and_kept_by_pickle():
+    import pickle
+
+    walker = synth.Walker(stature=160)
+    frames = [observation for _, observation in clean_frames(walker, 6)]
+    never = gaitrs.TrackConfig(failure_score=1.0)
+    assert never.failure_score == 1.0 and never.search_radius == 3
+    tracker = Tracker(model=gaitrs.BodyModel(160), config=never)
+    statuses = [r.status for r in tracker.track(frames)]
+    assert "recovered" not in statuses
+    copy = pickle.loads(pickle.dumps(tracker))
+    assert copy._native.step(*frames[0]) is not None
+    for bad in [dict(gamma=-1.0), dict(passes=0), dict(failure_score=float("nan"))]:
+        with pytest.raises(InvalidInputError):
+            gaitrs.TrackConfig(**bad)

@@ -156,10 +156,41 @@ def evaluate(
 ) -> Evaluation:
     """The PEF of ``model`` at ``pose`` against one frame's mask and edges."""
 
+class TrackConfig:
+    """The tracker's constants: search radius r (px), Algorithm 1's gamma, epsilon (deg), delta and
+    max_iterations (K), passes per frame, the failure threshold on S, and the PEF's constants."""
+
+    def __init__(
+        self,
+        *,
+        search_radius: int | None = None,
+        gamma: float | None = None,
+        epsilon: float | None = None,
+        delta: float | None = None,
+        max_iterations: int | None = None,
+        passes: int | None = None,
+        failure_score: float | None = None,
+        pef: PefConfig | None = None,
+    ) -> None: ...
+    search_radius: int
+    gamma: float
+    epsilon: float
+    delta: float
+    max_iterations: int
+    passes: int
+    failure_score: float
+    pef: PefConfig
+
 class _Tracker:
     """The native tracker behind gaitrs.Tracker."""
 
-    def __init__(self, key_poses: list[list[float]], model: BodyModel | None = None, camera: Camera | None = None) -> None: ...
+    def __init__(
+        self,
+        key_poses: list[list[float]],
+        model: BodyModel | None = None,
+        camera: Camera | None = None,
+        config: TrackConfig | None = None,
+    ) -> None: ...
     def step(self, mask: npt.NDArray[np.uint8], edges: npt.NDArray[np.uint8]) -> Pose | None: ...
     status: str
     score: float | None

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from gaitrs import key_poses
-from gaitrs._native import BodyModel, Camera, Pose, _Tracker
+from gaitrs._native import BodyModel, Camera, Pose, TrackConfig, _Tracker
 
 __all__ = ["STATURE_FRAMES", "TrackedFrame", "Tracker", "silhouette_height"]
 
@@ -54,12 +54,15 @@ class Tracker:
             :meth:`track` takes the median height over the first :data:`STATURE_FRAMES` frames
             that show the whole person, :meth:`step` the first frame's.
         camera: the camera; ``None`` makes a default one for the frames' size.
+        config: the tracker's constants (:class:`gaitrs.TrackConfig`); ``None`` for ours.
     """
 
-    def __init__(self, model: BodyModel | None = None, camera: Camera | None = None) -> None:
+    def __init__(
+        self, model: BodyModel | None = None, camera: Camera | None = None, config: TrackConfig | None = None
+    ) -> None:
         self._key_poses = np.asarray(key_poses.as_array(), dtype=float).tolist()
-        self._camera = camera
-        self._native = _Tracker(self._key_poses, model, camera)
+        self._camera, self._config = camera, config
+        self._native = _Tracker(self._key_poses, model, camera, config)
 
     def step(self, mask: np.ndarray, edges: np.ndarray) -> Pose | None:
         """Track one frame; the pose, or ``None`` when no person is seen."""
@@ -99,7 +102,7 @@ class Tracker:
             heights = [h for mask, _ in first if (h := silhouette_height(mask)) is not None]
             if heights:
                 model = BodyModel(float(np.median(heights)))
-                self._native = _Tracker(self._key_poses, model, self._camera)
+                self._native = _Tracker(self._key_poses, model, self._camera, self._config)
         for index, (mask, edges) in enumerate(itertools.chain(first, frames)):
             pose = self.step(mask, edges)
             yield TrackedFrame(index, pose, self.status, self.score)

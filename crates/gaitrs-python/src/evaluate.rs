@@ -3,7 +3,7 @@
 use gaitrs_body::{Facing, Part, Projection};
 use gaitrs_pef::{Evaluator, Observation, PefConfig, Score};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{IntoPyDict, PyDict, PyTuple};
 
 use crate::errors::{body_error, invalid, pef_error};
 use crate::image::Image;
@@ -77,6 +77,19 @@ impl PyPefConfig {
     #[getter]
     fn alpha_body(&self) -> f64 {
         self.inner.alpha_body
+    }
+
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let c = slf.get().inner;
+        let fields = [
+            ("mu", c.mu),
+            ("rho", c.rho),
+            ("alpha_arm", c.alpha_arm),
+            ("alpha_leg", c.alpha_leg),
+            ("alpha_trunk", c.alpha_trunk),
+            ("alpha_body", c.alpha_body),
+        ];
+        keyword_constructor(slf.get_type().into_any(), fields.into_py_dict(slf.py())?)
     }
 
     fn __repr__(&self) -> String {
@@ -299,4 +312,14 @@ pub fn evaluate(
     config: Option<&PyPefConfig>,
 ) -> PyResult<PyEvaluation> {
     PyObservation::new(mask, edges, config)?.evaluate(py, pose, model, camera, direction)
+}
+
+/// `(functools.partial(cls, **kwargs), ())`: how a class built by keywords pickles.
+pub fn keyword_constructor<'py>(
+    cls: Bound<'py, PyAny>,
+    kwargs: Bound<'py, PyDict>,
+) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+    let py = cls.py();
+    let partial = py.import("functools")?.getattr("partial")?.call((cls,), Some(&kwargs))?;
+    Ok((partial, PyTuple::empty(py)))
 }

@@ -3,6 +3,7 @@
 
 use pyo3::prelude::*;
 
+mod config;
 mod errors;
 mod evaluate;
 mod image;
@@ -21,6 +22,7 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_class::<model::PyCamera>()?;
     module.add_class::<pose::PyPose>()?;
     module.add_class::<track::PyTracker>()?;
+    module.add_class::<config::PyTrackConfig>()?;
     module.add_class::<evaluate::PyPefConfig>()?;
     module.add_class::<evaluate::PyObservation>()?;
     module.add_class::<evaluate::PyEvaluation>()?;

@@ -6,6 +6,7 @@ use gaitrs_track::{History, Status, TrackConfig, Tracker};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
+use crate::config::PyTrackConfig;
 use crate::errors::{body_error, invalid, pef_error};
 use crate::image::Image;
 use crate::model::{PyBodyModel, PyCamera};
@@ -38,6 +39,7 @@ const STATUSES: [&str; 6] = ["not started", "tracked", "started", "initialized",
 #[pyclass(name = "_Tracker", module = "gaitrs._native")]
 pub struct PyTracker {
     key_poses: Vec<[f64; JOINT_COUNT]>,
+    config: TrackConfig,
     model: Option<BodyModel>,
     camera: Option<Camera>,
     tracker: Option<Tracker>,
@@ -48,11 +50,12 @@ pub struct PyTracker {
 #[pymethods]
 impl PyTracker {
     #[new]
-    #[pyo3(signature = (key_poses, model = None, camera = None))]
+    #[pyo3(signature = (key_poses, model = None, camera = None, config = None))]
     fn new(
         key_poses: Vec<Vec<f64>>,
         model: Option<&PyBodyModel>,
         camera: Option<&PyCamera>,
+        config: Option<&PyTrackConfig>,
     ) -> PyResult<Self> {
         let key_poses = key_poses
             .into_iter()
@@ -66,6 +69,7 @@ impl PyTracker {
         }
         Ok(PyTracker {
             key_poses,
+            config: config.map_or_else(TrackConfig::default, |c| c.inner),
             model: model.map(|m| m.inner.clone()),
             camera: camera.map(|c| c.inner),
             tracker: None,
@@ -100,9 +104,10 @@ impl PyTracker {
             None => Camera::new(width, height).map_err(body_error)?,
         };
         self.camera = Some(camera);
-        let (tracker, key_poses, model) = (&mut self.tracker, &self.key_poses, &mut self.model);
+        let (tracker, key_poses, model, config) =
+            (&mut self.tracker, &self.key_poses, &mut self.model, self.config);
         let result = py.detach(move || -> Result<_, String> {
-            let observation = Observation::new(&mask, &edges, width, height, TrackConfig::default().pef.mu)
+            let observation = Observation::new(&mask, &edges, width, height, config.pef.mu)
                 .map_err(|e| pef_error(e).to_string())?;
             if tracker.is_none() {
                 let Some((top, bottom)) = observation.foreground_rows() else { return Ok(None) };
@@ -110,7 +115,6 @@ impl PyTracker {
                     *model = Some(BodyModel::new((bottom - top + 1) as f64, 1.0).map_err(|e| e.to_string())?);
                 }
                 let model = model.clone().expect("set above");
-                let config = TrackConfig::default();
                 *tracker =
                     Some(Tracker::new(model, &camera, config, key_poses.clone()).map_err(|e| e.to_string())?);
             }
@@ -168,7 +172,8 @@ impl PyTracker {
         let key_poses: Vec<Vec<f64>> = this.key_poses.iter().map(|row| row.to_vec()).collect();
         let model = this.model.clone().map(|inner| PyBodyModel { inner });
         let camera = this.camera.map(|inner| PyCamera { inner });
-        let args = (key_poses, model, camera).into_pyobject(slf.py())?;
+        let config = PyTrackConfig { inner: this.config };
+        let args = (key_poses, model, camera, config).into_pyobject(slf.py())?;
         let (facing, history) = match this.tracker.as_ref().map(Tracker::state) {
             Some((facing, history)) => (Some(facing.direction()), history),
             None => (None, None),
@@ -193,7 +198,7 @@ impl PyTracker {
                     Ok(History { pose: from_fields(&pose)?, before, centroid })
                 })
                 .transpose()?;
-            let mut tracker = Tracker::new(model, &camera, TrackConfig::default(), self.key_poses.clone())
+            let mut tracker = Tracker::new(model, &camera, self.config, self.key_poses.clone())
                 .map_err(|e| invalid(e.to_string()))?;
             tracker.restore(facing, history);
             self.tracker = Some(tracker);

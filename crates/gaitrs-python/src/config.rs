@@ -1,0 +1,120 @@
+//! `TrackConfig`: the tracker's constants from Python.
+
+use gaitrs_track::TrackConfig;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyTuple};
+
+use crate::errors::invalid;
+use crate::evaluate::{PyPefConfig, keyword_constructor};
+
+/// The tracker's constants: the search radius r (px), Algorithm 1's γ, ε (degrees), δ and K,
+/// the passes per frame, the failure threshold on S, and the PEF's constants.
+#[pyclass(name = "TrackConfig", module = "gaitrs", frozen, eq)]
+#[derive(Clone, PartialEq)]
+pub struct PyTrackConfig {
+    pub inner: TrackConfig,
+}
+
+#[pymethods]
+impl PyTrackConfig {
+    #[new]
+    #[pyo3(signature = (
+        *, search_radius = None, gamma = None, epsilon = None, delta = None, max_iterations = None,
+        passes = None, failure_score = None, pef = None
+    ))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        search_radius: Option<u32>,
+        gamma: Option<f64>,
+        epsilon: Option<f64>,
+        delta: Option<f64>,
+        max_iterations: Option<u32>,
+        passes: Option<u32>,
+        failure_score: Option<f64>,
+        pef: Option<&PyPefConfig>,
+    ) -> PyResult<Self> {
+        let d = TrackConfig::default();
+        let inner = TrackConfig {
+            search_radius: search_radius.unwrap_or(d.search_radius),
+            gamma: gamma.unwrap_or(d.gamma),
+            epsilon: epsilon.unwrap_or(d.epsilon),
+            delta: delta.unwrap_or(d.delta),
+            max_iterations: max_iterations.unwrap_or(d.max_iterations),
+            passes: passes.unwrap_or(d.passes),
+            failure_score: failure_score.unwrap_or(d.failure_score),
+            pef: pef.map_or(d.pef, |p| p.inner),
+        };
+        inner.validate().map_err(|e| invalid(e.to_string()))?;
+        Ok(PyTrackConfig { inner })
+    }
+
+    /// r: the position is searched over a (2r + 1)² window, pixels.
+    #[getter]
+    fn search_radius(&self) -> u32 {
+        self.inner.search_radius
+    }
+
+    /// γ: Algorithm 1's step is γ/(k+1) · Δθ.
+    #[getter]
+    fn gamma(&self) -> f64 {
+        self.inner.gamma
+    }
+
+    /// ε: Algorithm 1 stops at a smaller step, degrees.
+    #[getter]
+    fn epsilon(&self) -> f64 {
+        self.inner.epsilon
+    }
+
+    /// δ: Algorithm 1 stops at a smaller part S.
+    #[getter]
+    fn delta(&self) -> f64 {
+        self.inner.delta
+    }
+
+    /// K: Algorithm 1's most iterations.
+    #[getter]
+    fn max_iterations(&self) -> u32 {
+        self.inner.max_iterations
+    }
+
+    /// Passes of the hierarchical search per frame.
+    #[getter]
+    fn passes(&self) -> u32 {
+        self.inner.passes
+    }
+
+    /// A tracked frame with a larger S is initialized again.
+    #[getter]
+    fn failure_score(&self) -> f64 {
+        self.inner.failure_score
+    }
+
+    /// The PEF's constants.
+    #[getter]
+    fn pef(&self) -> PyPefConfig {
+        PyPefConfig { inner: self.inner.pef }
+    }
+
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let (py, c) = (slf.py(), slf.get().inner);
+        let kwargs = PyDict::new(py);
+        kwargs.set_item("search_radius", c.search_radius)?;
+        kwargs.set_item("gamma", c.gamma)?;
+        kwargs.set_item("epsilon", c.epsilon)?;
+        kwargs.set_item("delta", c.delta)?;
+        kwargs.set_item("max_iterations", c.max_iterations)?;
+        kwargs.set_item("passes", c.passes)?;
+        kwargs.set_item("failure_score", c.failure_score)?;
+        kwargs.set_item("pef", PyPefConfig { inner: c.pef })?;
+        keyword_constructor(slf.get_type().into_any(), kwargs)
+    }
+
+    fn __repr__(&self) -> String {
+        let c = &self.inner;
+        format!(
+            "TrackConfig(search_radius={}, gamma={}, epsilon={}, delta={}, max_iterations={}, passes={}, failure_score={})",
+            c.search_radius, c.gamma, c.epsilon, c.delta, c.max_iterations, c.passes, c.failure_score
+        )
+    }
+}

@@ -8,7 +8,10 @@ near and far side apart, the pelvis error, the fraction of frames tracked (of th
 the walker is in view), how often the facing found is the true one, frames per second and PEF
 evaluations per frame.
 
-    python benchmarks/track_accuracy.py [--sequences 12] [--frames 60]
+    python benchmarks/track_accuracy.py [--sequences 12] [--frames 60] [--set NAME=VALUE …]
+
+``--set`` overrides a gaitrs.TrackConfig field (``--set mirror_far_arm=false``,
+``--set polish_rounds=0``) to measure what it does.
 """
 
 from __future__ import annotations
@@ -46,11 +49,21 @@ def sequences(count: int) -> list[tuple[synth.Walker, synth.Scene]]:
     return pairs
 
 
-def run(walker: synth.Walker, scene: synth.Scene, frames: int) -> dict:
+def config_from(settings: list[str]) -> gaitrs.TrackConfig:
+    """A TrackConfig from ``NAME=VALUE`` overrides of the defaults."""
+    fields = {}
+    for setting in settings:
+        name, _, value = setting.partition("=")
+        default = getattr(gaitrs.TrackConfig(), name)
+        fields[name] = value.lower() in ("1", "true", "yes") if isinstance(default, bool) else type(default)(value)
+    return gaitrs.TrackConfig(**fields)
+
+
+def run(walker: synth.Walker, scene: synth.Scene, frames: int, config: gaitrs.TrackConfig) -> dict:
     """Track one sequence; errors per joint name, pelvis errors, statuses and time."""
     shots = list(synth.render_sequence(walker, scene, frames=frames))
     observations = [(shot.mask, sobel_edges(shot.image, shot.mask)) for shot in shots]
-    tracker = gaitrs.Tracker(model=gaitrs.BodyModel(walker.stature), camera=scene.camera())
+    tracker = gaitrs.Tracker(model=gaitrs.BodyModel(walker.stature), camera=scene.camera(), config=config)
     start = time.perf_counter()
     results, facings = [], []
     for result in tracker.track(observations):
@@ -77,12 +90,15 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sequences", type=int, default=12)
     parser.add_argument("--frames", type=int, default=60)
+    parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE")
     arguments = parser.parse_args()
+    config = config_from(arguments.set)
+    print(config)
     near = {joint: [] for joint in JOINTS}
     far = {joint: [] for joint in JOINTS}
     pelvis, tracked, seconds, frames, facing, evaluations = [], [], 0.0, 0, [], 0
     for walker, scene in sequences(arguments.sequences):
-        result = run(walker, scene, arguments.frames)
+        result = run(walker, scene, arguments.frames, config)
         for joint in JOINTS:
             for side, bucket in ((result["near"], near), ("l" if result["near"] == "r" else "r", far)):
                 bucket[joint].extend(result["errors"][f"{joint}_{side}"])

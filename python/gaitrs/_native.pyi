@@ -158,7 +158,8 @@ def evaluate(
 
 class TrackConfig:
     """The tracker's constants: search radius r (px), Algorithm 1's gamma, epsilon (deg), delta and
-    max_iterations (K), passes per frame, the failure threshold on S, and the PEF's constants."""
+    max_iterations (K), the joints' polish (polish_step in deg, polish_rounds),
+    whether the far arm follows the walker's rhythm (mirror_far_arm), passes per frame, the failure threshold on S, and the PEF's constants."""
 
     def __init__(
         self,
@@ -168,6 +169,9 @@ class TrackConfig:
         epsilon: float | None = None,
         delta: float | None = None,
         max_iterations: int | None = None,
+        polish_step: float | None = None,
+        polish_rounds: int | None = None,
+        mirror_far_arm: bool | None = None,
         passes: int | None = None,
         failure_score: float | None = None,
         pef: PefConfig | None = None,
@@ -177,6 +181,9 @@ class TrackConfig:
     epsilon: float
     delta: float
     max_iterations: int
+    polish_step: float
+    polish_rounds: int
+    mirror_far_arm: bool
     passes: int
     failure_score: float
     pef: PefConfig

@@ -46,6 +46,23 @@ impl Joint {
         Joint::ElbowR,
     ];
 
+    /// The same joint of the other side (`hip_l` ↔ `hip_r`).
+    pub const fn opposite(self) -> Joint {
+        use Joint::*;
+        match self {
+            HipL => HipR,
+            KneeL => KneeR,
+            AnkleL => AnkleR,
+            HipR => HipL,
+            KneeR => KneeL,
+            AnkleR => AnkleL,
+            ShoulderL => ShoulderR,
+            ElbowL => ElbowR,
+            ShoulderR => ShoulderL,
+            ElbowR => ElbowL,
+        }
+    }
+
     /// The contract's name of the joint (`hip_l`, `knee_l`, …).
     pub const fn name(self) -> &'static str {
         match self {

@@ -8,7 +8,8 @@ use crate::errors::invalid;
 use crate::evaluate::{PyPefConfig, keyword_constructor};
 
 /// The tracker's constants: the search radius r (px), Algorithm 1's γ, ε (degrees), δ and K,
-/// the passes per frame, the failure threshold on S, and the PEF's constants.
+/// the joints' polish (first step in degrees, rounds), whether the far arm follows the
+/// walker's rhythm, the passes per frame, the failure threshold on S, and the PEF's constants.
 #[pyclass(name = "TrackConfig", module = "gaitrs", frozen, eq)]
 #[derive(Clone, PartialEq)]
 pub struct PyTrackConfig {
@@ -20,7 +21,7 @@ impl PyTrackConfig {
     #[new]
     #[pyo3(signature = (
         *, search_radius = None, gamma = None, epsilon = None, delta = None, max_iterations = None,
-        passes = None, failure_score = None, pef = None
+        polish_step = None, polish_rounds = None, mirror_far_arm = None, passes = None, failure_score = None, pef = None
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -29,6 +30,9 @@ impl PyTrackConfig {
         epsilon: Option<f64>,
         delta: Option<f64>,
         max_iterations: Option<u32>,
+        polish_step: Option<f64>,
+        polish_rounds: Option<u32>,
+        mirror_far_arm: Option<bool>,
         passes: Option<u32>,
         failure_score: Option<f64>,
         pef: Option<&PyPefConfig>,
@@ -40,6 +44,9 @@ impl PyTrackConfig {
             epsilon: epsilon.unwrap_or(d.epsilon),
             delta: delta.unwrap_or(d.delta),
             max_iterations: max_iterations.unwrap_or(d.max_iterations),
+            polish_step: polish_step.unwrap_or(d.polish_step),
+            polish_rounds: polish_rounds.unwrap_or(d.polish_rounds),
+            mirror_far_arm: mirror_far_arm.unwrap_or(d.mirror_far_arm),
             passes: passes.unwrap_or(d.passes),
             failure_score: failure_score.unwrap_or(d.failure_score),
             pef: pef.map_or(d.pef, |p| p.inner),
@@ -78,6 +85,25 @@ impl PyTrackConfig {
         self.inner.max_iterations
     }
 
+    /// The joints' polish after Algorithm 1: its first step, degrees, halved each round.
+    #[getter]
+    fn polish_step(&self) -> f64 {
+        self.inner.polish_step
+    }
+
+    /// Rounds of the polish (0: none).
+    #[getter]
+    fn polish_rounds(&self) -> u32 {
+        self.inner.polish_rounds
+    }
+
+    /// The far arm follows the walker's rhythm (the near arm half a cycle before) instead of
+    /// its own, mostly hidden, outline.
+    #[getter]
+    fn mirror_far_arm(&self) -> bool {
+        self.inner.mirror_far_arm
+    }
+
     /// Passes of the hierarchical search per frame.
     #[getter]
     fn passes(&self) -> u32 {
@@ -104,6 +130,9 @@ impl PyTrackConfig {
         kwargs.set_item("epsilon", c.epsilon)?;
         kwargs.set_item("delta", c.delta)?;
         kwargs.set_item("max_iterations", c.max_iterations)?;
+        kwargs.set_item("polish_step", c.polish_step)?;
+        kwargs.set_item("polish_rounds", c.polish_rounds)?;
+        kwargs.set_item("mirror_far_arm", c.mirror_far_arm)?;
         kwargs.set_item("passes", c.passes)?;
         kwargs.set_item("failure_score", c.failure_score)?;
         kwargs.set_item("pef", PyPefConfig { inner: c.pef })?;
@@ -113,8 +142,18 @@ impl PyTrackConfig {
     fn __repr__(&self) -> String {
         let c = &self.inner;
         format!(
-            "TrackConfig(search_radius={}, gamma={}, epsilon={}, delta={}, max_iterations={}, passes={}, failure_score={})",
-            c.search_radius, c.gamma, c.epsilon, c.delta, c.max_iterations, c.passes, c.failure_score
+            "TrackConfig(search_radius={}, gamma={}, epsilon={}, delta={}, max_iterations={}, polish_step={}, \
+             polish_rounds={}, mirror_far_arm={}, passes={}, failure_score={})",
+            c.search_radius,
+            c.gamma,
+            c.epsilon,
+            c.delta,
+            c.max_iterations,
+            c.polish_step,
+            c.polish_rounds,
+            if c.mirror_far_arm { "True" } else { "False" },
+            c.passes,
+            c.failure_score
         )
     }
 }

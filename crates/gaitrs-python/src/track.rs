@@ -2,7 +2,7 @@
 
 use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Pose};
 use gaitrs_pef::Observation;
-use gaitrs_track::{History, Status, TrackConfig, Tracker};
+use gaitrs_track::{History, Rhythm, Status, TrackConfig, Tracker};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
@@ -12,9 +12,12 @@ use crate::image::Image;
 use crate::model::{PyBodyModel, PyCamera};
 use crate::pose::PyPose;
 
-/// A pickled tracker's state: last status, score, facing and history (pose, pose before, as
-/// `[x, y, ten angles]`, and the foreground centroid).
-type State = (String, Option<f64>, Option<i64>, Option<(Vec<f64>, Option<Vec<f64>>, (f64, f64))>);
+/// A pickled tracker's history: pose, pose before, as `[x, y, ten angles]`, and the foreground
+/// centroid.
+type PickledHistory = (Vec<f64>, Option<Vec<f64>>, (f64, f64));
+
+/// A pickled tracker's state: last status, score, facing, history and the rhythm's poses.
+type State = (String, Option<f64>, Option<i64>, Option<PickledHistory>, Vec<Vec<f64>>);
 
 /// A pose as `[x, y, ten angles]`.
 fn to_fields(pose: &Pose) -> Vec<f64> {
@@ -174,17 +177,19 @@ impl PyTracker {
         let camera = this.camera.map(|inner| PyCamera { inner });
         let config = PyTrackConfig { inner: this.config };
         let args = (key_poses, model, camera, config).into_pyobject(slf.py())?;
-        let (facing, history) = match this.tracker.as_ref().map(Tracker::state) {
-            Some((facing, history)) => (Some(facing.direction()), history),
-            None => (None, None),
+        let (facing, history, rhythm) = match this.tracker.as_ref().map(Tracker::state) {
+            Some((facing, history, rhythm)) => {
+                (Some(facing.direction()), history, rhythm.poses().map(to_fields).collect())
+            }
+            None => (None, None, Vec::new()),
         };
         let history = history.map(|h| (to_fields(&h.pose), h.before.as_ref().map(to_fields), h.centroid));
-        let state = (this.status.to_string(), this.score, facing, history);
+        let state = (this.status.to_string(), this.score, facing, history, rhythm);
         Ok((slf.get_type().into_any(), args, state))
     }
 
     fn __setstate__(&mut self, state: State) -> PyResult<()> {
-        let (status, score, facing, history) = state;
+        let (status, score, facing, history, rhythm) = state;
         self.status = STATUSES
             .into_iter()
             .find(|known| *known == status)
@@ -200,7 +205,8 @@ impl PyTracker {
                 .transpose()?;
             let mut tracker = Tracker::new(model, &camera, self.config, self.key_poses.clone())
                 .map_err(|e| invalid(e.to_string()))?;
-            tracker.restore(facing, history);
+            let poses = rhythm.iter().map(|fields| from_fields(fields)).collect::<PyResult<Vec<Pose>>>()?;
+            tracker.restore(facing, history, Rhythm::from_poses(facing, poses));
             self.tracker = Some(tracker);
         }
         Ok(())

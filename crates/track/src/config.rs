@@ -41,6 +41,14 @@ pub struct TrackConfig {
     pub delta: f64,
     /// K: Algorithm 1 stops after this many iterations. Ours: 8.
     pub max_iterations: u32,
+    /// The polish of each joint but the far arm's after Algorithm 1 ([`crate::polish`]): its
+    /// first step, degrees, halved each round. Ours: 2°, so that three rounds reach ±3.5° at 0.5°.
+    pub polish_step: f64,
+    /// Rounds of the polish; 0 leaves Algorithm 1's angles as they are. Ours: 3.
+    pub polish_rounds: u32,
+    /// The far arm follows the walker's rhythm ([`crate::rhythm`]) instead of its own, mostly
+    /// hidden, outline. Ours: on.
+    pub mirror_far_arm: bool,
     /// How many times per frame the whole hierarchy is searched (position, then every joint);
     /// the paper searches it once. Ours: 2.
     pub passes: u32,
@@ -59,6 +67,9 @@ impl Default for TrackConfig {
             epsilon: 0.05,
             delta: 0.005,
             max_iterations: 8,
+            polish_step: 2.0,
+            polish_rounds: 3,
+            mirror_far_arm: true,
             passes: PASSES_DEFAULT,
             failure_score: FAILURE_DEFAULT,
             pef: PefConfig::default(),
@@ -81,6 +92,8 @@ impl TrackConfig {
         check("epsilon", self.epsilon, 0.0, 10.0)?;
         check("delta", self.delta, 0.0, 1.0)?;
         check("max_iterations", f64::from(self.max_iterations), 0.0, 1000.0)?;
+        check("polish_step", self.polish_step, 0.0, 45.0)?;
+        check("polish_rounds", f64::from(self.polish_rounds), 0.0, 20.0)?;
         check("passes", f64::from(self.passes), 1.0, 20.0)?;
         check("failure_score", self.failure_score, 0.0, 1.0)?;
         self.pef.validate().map_err(|_| ConfigError { name: "pef", value: f64::NAN, min: 0.0, max: 0.0 })

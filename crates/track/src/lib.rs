@@ -6,9 +6,14 @@
 #![warn(missing_docs)]
 
 mod config;
+
+pub mod objective;
+pub mod polish;
 pub mod position;
 pub mod refine;
+pub mod rhythm;
 mod tracker;
 
 pub use config::{ConfigError, TrackConfig};
+pub use rhythm::Rhythm;
 pub use tracker::{History, Status, Step, Tracker};

@@ -39,10 +39,26 @@ pub fn search_position(
             }
         }
     }
-    let ((dx, dy), _) = best;
-    let moved = Pose { x: pose.x + dx as f64, y: pose.y + dy as f64, ..*pose };
+    let ((dx, dy), at) = best;
+    let mut score_at = |shift| evaluator.body(observation, projection, shift).score;
+    let fraction_x = vee(score_at((dx - 1, dy)), at.score, score_at((dx + 1, dy)));
+    let fraction_y = vee(score_at((dx, dy - 1)), at.score, score_at((dx, dy + 1)));
+    let moved = Pose { x: pose.x + dx as f64 + fraction_x, y: pose.y + dy as f64 + fraction_y, ..*pose };
     projection.draw(model, &moved, facing);
     evaluator.load(projection);
     let score = evaluator.body(observation, projection, (0, 0));
     (moved, score)
+}
+
+/// The offset, in [−½, ½], of the least value of the V through `(−1, before)`, `(0, at)` and
+/// `(1, after)` (two lines of equal and opposite slope): the sub-pixel position of a least S
+/// found on whole pixels. S grows about linearly with the distance from its minimum, so a V
+/// (equiangular line fit) locates it without the bias a parabola has. Zero when the three do
+/// not make a minimum at the middle.
+pub fn vee(before: f64, at: f64, after: f64) -> f64 {
+    let slope = before.max(after) - at;
+    if slope <= 0.0 || at > before || at > after {
+        return 0.0;
+    }
+    (0.5 * (before - after) / slope).clamp(-0.5, 0.5)
 }

@@ -11,6 +11,7 @@ use gaitrs_pef::{Evaluator, Observation};
 use nalgebra::Vector2;
 
 use crate::config::TrackConfig;
+use crate::objective::Objective;
 
 /// What one refinement did.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -44,8 +45,8 @@ pub fn angle_step(
 }
 
 /// Refines `joint` of `pose` by Algorithm 1, `projection` holding `pose` as drawn. On return
-/// `pose` holds the best angle found and `projection` is drawn at it; the evaluator's outline
-/// of the joint's part is loaded for it (other parts' outlines are stale).
+/// `pose` holds the best angle found and `projection` is drawn at it; the evaluator's outlines
+/// of the parts scored are loaded for it (other parts' outlines are stale).
 pub fn refine_joint(
     joint: Joint,
     model: &BodyModel,
@@ -55,35 +56,33 @@ pub fn refine_joint(
     projection: &mut Projection,
     evaluator: &mut Evaluator,
 ) -> Refinement {
-    let part = joint.part();
     let (min, max) = joint.motion_range();
-    let facing_sign = projection.facing().sign();
-    evaluator.load_parts(projection, &[part]);
-    let mut score = evaluator.part(observation, projection, part, (0, 0));
-    let mut best = Refinement { angle: pose.get(joint), score: score.score, iterations: 0 };
+    let objective = Objective::new(joint, projection);
+    let moved = joint.part().subtree();
+    evaluator.load_parts(projection, objective.parts);
+    let (mut score, mut delta) = objective.evaluate(observation, projection, evaluator);
+    let mut best = Refinement { angle: pose.get(joint), score, iterations: 0 };
     for k in 0..config.max_iterations {
-        if score.score < config.delta {
+        if score < config.delta {
             break;
         }
-        let image = projection.part(part);
-        let delta = angle_step(score.force, image.axis(), image.length(), joint.segment_sign(), facing_sign);
         let step = config.gamma / f64::from(k + 1) * delta;
         if step.abs() < config.epsilon {
             break;
         }
         pose.set(joint, (pose.get(joint) + step).clamp(min, max));
-        projection.redraw(model, pose, part.subtree());
-        evaluator.load_parts(projection, &[part]);
-        score = evaluator.part(observation, projection, part, (0, 0));
+        projection.redraw(model, pose, moved);
+        evaluator.load_parts(projection, objective.parts);
+        (score, delta) = objective.evaluate(observation, projection, evaluator);
         best.iterations = k + 1;
-        if score.score < best.score {
-            (best.angle, best.score) = (pose.get(joint), score.score);
+        if score < best.score {
+            (best.angle, best.score) = (pose.get(joint), score);
         }
     }
     if pose.get(joint) != best.angle {
         pose.set(joint, best.angle);
-        projection.redraw(model, pose, part.subtree());
-        evaluator.load_parts(projection, &[part]);
+        projection.redraw(model, pose, moved);
+        evaluator.load_parts(projection, objective.parts);
     }
     best
 }

@@ -5,8 +5,10 @@ use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Joint, Pose, Projectio
 use gaitrs_pef::{Evaluator, Observation};
 
 use crate::config::{ConfigError, TrackConfig};
+use crate::polish::polish_joint;
 use crate::position::{predict_position, search_position};
 use crate::refine::refine_joint;
+use crate::rhythm::Rhythm;
 
 /// How a frame went.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -56,6 +58,14 @@ fn chains(facing: Facing) -> [&'static [Joint]; 4] {
     }
 }
 
+/// The far arm's joints, which [`Rhythm::mirror`] predicts.
+fn far_arm(facing: Facing) -> [Joint; 2] {
+    match facing {
+        Facing::Right => [Joint::ShoulderL, Joint::ElbowL],
+        Facing::Left => [Joint::ShoulderR, Joint::ElbowR],
+    }
+}
+
 /// Tracks one walker through a sequence of observations.
 #[derive(Debug)]
 pub struct Tracker {
@@ -66,6 +76,9 @@ pub struct Tracker {
     projection: Projection,
     evaluator: Evaluator,
     history: Option<History>,
+    rhythm: Rhythm,
+    /// Each joint's mean angle over the key poses, both sides.
+    arm_means: [f64; JOINT_COUNT],
 }
 
 impl Tracker {
@@ -79,6 +92,11 @@ impl Tracker {
     ) -> Result<Tracker, ConfigError> {
         config.validate()?;
         let evaluator = Evaluator::new(config.pef).expect("validated with the config");
+        let mut arm_means = [0.0; JOINT_COUNT];
+        for joint in Joint::ALL {
+            let sum: f64 = key_poses.iter().map(|a| a[joint.index()] + a[joint.opposite().index()]).sum();
+            arm_means[joint.index()] = sum / (2 * key_poses.len()).max(1) as f64;
+        }
         Ok(Tracker {
             model,
             key_poses,
@@ -87,6 +105,8 @@ impl Tracker {
             projection: Projection::new(camera),
             evaluator,
             history: None,
+            rhythm: Rhythm::default(),
+            arm_means,
         })
     }
 
@@ -100,15 +120,16 @@ impl Tracker {
         self.evaluator.evaluations()
     }
 
-    /// What the next frame is predicted from: the facing and the last frames, `None` when the
-    /// next frame will be initialized. With [`Tracker::restore`] a long job can be split.
-    pub fn state(&self) -> (Facing, Option<History>) {
-        (self.facing, self.history)
+    /// What the next frame is predicted from: the facing, the last frames (`None` when the
+    /// next frame will be initialized) and the rhythm of the frames since the walker was last
+    /// found or turned. With [`Tracker::restore`] a long job can be split.
+    pub fn state(&self) -> (Facing, Option<History>, &Rhythm) {
+        (self.facing, self.history, &self.rhythm)
     }
 
     /// Continues from a [`Tracker::state`].
-    pub fn restore(&mut self, facing: Facing, history: Option<History>) {
-        (self.facing, self.history) = (facing, history);
+    pub fn restore(&mut self, facing: Facing, history: Option<History>, rhythm: Rhythm) {
+        (self.facing, self.history, self.rhythm) = (facing, history, rhythm);
     }
 
     /// Starts from a known pose and facing in `observation`: refines it and takes it as the
@@ -116,16 +137,32 @@ impl Tracker {
     pub fn start(&mut self, pose: Pose, facing: Facing, observation: &Observation) -> Step {
         self.facing = facing;
         self.history = None;
-        match observation.foreground_centroid() {
+        self.rhythm.clear();
+        let step = match observation.foreground_centroid() {
             None => Step { pose: None, score: None, status: Status::NoPerson },
             Some(centroid) => self.fit(pose, centroid, observation, Status::Started),
-        }
+        };
+        self.remember(step)
     }
 
     /// Initializes from `key_poses` (Sec. 5.3): each is placed at the foreground's centroid,
     /// standing on its lowest row, in both facings; the one with the least whole-body S is
     /// refined by the hierarchical search and becomes the first tracked frame.
     pub fn initialize(&mut self, observation: &Observation) -> Step {
+        let step = self.initialize_fit(observation);
+        self.remember(step)
+    }
+
+    /// Tracks the next frame: Eq. (8) and (9) predict, the position is searched and each joint
+    /// refined. The first frame with a person, and a frame whose S passes the failure
+    /// threshold, are initialized from the key poses (for a failure, only if that fits better).
+    pub fn step(&mut self, observation: &Observation) -> Step {
+        let step = self.step_fit(observation);
+        self.remember(step)
+    }
+
+    /// [`Tracker::initialize`] but for the rhythm.
+    fn initialize_fit(&mut self, observation: &Observation) -> Step {
         let (Some(centroid), Some((_, bottom))) =
             (observation.foreground_centroid(), observation.foreground_rows())
         else {
@@ -154,23 +191,21 @@ impl Tracker {
         self.fit(pose, centroid, observation, Status::Initialized)
     }
 
-    /// Tracks the next frame: Eq. (8) and (9) predict, the position is searched and each joint
-    /// refined. The first frame with a person, and a frame whose S passes the failure
-    /// threshold, are initialized from the key poses (for a failure, only if that fits better).
-    pub fn step(&mut self, observation: &Observation) -> Step {
+    /// [`Tracker::step`] but for the rhythm.
+    fn step_fit(&mut self, observation: &Observation) -> Step {
         let Some(centroid) = observation.foreground_centroid() else {
             self.history = None;
             return Step { pose: None, score: None, status: Status::NoPerson };
         };
         let Some(history) = self.history else {
-            return self.initialize(observation);
+            return self.initialize_fit(observation);
         };
         let tracked = self.track(history, centroid, observation);
         if tracked.score.is_some_and(|s| s <= self.config.failure_score) {
             return tracked;
         }
         let (facing, kept) = (self.facing, self.history);
-        let recovered = self.initialize(observation);
+        let recovered = self.initialize_fit(observation);
         if recovered.score < tracked.score {
             Step { status: Status::Recovered, ..recovered }
         } else {
@@ -179,11 +214,24 @@ impl Tracker {
         }
     }
 
+    /// Adds a frame's outcome to the rhythm: its pose, or a break without one.
+    fn remember(&mut self, step: Step) -> Step {
+        match step.pose {
+            Some(pose) => self.rhythm.push(pose, self.facing),
+            None => self.rhythm.clear(),
+        }
+        step
+    }
+
     /// One frame tracked from `history`.
     fn track(&mut self, history: History, centroid: (f64, f64), observation: &Observation) -> Step {
         let mut predicted = history.pose;
-        (predicted.x, predicted.y) =
-            predict_position((history.pose.x, history.pose.y), history.centroid, centroid);
+        (predicted.x, predicted.y) = match history.before {
+            Some(before) if touches_side(observation) => {
+                (2.0 * history.pose.x - before.x, 2.0 * history.pose.y - before.y)
+            }
+            _ => predict_position((history.pose.x, history.pose.y), history.centroid, centroid),
+        };
         if let Some(before) = history.before {
             for joint in Joint::ALL {
                 let (min, max) = joint.motion_range();
@@ -204,6 +252,13 @@ impl Tracker {
     ) -> Step {
         let (model, config, facing) = (&self.model, &self.config, self.facing);
         let mut pose = predicted;
+        let far_arm = far_arm(facing);
+        let mirrored = self.rhythm.mirror(far_arm, facing).filter(|_| config.mirror_far_arm);
+        if let Some(angles) = mirrored {
+            for (joint, angle) in far_arm.into_iter().zip(angles) {
+                pose.set(joint, angle);
+            }
+        }
         for _ in 0..config.passes {
             (pose, _) = search_position(
                 model,
@@ -215,8 +270,18 @@ impl Tracker {
                 &mut self.evaluator,
             );
             for chain in chains(facing) {
+                if config.mirror_far_arm && chain == far_arm.as_slice() {
+                    if mirrored.is_none() {
+                        for joint in far_arm {
+                            let (min, max) = joint.motion_range();
+                            let twin = pose.get(joint.opposite());
+                            pose.set(joint, (2.0 * self.arm_means[joint.index()] - twin).clamp(min, max));
+                        }
+                    }
+                    continue;
+                }
                 for &joint in chain {
-                    refine_joint(
+                    let refined = refine_joint(
                         joint,
                         model,
                         &mut pose,
@@ -225,6 +290,18 @@ impl Tracker {
                         &mut self.projection,
                         &mut self.evaluator,
                     );
+                    if chain != far_arm.as_slice() {
+                        polish_joint(
+                            joint,
+                            model,
+                            &mut pose,
+                            refined.score,
+                            (config.polish_step, config.polish_rounds),
+                            observation,
+                            &mut self.projection,
+                            &mut self.evaluator,
+                        );
+                    }
                 }
             }
         }
@@ -235,4 +312,15 @@ impl Tracker {
         self.history = Some(History { pose, before, centroid });
         Step { pose: Some(pose), score: Some(score), status }
     }
+}
+
+/// True when the foreground reaches the image's left or right edge: the walker is entering or
+/// leaving, the centroid of what is seen moves unlike the body, and Eq. (8) would mislead, so
+/// the position is predicted from its own velocity instead.
+fn touches_side(observation: &Observation) -> bool {
+    let Some((top, bottom)) = observation.foreground_rows() else { return false };
+    let last = observation.width() - 1;
+    (top..=bottom).any(|y| {
+        observation.foreground_in_run(y, 0, 0).0 > 0 || observation.foreground_in_run(y, last, last).0 > 0
+    })
 }

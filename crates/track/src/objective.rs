@@ -1,0 +1,71 @@
+//! What the refinement of one joint angle minimizes: its part's S, or its subtree's for an arm,
+//! and the step its force asks for (Sec. 5.2, Eq. 12).
+
+use gaitrs_body::{Joint, LimbClass, PART_COUNT, Part, Projection};
+use gaitrs_pef::{Evaluator, Observation};
+use nalgebra::Vector2;
+
+use crate::refine::angle_step;
+
+/// What Algorithm 1 minimizes for one joint, and how its force turns the joint.
+///
+/// A leg joint is scored by its own part, as the paper does. An arm joint is scored by its
+/// subtree (the upper arm with the forearm), its parts' S weighted by their areas: the upper arm
+/// lies over a torso of the same cloth for much of the cycle, so its own outline is mostly
+/// hidden or edgeless, and where the forearm is shows the shoulder angle. The subtree turns by
+/// the torque of its parts' forces, each at its centroid, over twice their moment,
+/// `Δθ = Σ w r × F / (2 Σ w |r|²)`, which for one part pulled at the middle of its axis is
+/// Eq. (12)'s `F⊥ / L`. Measured with benchmarks/track_accuracy.py: the arms gain (near
+/// shoulder and elbow), the legs lose when scored by their subtrees too.
+#[derive(Debug, Clone, Copy)]
+pub struct Objective {
+    joint: Joint,
+    /// The parts scored.
+    pub parts: &'static [Part],
+    weights: [f64; PART_COUNT],
+    facing_sign: f64,
+}
+
+impl Objective {
+    /// The objective of `joint` for the pose `projection` holds.
+    pub fn new(joint: Joint, projection: &Projection) -> Objective {
+        let part = joint.part();
+        let parts = if part.limb_class() == LimbClass::Arm { part.subtree() } else { &part.subtree()[..1] };
+        let mut weights = [0.0; PART_COUNT];
+        for (weight, &p) in weights.iter_mut().zip(parts) {
+            *weight = projection.part(p).area() as f64 + 1.0;
+        }
+        Objective { joint, parts, weights, facing_sign: projection.facing().sign() }
+    }
+
+    /// The S at the pose `projection` holds (the parts' outlines loaded) and the step Δθ its
+    /// force asks for, degrees.
+    pub fn evaluate(
+        &self,
+        observation: &Observation,
+        projection: &Projection,
+        evaluator: &Evaluator,
+    ) -> (f64, f64) {
+        let sign = self.joint.segment_sign();
+        if let [part] = self.parts {
+            let score = evaluator.part(observation, projection, *part, (0, 0));
+            let image = projection.part(*part);
+            return (
+                score.score,
+                angle_step(score.force, image.axis(), image.length(), sign, self.facing_sign),
+            );
+        }
+        let pivot = projection.part(self.parts[0]).joint();
+        let (mut score, mut total, mut torque, mut moment) = (0.0, 0.0, 0.0, 0.0);
+        for (&part, &w) in self.parts.iter().zip(&self.weights) {
+            let s = evaluator.part(observation, projection, part, (0, 0));
+            let r = projection.part(part).centroid() - pivot;
+            score += w * s.score;
+            total += w;
+            torque += w * s.force.dot(&(Vector2::new(r.y, -r.x) * self.facing_sign));
+            moment += w * r.norm_squared();
+        }
+        let step = if moment > 1e-9 { sign * (torque / (2.0 * moment)).to_degrees() } else { 0.0 };
+        (score / total, step)
+    }
+}

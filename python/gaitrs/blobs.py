@@ -1,0 +1,78 @@
+"""The walker's blob among the changed regions of a frame, and the holes in it.
+
+Other things move too (a door, a second person far off, a flicker), and the walker's own
+silhouette can fall apart (a hand, a foot, the head over a thin neck). :func:`select_walker`
+keeps the largest component, or, given the walker's last position, the large component
+nearest it (so a larger passer-by does not capture the track), then adds the smaller pieces
+whose centroids lie within that blob's columns. :func:`fill_holes` fills enclosed background
+up to a size: small holes are clothing that matched the background, large ones are real gaps
+(between an arm and the body, between feet that touch).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+__all__ = ["Blob", "fill_holes", "select_walker"]
+
+MIN_PIECE = 0.02
+"""Pieces smaller than this fraction of the walker's main component are dropped."""
+
+RIVAL = 0.3
+"""A component at least this fraction of the largest may be chosen for being nearer the
+walker's last position."""
+
+
+@dataclass(frozen=True)
+class Blob:
+    """The walker's silhouette (uint8 ``H × W``, 255 on it), its bounding box
+    ``(x, y, width, height)`` and centroid ``(x, y)``."""
+
+    mask: np.ndarray
+    box: tuple[int, int, int, int]
+    centroid: tuple[float, float]
+
+
+def select_walker(mask: np.ndarray, previous: tuple[float, float] | None = None) -> Blob | None:
+    """The walker's blob in a binary mask (uint8, nonzero = changed); ``None`` when empty."""
+    left, top, width, height = cv2.boundingRect(mask)
+    if width == 0:
+        return None
+    crop = mask[top : top + height, left : left + width]
+    _, labels, stats, centroids = cv2.connectedComponentsWithStats(crop, connectivity=8)
+    areas, centroids = stats[1:, cv2.CC_STAT_AREA], centroids[1:] + (left, top)
+    main = int(np.argmax(areas))
+    if previous is not None:
+        rivals = np.flatnonzero(areas >= RIVAL * areas[main])
+        main = int(rivals[np.argmin(np.hypot(*(centroids[rivals] - previous).T))])
+    first = left + stats[1 + main, cv2.CC_STAT_LEFT]
+    last = first + stats[1 + main, cv2.CC_STAT_WIDTH]
+    keep = (areas >= MIN_PIECE * areas[main]) & (centroids[:, 0] >= first) & (centroids[:, 0] < last)
+    keep[main] = True
+    chosen = np.flatnonzero(keep)
+    walker = np.zeros(mask.shape, np.uint8)
+    for label in chosen:
+        walker[top : top + height, left : left + width] |= cv2.compare(labels, int(label) + 1, cv2.CMP_EQ)
+    weights = areas[chosen]
+    centroid = tuple(float(c) for c in (centroids[chosen] * weights[:, None]).sum(axis=0) / weights.sum())
+    return Blob(walker, cv2.boundingRect(walker), centroid)
+
+
+def fill_holes(mask: np.ndarray, max_area: float) -> np.ndarray:
+    """``mask`` (uint8, 255 on the blob) with every enclosed background region of at most
+    ``max_area`` pixels filled (8-connected blob, so 4-connected holes)."""
+    x, y, w, h = cv2.boundingRect(mask)
+    if w == 0:
+        return mask
+    crop = np.pad(mask[y : y + h, x : x + w] == 0, 1, constant_values=True).astype(np.uint8)
+    count, labels, stats, _ = cv2.connectedComponentsWithStats(crop, connectivity=4)
+    outside = labels[0, 0]
+    holes = [i for i in range(1, count) if i != outside and stats[i, cv2.CC_STAT_AREA] <= max_area]
+    if not holes:
+        return mask
+    filled = mask.copy()
+    filled[y : y + h, x : x + w][np.isin(labels[1:-1, 1:-1], holes)] = 255
+    return filled

@@ -1,0 +1,56 @@
+"""The edge map the tracker matches the model's outline to: Sobel edges of the masked image.
+
+As in the paper (Sec. 6.2) the frame is masked by the silhouette and the Sobel operator applied
+to it, which finds the edges inside the walker too (a near leg over the far one, an arm over
+the torso). **Decision:** the silhouette's own boundary always counts as edge as well: for a
+walker dressed as dark as the masked-out background (the real indoor video's black clothes),
+the masked image has next to no step there.
+"""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+from gaitrs.errors import InvalidInputError
+
+__all__ = ["EDGE_THRESHOLD", "edge_map"]
+
+EDGE_THRESHOLD = 48
+"""Sobel gradient ``|gx| + |gy|`` counted as edge: a step of 12 grey levels (the 3 × 3
+kernel's gain is 4), three times what σ = 3 sensor noise gives on average."""
+
+_CROSS = cv2.getStructuringElement(cv2.MORPH_CROSS, (3, 3))
+
+
+def edge_map(mask: np.ndarray, image: np.ndarray | None = None, threshold: float = EDGE_THRESHOLD) -> np.ndarray:
+    """The edges of the walker: uint8 ``H × W``, 255 on an edge pixel.
+
+    Args:
+        mask: the silhouette, uint8 ``H × W``, nonzero on the walker.
+        image: the frame (uint8 ``H × W`` grey or ``H × W × 3`` BGR); ``None`` (ready-made
+            silhouettes) gives the silhouette's boundary alone.
+        threshold: the Sobel gradient that counts as edge.
+    """
+    if mask.ndim != 2 or mask.dtype != np.uint8:
+        raise InvalidInputError(f"mask must be uint8 H×W; got {mask.dtype} {mask.shape}")
+    if image is not None and (image.dtype != np.uint8 or image.shape[:2] != mask.shape):
+        raise InvalidInputError(f"image must be uint8 of the mask's size {mask.shape}; got {image.dtype} {image.shape}")
+    edges = np.zeros_like(mask)
+    x, y, w, h = cv2.boundingRect(mask)
+    if w == 0:
+        return edges
+    x0, y0, x1, y1 = max(x - 1, 0), max(y - 1, 0), min(x + w + 1, mask.shape[1]), min(y + h + 1, mask.shape[0])
+    inside = np.where(mask[y0:y1, x0:x1] > 0, 255, 0).astype(np.uint8)
+    crop = cv2.subtract(inside, cv2.erode(inside, _CROSS))
+    if image is not None:
+        grey = image[y0:y1, x0:x1]
+        grey = cv2.cvtColor(grey, cv2.COLOR_BGR2GRAY) if grey.ndim == 3 else grey
+        masked = cv2.bitwise_and(grey, inside)
+        gradient = cv2.add(
+            cv2.convertScaleAbs(cv2.Sobel(masked, cv2.CV_16S, 1, 0)),
+            cv2.convertScaleAbs(cv2.Sobel(masked, cv2.CV_16S, 0, 1)),
+        )
+        crop = cv2.bitwise_or(crop, np.where(gradient > threshold, 255, 0).astype(np.uint8))
+    edges[y0:y1, x0:x1] = crop
+    return edges

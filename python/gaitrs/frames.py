@@ -1,0 +1,253 @@
+"""Frame input: a video, a folder of frames, or a folder of ready-made silhouettes.
+
+:func:`open_frames` checks the input and returns a :class:`FrameSource`, which streams
+:class:`Frame` objects one at a time (memory stays bounded however long the input) and can be
+iterated more than once (each pass decodes afresh). Three kinds of input:
+
+``video``
+    any file OpenCV decodes (H.264 or VP9 mp4, MJPG avi, animated GIF ...); the frame rate
+    is the container's.
+``frames``
+    a folder of png/jpg/bmp/tif images, in natural order (``2.png`` before ``10.png``).
+``silhouettes``
+    binary masks, as gait datasets distribute them (a folder, or a video such as an animated
+    GIF): frames are uint8 ``H × W``, 255 on the person, and background modelling is skipped.
+
+``kind="auto"`` takes a folder for ``frames`` and a file for ``video``, either of them for
+``silhouettes`` when its first frame holds exactly the values {0, 255} or {0, 1} (all channels
+equal).
+
+A video that stops decoding before the frame count its container states (a truncated or
+damaged file) yields what decodes; the pass then sets :attr:`FrameSource.truncation`, whose
+``str`` is one line for the user.
+
+>>> import tempfile, cv2, numpy as np
+>>> folder = tempfile.mkdtemp()
+>>> for i in (1, 2, 10):
+...     _ = cv2.imwrite(f"{folder}/{i}.png", np.full((4, 6, 3), i, np.uint8))
+>>> source = open_frames(folder, start=1)
+>>> source.kind, source.size, source.fps, [int(f.image[0, 0, 0]) for f in source]
+('frames', (6, 4), 25.0, [2, 10])
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from gaitrs.errors import InvalidInputError
+
+__all__ = ["DEFAULT_FPS", "IMAGE_SUFFIXES", "KINDS", "Frame", "FrameSource", "Truncation", "open_frames"]
+
+DEFAULT_FPS = 25.0
+"""Frames per second of a folder, or of a video whose container states no usable rate: the
+rate of the paper's SOTON and NLPR sequences (and of PAL video)."""
+
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff")
+"""File endings a folder of frames may hold; other files in it are ignored."""
+
+KINDS = ("auto", "video", "frames", "silhouettes")
+"""The values ``open_frames(kind=...)`` accepts."""
+
+
+@dataclass(frozen=True)
+class Frame:
+    """One input frame: its index in the whole input (counting from 0, whatever ``start``),
+    its time, and the image: BGR uint8 ``H × W × 3``, or for silhouettes uint8 ``H × W`` with
+    255 on the person."""
+
+    index: int
+    time_s: float
+    image: np.ndarray
+
+
+@dataclass(frozen=True)
+class Truncation:
+    """Where a video stopped decoding: the first frame that did not decode, of ``expected``."""
+
+    path: Path
+    stopped_at: int
+    expected: int
+
+    def __str__(self) -> str:
+        return (
+            f"{self.path.name}: decoding stopped at frame {self.stopped_at} of {self.expected} "
+            "(the file is truncated or damaged); the frames before it were used"
+        )
+
+
+def _natural_key(path: Path) -> list[int | str]:
+    """Sort key putting ``frame2`` before ``frame10``."""
+    return [int(part) if part.isdigit() else part.lower() for part in re.split(r"(\d+)", path.name)]
+
+
+def _is_binary(image: np.ndarray) -> bool:
+    """True when the image holds exactly the values {0, 255} or {0, 1}, all its channels equal
+    (a black frame is not taken for an empty silhouette)."""
+    if image.ndim == 3 and not (np.array_equal(image[..., 0], image[..., 1]) and np.array_equal(image[..., 0], image[..., 2])):
+        return False
+    values = set(np.unique(image).tolist())
+    return values in ({0, 255}, {0, 1})
+
+
+def _as_silhouette(image: np.ndarray) -> np.ndarray:
+    """A mask image as uint8 ``H × W``, 255 on the person: above half its format's range (so
+    {0, 1} masks and slightly lossy {0, 255} ones both read right)."""
+    grey = image if image.ndim == 2 else image[..., 0]
+    return np.where(grey > (0 if grey.max() <= 1 else 127), 255, 0).astype(np.uint8)
+
+
+def _read_image(path: Path) -> np.ndarray:
+    image = cv2.imread(str(path), cv2.IMREAD_COLOR)
+    if image is None:
+        raise InvalidInputError(f"{path}: not an image OpenCV can read")
+    return image
+
+
+class FrameSource:
+    """The frames of one input over the range ``[start, end)``; see :func:`open_frames`.
+
+    Attributes:
+        path: the input.
+        kind: ``video``, ``frames`` or ``silhouettes``.
+        fps: frames per second.
+        size: (width, height) in pixels.
+        start, end: the range of frame indices; ``end`` is ``None`` for "to the last frame".
+        expected: frames in the range as far as the input says (a folder's files, a
+            container's frame count), ``None`` when a video's container does not say.
+        truncation: set by a pass that stopped early (a damaged video), else ``None``.
+    """
+
+    def __init__(self, path: Path, kind: str, fps: float, size: tuple[int, int], start: int, end: int | None,
+                 files: list[Path] | None, total: int | None) -> None:
+        self.path, self.kind, self.fps, self.size = path, kind, fps, size
+        self.start, self.end = start, end
+        self._files, self._total = files, total
+        last = total if end is None or total is None else min(end, total)
+        self.expected: int | None = None if last is None else max(0, last - start)
+        self.truncation: Truncation | None = None
+
+    def __iter__(self) -> Iterator[Frame]:
+        frames = self._folder() if self._files is not None else self._video()
+        for index, image in frames:
+            image = _as_silhouette(image) if self.kind == "silhouettes" else image
+            yield Frame(index, index / self.fps, image)
+
+    def __len__(self) -> int:
+        """Frames in the range; a video whose container states no count raises TypeError."""
+        if self.expected is None:
+            raise TypeError(f"{self.path.name}: its container does not state a frame count")
+        return self.expected
+
+    def _folder(self) -> Iterator[tuple[int, np.ndarray]]:
+        assert self._files is not None
+        stop = len(self._files) if self.end is None else min(self.end, len(self._files))
+        for index in range(self.start, stop):
+            image = _read_image(self._files[index])
+            if (image.shape[1], image.shape[0]) != self.size:
+                raise InvalidInputError(
+                    f"{self._files[index]} is {image.shape[1]}×{image.shape[0]} but the folder's "
+                    f"first frame is {self.size[0]}×{self.size[1]}: all frames must be one size"
+                )
+            yield index, image
+
+    def _video(self) -> Iterator[tuple[int, np.ndarray]]:
+        self.truncation = None
+        capture = cv2.VideoCapture(str(self.path))
+        try:
+            index = 0
+            while index < self.start and capture.grab():
+                index += 1
+            while (self.end is None or index < self.end) and index >= self.start:
+                ok, image = capture.read()
+                if not ok:
+                    break
+                yield index, image
+                index += 1
+            if self._total is not None and index < (self._total if self.end is None else min(self.end, self._total)):
+                self.truncation = Truncation(self.path, index, self._total)
+        finally:
+            capture.release()
+
+
+def _container_fps(capture: cv2.VideoCapture) -> float:
+    fps = capture.get(cv2.CAP_PROP_FPS)
+    return float(fps) if math.isfinite(fps) and 0 < fps <= 1000 else DEFAULT_FPS
+
+
+def _open_video(path: Path, kind: str, start: int, end: int | None) -> FrameSource:
+    capture = cv2.VideoCapture(str(path))
+    try:
+        if not capture.isOpened():
+            raise InvalidInputError(f"{path}: not a video OpenCV can read (or damaged before its first frame)")
+        ok, first = capture.read()
+        if not ok:
+            raise InvalidInputError(f"{path}: the video holds no frames that decode")
+        count = int(capture.get(cv2.CAP_PROP_FRAME_COUNT))
+        fps = _container_fps(capture)
+    finally:
+        capture.release()
+    if kind == "auto":
+        kind = "silhouettes" if _is_binary(first) else "video"
+    size = (first.shape[1], first.shape[0])
+    return FrameSource(path, kind, fps, size, start, end, None, count if count > 0 else None)
+
+
+def _open_folder(path: Path, kind: str, fps: float, start: int, end: int | None) -> FrameSource:
+    files = sorted((p for p in path.iterdir() if p.suffix.lower() in IMAGE_SUFFIXES and p.is_file()), key=_natural_key)
+    if not files:
+        raise InvalidInputError(f"{path}: the folder holds no {'/'.join(s[1:] for s in IMAGE_SUFFIXES)} frames")
+    first = _read_image(files[0])
+    if kind == "auto":
+        kind = "silhouettes" if _is_binary(first) else "frames"
+    if kind == "video":
+        raise InvalidInputError(f"{path} is a folder, not a video")
+    size = (first.shape[1], first.shape[0])
+    return FrameSource(path, kind, fps, size, start, end, files, len(files))
+
+
+def open_frames(
+    path: str | os.PathLike[str],
+    kind: str = "auto",
+    start: int = 0,
+    end: int | None = None,
+    fps: float | None = None,
+) -> FrameSource:
+    """Open a video, a folder of frames or a folder of silhouettes (see the module doc).
+
+    Args:
+        path: the video file or the folder.
+        kind: one of :data:`KINDS`.
+        start, end: read frames ``start ≤ index < end`` (``end=None``: to the last one).
+        fps: frames per second; ``None`` takes the container's, or :data:`DEFAULT_FPS`.
+
+    Raises:
+        InvalidInputError: no such file or folder, not a video OpenCV reads, no frames (also
+            when ``start`` is past the last frame), a bad range, kind or fps; a folder's
+            frames of mixed sizes raise when iteration reaches the first odd one.
+    """
+    path = Path(path)
+    if kind not in KINDS:
+        raise InvalidInputError(f"kind must be one of {', '.join(KINDS)}; got {kind!r}")
+    if start < 0 or (end is not None and end <= start):
+        raise InvalidInputError(f"the frame range must have 0 <= start < end; got start={start}, end={end}")
+    if fps is not None and not (math.isfinite(fps) and fps > 0):
+        raise InvalidInputError(f"fps must be positive; got {fps}")
+    if not path.exists():
+        raise InvalidInputError(f"{path}: no such file or folder")
+    if path.is_dir():
+        source = _open_folder(path, kind, fps or DEFAULT_FPS, start, end)
+    else:
+        source = _open_video(path, kind, start, end)
+        if fps is not None:
+            source.fps = fps
+    if source.expected == 0:
+        raise InvalidInputError(f"{path}: no frames from {start} on (it holds {source._total})")
+    return source

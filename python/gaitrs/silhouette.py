@@ -1,0 +1,175 @@
+"""From a frame to what the tracker sees: the walker's silhouette and its edges (method.md §3).
+
+A :class:`Segmenter` holds the LMedS background (:mod:`gaitrs.background`) and the threshold
+on the extraction function (:mod:`gaitrs.extraction`, :mod:`gaitrs.threshold`); called on a
+frame it returns ``(mask, edges)``, uint8 ``H × W`` each, 255 on the walker and on edges, as
+:meth:`gaitrs.Tracker.step` takes them. The steps, each its own method, are:
+
+1. :meth:`Segmenter.changed`: pixels where ``f(a, b) > T`` in some channel;
+2. :meth:`Segmenter.clean`: morphological opening (outliers) then closing (small gaps);
+3. :meth:`Segmenter.select`: the walker's blob (:mod:`gaitrs.blobs`);
+4. :meth:`Segmenter.suppress_shadows`: shadow pixels (:mod:`gaitrs.shadow`) removed near its feet;
+5. :meth:`Segmenter.fill`: its small holes filled;
+6. :func:`gaitrs.edges.edge_map`: Sobel edges of the masked frame.
+
+Any step can be replaced: call the others yourself, or pass your own mask to ``edge_map``.
+The segmenter remembers where the walker was (for step 3); :meth:`Segmenter.reset` forgets.
+
+>>> from gaitrs import synth
+>>> shots = list(synth.render_sequence(synth.Walker(stature=150), synth.Scene(), frames=30))
+>>> segmenter = Segmenter.from_frames([shot.image for shot in shots])
+>>> mask, edges = segmenter(shots[10].image)
+>>> truth = shots[10].mask > 0
+>>> bool(((mask > 0) & truth).sum() / ((mask > 0) | truth).sum() > 0.9)
+True
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+from gaitrs.background import DEFAULT_SAMPLES, background_from_frames, sample_frames
+from gaitrs.blobs import Blob, fill_holes, select_walker
+from gaitrs.edges import EDGE_THRESHOLD, edge_map
+from gaitrs.errors import InvalidInputError
+from gaitrs.extraction import unchanged_range
+from gaitrs.frames import FrameSource
+from gaitrs.shadow import ShadowTest
+from gaitrs.threshold import NOISE_MULTIPLE, automatic_threshold
+
+__all__ = ["SegmentConfig", "Segmenter"]
+
+
+@dataclass(frozen=True)
+class SegmentConfig:
+    """The segmenter's settings.
+
+    Attributes:
+        noise_multiple: for the automatic threshold (:mod:`gaitrs.threshold`).
+        open_size, close_size: square kernels of the opening and the closing, pixels (0: skip).
+        max_hole: the largest hole filled, as a fraction of the walker's area.
+        shadow: the shadow test near the feet, ``None`` to keep shadows there.
+        shadow_band: that test applies to the lowest this fraction of the walker's height.
+        faint_shadow: the test for faint shadows, anywhere on the walker (a soft shadow on
+            the wall behind, as in the real indoor video), ``None`` to keep them.
+        edge_threshold: the Sobel gradient counted as edge.
+    """
+
+    noise_multiple: float = NOISE_MULTIPLE
+    open_size: int = 3
+    close_size: int = 3
+    max_hole: float = 0.02
+    shadow: ShadowTest | None = field(default_factory=ShadowTest)
+    shadow_band: float = 0.2
+    faint_shadow: ShadowTest | None = field(default_factory=lambda: ShadowTest(0.85, 1.0, 0.01))
+    edge_threshold: float = EDGE_THRESHOLD
+
+    def __post_init__(self) -> None:
+        if self.open_size < 0 or self.close_size < 0 or not (0 <= self.max_hole <= 1 and 0 <= self.shadow_band <= 1):
+            raise InvalidInputError(f"bad segmenter settings: {self}")
+
+
+def _kernel(size: int) -> np.ndarray | None:
+    return np.ones((size, size), np.uint8) if size > 1 else None
+
+
+class Segmenter:
+    """Silhouette and edges of a walker against a fixed background.
+
+    Args:
+        background: the background, uint8 or float ``H × W × 3`` BGR (rounded to grey levels).
+        threshold: ``T`` on the extraction function ``f``.
+        config: the other settings.
+    """
+
+    def __init__(self, background: np.ndarray, threshold: float, config: SegmentConfig = SegmentConfig()) -> None:
+        background = np.asarray(background)
+        if background.ndim != 3 or background.shape[2] != 3 or not np.all(np.isfinite(background)):
+            raise InvalidInputError(f"the background must be a finite H×W×3 BGR image; got {background.shape}")
+        self.background = np.clip(np.rint(background), 0, 255).astype(np.uint8)
+        self.threshold, self.config = float(threshold), config
+        low, high = unchanged_range(threshold)
+        self._low, self._high = low[self.background], high[self.background]
+        self._open, self._close = _kernel(config.open_size), _kernel(config.close_size)
+        self._previous: tuple[float, float] | None = None
+
+    @classmethod
+    def from_frames(cls, images: Sequence[np.ndarray], config: SegmentConfig = SegmentConfig()) -> Segmenter:
+        """A segmenter whose background and automatic threshold come from ``images`` (uint8
+        BGR, spread over the sequence)."""
+        background = background_from_frames(images)
+        levels = np.clip(np.rint(background), 0, 255).astype(np.uint8)
+        return cls(levels, automatic_threshold(images, levels, config.noise_multiple), config)
+
+    @classmethod
+    def from_source(cls, source: FrameSource, samples: int = DEFAULT_SAMPLES, config: SegmentConfig = SegmentConfig()) -> Segmenter:
+        """:meth:`from_frames` on ``samples`` frames spread over ``source``'s range."""
+        return cls.from_frames(sample_frames(source, samples), config)
+
+    def reset(self) -> None:
+        """Forget where the walker was (a new sequence)."""
+        self._previous = None
+
+    def changed(self, frame: np.ndarray) -> np.ndarray:
+        """Step 1: uint8 ``H × W``, 255 where ``f(a, b) > T`` in some channel."""
+        if frame.shape != self.background.shape or frame.dtype != np.uint8:
+            raise InvalidInputError(f"frame must be uint8 {self.background.shape}; got {frame.dtype} {frame.shape}")
+        return cv2.bitwise_not(cv2.inRange(frame, self._low, self._high))
+
+    def clean(self, changed: np.ndarray) -> np.ndarray:
+        """Step 2: opening then closing."""
+        if self._open is not None:
+            changed = cv2.morphologyEx(changed, cv2.MORPH_OPEN, self._open)
+        if self._close is not None:
+            changed = cv2.morphologyEx(changed, cv2.MORPH_CLOSE, self._close)
+        return changed
+
+    def select(self, cleaned: np.ndarray) -> Blob | None:
+        """Step 3: the walker's blob (``None`` when nothing changed); remembers its centroid
+        for the next frame."""
+        blob = select_walker(cleaned, self._previous)
+        if blob is not None:
+            self._previous = blob.centroid
+        return blob
+
+    def suppress_shadows(self, frame: np.ndarray, blob: Blob) -> Blob | None:
+        """Step 4: the blob without its shadow pixels (the ``shadow`` test in the lowest
+        ``shadow_band`` of its height, the ``faint_shadow`` test anywhere), opened again and
+        selected anew; ``None`` if nothing is left."""
+        x, y, w, h = blob.box
+        box = (slice(y, y + h), slice(x, x + w))
+        shadow = np.zeros((h, w), bool)
+        if self.config.faint_shadow is not None:
+            shadow |= self.config.faint_shadow(frame[box], self.background[box])
+        top = int(round((1 - self.config.shadow_band) * h))
+        if self.config.shadow is not None and top < h:
+            band = (slice(y + top, y + h), box[1])
+            shadow[top:] |= self.config.shadow(frame[band], self.background[band])
+        shadow &= blob.mask[box] > 0
+        if not shadow.any():
+            return blob
+        mask = blob.mask.copy()
+        mask[box][shadow] = 0
+        if self._open is not None:
+            mask[box] = cv2.morphologyEx(mask[box], cv2.MORPH_OPEN, self._open)
+        return select_walker(mask, blob.centroid)
+
+    def fill(self, blob: Blob) -> np.ndarray:
+        """Step 5: the blob's mask with its holes up to ``max_hole`` of its area filled."""
+        return fill_holes(blob.mask, self.config.max_hole * float(np.count_nonzero(blob.mask)))
+
+    def silhouette(self, frame: np.ndarray) -> np.ndarray:
+        """Steps 1–5: the walker's mask, uint8 ``H × W``, 255 on the walker (all 0 if none)."""
+        blob = self.select(self.clean(self.changed(frame)))
+        if blob is not None:
+            blob = self.suppress_shadows(frame, blob)
+        return self.fill(blob) if blob is not None else np.zeros(frame.shape[:2], np.uint8)
+
+    def __call__(self, frame: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(mask, edges)`` of one BGR uint8 frame."""
+        mask = self.silhouette(frame)
+        return mask, edge_map(mask, frame, self.config.edge_threshold)

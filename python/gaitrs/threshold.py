@@ -1,0 +1,52 @@
+"""The automatic binarization threshold on the extraction function ``f`` (method.md §3).
+
+Otsu's method fails here: the walker covers a few per cent of the frame and the background's
+``f`` has a long tail (sensor noise, compression), so the best split of the histogram falls
+inside the walker's own values (on our synthetic walk Otsu puts it at √f = 0.24, missing the
+darker clothing, where the clean split lies at √f ≈ 0.05). We use the noise instead. Most
+pixels of most frames show the background, so the median of ``f`` over a frame (the largest of
+its channels) measures the noise, robustly however much the walker covers, up to half the
+frame. Small changes enter ``f`` squared (``f ≈ Δ²/8 · (1/(b+1)² + 1/(256−b)²)``), so a change
+:data:`NOISE_MULTIPLE` times the typical noise deviation is reached at
+``T = NOISE_MULTIPLE² · median f``: 9 keeps the false positives away from the walker below one
+pixel in a thousand on our synthetic walks (H.264/MPEG-4 compression makes the noise heavy
+tailed, so the multiple is larger than a Gaussian tail would need) while missing under 0.1 % of
+the walker, and on the real indoor video it leaves the walker and little else.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from gaitrs.errors import InvalidInputError
+from gaitrs.extraction import extraction, extraction_image
+
+__all__ = ["MIN_THRESHOLD", "NOISE_MULTIPLE", "automatic_threshold", "noise_level"]
+
+NOISE_MULTIPLE = 9.0
+"""How many typical noise deviations a change must exceed to count (see the module doc)."""
+
+MIN_THRESHOLD = float(extraction(131, 128))
+"""The threshold never goes below a change of 3 grey levels at mid-grey, so a noiseless video
+(synthetic, or a codec that smooths the noise away) still has one."""
+
+_NOISE_FRAMES = 9
+"""Frames :func:`noise_level` looks at (evenly spread over those given)."""
+
+
+def noise_level(images: Sequence[np.ndarray], background: np.ndarray) -> float:
+    """The median over frames of each frame's median ``f`` against ``background`` (uint8 grey
+    levels, as ``images``)."""
+    if len(images) == 0:
+        raise InvalidInputError("the noise level needs at least one frame")
+    step = max(1, len(images) // _NOISE_FRAMES)
+    return float(np.median([np.median(extraction_image(image, background)) for image in images[::step]]))
+
+
+def automatic_threshold(images: Sequence[np.ndarray], background: np.ndarray, multiple: float = NOISE_MULTIPLE) -> float:
+    """``max(MIN_THRESHOLD, multiple² · noise_level(images, background))``."""
+    if not (np.isfinite(multiple) and multiple > 0):
+        raise InvalidInputError(f"the noise multiple must be positive; got {multiple}")
+    return max(MIN_THRESHOLD, multiple**2 * noise_level(images, background))

@@ -4,7 +4,7 @@ Other things move too (a door, a second person far off, a flicker), and the walk
 silhouette can fall apart (a hand, a foot, the head over a thin neck). :func:`select_walker`
 keeps the largest component, or, given the walker's last position, the large component
 nearest it (so a larger passer-by does not capture the track), then adds the smaller pieces
-whose centroids lie within that blob's columns. :func:`fill_holes` fills enclosed background
+whose centroids lie within that blob's columns and not far above or below it. :func:`fill_holes` fills enclosed background
 up to a size: small holes are clothing that matched the background, large ones are real gaps
 (between an arm and the body, between feet that touch).
 """
@@ -20,6 +20,9 @@ __all__ = ["Blob", "fill_holes", "select_walker"]
 
 MIN_PIECE = 0.02
 """Pieces smaller than this fraction of the walker's main component are dropped."""
+
+PIECE_REACH = 0.25
+"""A piece's centroid may lie this fraction of the main component's height above or below it."""
 
 RIVAL = 0.3
 """A component at least this fraction of the largest may be chosen for being nearer the
@@ -50,7 +53,11 @@ def select_walker(mask: np.ndarray, previous: tuple[float, float] | None = None)
         main = int(rivals[np.argmin(np.hypot(*(centroids[rivals] - previous).T))])
     first = left + stats[1 + main, cv2.CC_STAT_LEFT]
     last = first + stats[1 + main, cv2.CC_STAT_WIDTH]
-    keep = (areas >= MIN_PIECE * areas[main]) & (centroids[:, 0] >= first) & (centroids[:, 0] < last)
+    reach = PIECE_REACH * stats[1 + main, cv2.CC_STAT_HEIGHT]
+    high = top + stats[1 + main, cv2.CC_STAT_TOP] - reach
+    low = top + stats[1 + main, cv2.CC_STAT_TOP] + stats[1 + main, cv2.CC_STAT_HEIGHT] + reach
+    keep = (areas >= MIN_PIECE * areas[main]) & (areas < areas[main])
+    keep &= (centroids[:, 0] >= first) & (centroids[:, 0] < last) & (centroids[:, 1] >= high) & (centroids[:, 1] < low)
     keep[main] = True
     chosen = np.flatnonzero(keep)
     walker = np.zeros(mask.shape, np.uint8)

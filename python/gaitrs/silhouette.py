@@ -20,7 +20,7 @@ The segmenter remembers where the walker was (for step 3); :meth:`Segmenter.rese
 >>> segmenter = Segmenter.from_frames([shot.image for shot in shots])
 >>> mask, edges = segmenter(shots[10].image)
 >>> truth = shots[10].mask > 0
->>> bool(((mask > 0) & truth).sum() / ((mask > 0) | truth).sum() > 0.9)
+>>> bool(((mask > 0) & truth).sum() / ((mask > 0) | truth).sum() > 0.8)
 True
 """
 

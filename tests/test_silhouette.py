@@ -1,0 +1,280 @@
+"""Silhouettes and edges: the LMedS background, the extraction function, the threshold,
+shadows, the walker's blob and the edge map, checked against slow references and ground truth."""
+
+import os
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from gaitrs import InvalidInputError, synth
+from gaitrs.background import background_from_frames, lmeds, sample_indices
+from gaitrs.blobs import fill_holes, select_walker
+from gaitrs.edges import edge_map
+from gaitrs.extraction import EXTRACTION_TABLE, extraction, extraction_image, unchanged_range
+from gaitrs.frames import open_frames
+from gaitrs.shadow import ShadowTest
+from gaitrs.silhouette import SegmentConfig, Segmenter
+
+NO_SHADOW_TESTS = SegmentConfig(shadow=None, faint_shadow=None)
+
+
+def iou(a: np.ndarray, b: np.ndarray) -> float:
+    a, b = a > 0, b > 0
+    return float((a & b).sum() / (a | b).sum())
+
+
+def shared_data() -> Path:
+    default = Path(__file__).resolve().parents[1].parent / "shared" / "data"
+    return Path(os.environ.get("GAITRS_SHARED_DATA", default))
+
+
+# --- LMedS ---------------------------------------------------------------------------------
+
+
+def median_of_squares(samples: np.ndarray, b: float) -> float:
+    """The LMedS objective: the h-th smallest squared residual, h = n//2 + 1."""
+    return float(np.sort((samples.astype(float) - b) ** 2)[len(samples) // 2])
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.lists(st.integers(0, 255), min_size=1, max_size=15), min_size=1, max_size=4).filter(
+    lambda rows: len({len(r) for r in rows}) == 1))
+def test_lmeds_is_the_brute_force_least_median_of_squares(pixels):
+    samples = np.array(pixels, np.uint8).T  # n samples × pixels
+    location = lmeds(samples)
+    candidates = np.arange(0, 255.5, 0.5)  # integer samples: the optimum is a half-integer
+    for pixel in range(samples.shape[1]):
+        column = samples[:, pixel]
+        objectives = np.array([median_of_squares(column, b) for b in candidates])
+        assert median_of_squares(column, float(location[pixel])) == objectives.min()
+
+
+def test_lmeds_ignores_a_walker_in_fewer_than_half_the_samples():
+    rng = np.random.default_rng(0)
+    wall = rng.normal(120, 2, (41, 50)).round()
+    wall[:20] = 30  # the walker covers the pixel in 20 of 41 frames
+    assert np.abs(lmeds(wall.astype(np.uint8)) - 120).max() <= 2.5
+    with pytest.raises(InvalidInputError):
+        lmeds(np.array([[1.0], [np.nan]]))
+
+
+def test_samples_spread_over_the_whole_sequence():
+    assert sample_indices(5, 41) == [0, 1, 2, 3, 4]
+    picked = sample_indices(401, 41)
+    assert len(picked) == 41 and picked[0] == 0 and picked[-1] == 400 and set(np.diff(picked)) == {10}
+
+
+# --- the extraction function -----------------------------------------------------------------
+
+
+def test_the_table_is_the_formula_and_zero_on_its_diagonal():
+    a, b = np.meshgrid(np.arange(256), np.arange(256), indexing="ij")
+    formula = 1 - (2 * np.sqrt((a + 1) * (b + 1)) / (a + b + 2)) * (2 * np.sqrt((256 - a) * (256 - b)) / (512 - a - b))
+    np.testing.assert_allclose(EXTRACTION_TABLE, formula, atol=1e-7)
+    assert np.all(np.diag(EXTRACTION_TABLE) == 0) and np.all(extraction(np.arange(256), np.arange(256)) < 1e-15)
+    assert EXTRACTION_TABLE.min() >= 0 and EXTRACTION_TABLE.max() < 1
+    np.testing.assert_array_equal(EXTRACTION_TABLE, EXTRACTION_TABLE.T)
+    # relative: the same step of 10 counts more near black or white than at mid-grey
+    assert extraction(10, 20) > extraction(120, 130) < extraction(240, 250)
+    # f grows as a moves away from b, either way
+    assert np.all(np.diff(EXTRACTION_TABLE[100:, 100]) > 0) and np.all(np.diff(EXTRACTION_TABLE[:101, 100]) < 0)
+
+
+def test_colour_takes_the_largest_channel():
+    rng = np.random.default_rng(1)
+    image, background = rng.integers(0, 256, (2, 7, 9, 3), dtype=np.uint8)
+    expected = extraction(image, background).max(axis=2)
+    np.testing.assert_allclose(extraction_image(image, background), expected, atol=1e-6)
+
+
+@pytest.mark.parametrize("threshold", [0.0, 1e-4, 2.4e-3, 0.05, 0.5])
+def test_the_unchanged_range_is_exactly_where_f_stays_below_the_threshold(threshold):
+    low, high = unchanged_range(threshold)
+    a = np.arange(256)[:, None]
+    inside = (a >= low[None, :]) & (a <= high[None, :])
+    np.testing.assert_array_equal(inside, EXTRACTION_TABLE <= threshold)
+
+
+# --- segmenting a synthetic walk ------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def walk(tmp_path_factory):
+    """A synthetic walk written as mp4 (compression, noise, blur), 200 px tall at 384×288,
+    segmented frame by frame."""
+    files = synth.write_sequence(tmp_path_factory.mktemp("walk"), synth.Walker(stature=200), synth.Scene(), masks=True)
+    source = open_frames(files.video)
+    segmenter = Segmenter.from_source(source)
+    results = []
+    for frame in source:
+        truth = cv2.imread(str(files.masks / f"{frame.index:06d}.png"), cv2.IMREAD_GRAYSCALE)
+        results.append((frame.image, truth, segmenter.changed(frame.image), *segmenter(frame.image)))
+    return segmenter, results
+
+
+def test_the_silhouettes_match_the_truth(walk):
+    """IoU ≥ 0.84 in every frame (measured 0.86–0.90); what is left is mostly the one-pixel
+    halo the optical blur spreads around the walker."""
+    _, results = walk
+    scores = [iou(mask, truth) for _, truth, _, mask, _ in results]
+    assert min(scores) >= 0.84, scores
+    # the misses are few: the error is the halo outside, not the walker lost
+    missed = [((truth > 0) & (mask == 0)).sum() / (truth > 0).sum() for _, truth, _, mask, _ in results]
+    assert max(missed) < 0.03, missed
+
+
+def test_the_automatic_threshold_separates_walker_and_noise(walk):
+    """What the threshold module claims: before any cleaning, under 0.3 % false positives more
+    than 2 px away from the walker, and under 0.1 % of the walker missed."""
+    segmenter, results = walk
+    false = far = missed = body = 0
+    for _, truth, changed, _, _ in results:
+        near = cv2.dilate(truth, np.ones((5, 5), np.uint8)) > 0
+        false += ((changed > 0) & ~near).sum()
+        far += (~near).sum()
+        missed += ((changed == 0) & (truth > 0)).sum()
+        body += (truth > 0).sum()
+    assert false / far < 3e-3 and missed / body < 1e-3, (false / far, missed / body)
+    assert 1e-3 < segmenter.threshold < 3e-3
+
+
+def test_the_edges_outline_the_walker(walk):
+    """The edges lie on the walker (99 % within 3 px of the truth: the blur's halo and the
+    Sobel kernel's reach), and the true outline has an edge within 2 px almost everywhere."""
+    _, results = walk
+    ring = np.ones((5, 5), np.uint8)
+    for _, truth, _, _, edges in results[::10]:
+        astray = (edges > 0) & (cv2.dilate(truth, np.ones((7, 7), np.uint8)) == 0)
+        assert astray.sum() <= 0.01 * (edges > 0).sum()
+        outline = cv2.morphologyEx(truth, cv2.MORPH_GRADIENT, np.ones((3, 3), np.uint8)) > 0
+        assert (cv2.dilate(edges, ring) > 0)[outline].mean() > 0.97
+
+
+def shadowed_walk(darkening: float = 0.6):
+    """A walk across the image with a cast shadow: the floor under and behind the feet
+    darkened by ``darkening``, chromaticity unchanged; yields (image, true mask, shadow).
+    The shadow covers a floor pixel in under a third of the frames, so it stays out of the
+    LMedS background."""
+    scene = synth.Scene(seed=3)
+    for shot in synth.render_sequence(synth.Walker(stature=180), scene):
+        rows = np.flatnonzero(shot.mask.any(axis=1))
+        cols = np.flatnonzero(shot.mask[rows[-1] - 10 : rows[-1] + 1].any(axis=0))
+        region = np.zeros(shot.mask.shape, np.uint8)
+        centre = (int(cols.mean()) - 20, int(rows[-1]))
+        cv2.ellipse(region, centre, (40, 8), 0, 0, 360, 255, -1)
+        region[shot.mask > 0] = 0
+        image = shot.image.astype(np.float32)
+        image[region > 0] *= darkening
+        yield np.clip(np.rint(image), 0, 255).astype(np.uint8), shot.mask, region
+
+
+def test_a_cast_shadow_is_suppressed():
+    """The shadow, an 80 × 16 px ellipse at the feet darkened to 60 %, enters the silhouette
+    almost entirely without the shadow tests and almost not at all with them."""
+    shots = list(shadowed_walk())
+    images = [image for image, _, _ in shots]
+    kept = {}
+    for name, config in (("with", SegmentConfig()), ("without", NO_SHADOW_TESTS)):
+        segmenter = Segmenter.from_frames(images, config)
+        masks = [segmenter(image)[0] for image in images]
+        kept[name] = np.mean([((m > 0) & (r > 0)).sum() / (r > 0).sum() for m, (_, _, r) in zip(masks, shots)])
+        kept[name + " iou"] = min(iou(m, t) for m, (_, t, _) in zip(masks, shots))
+    assert kept["without"] > 0.95 and kept["with"] < 0.02, kept
+    assert kept["with iou"] >= 0.9 and kept["without iou"] < 0.8, kept
+
+
+def test_the_shadow_test_passes_darkening_and_refuses_colour():
+    background = np.full((1, 4, 3), (90, 100, 110), np.uint8)
+    image = np.array([[(54, 60, 66), (81, 90, 99), (35, 35, 40), (120, 70, 45)]], np.uint8)
+    # 60 % shadow, 90 % shadow, black shoes (too dark), blue trousers (other chromaticity)
+    np.testing.assert_array_equal(ShadowTest()(image, background)[0], [True, True, False, False])
+    with pytest.raises(InvalidInputError):
+        ShadowTest(ratio_min=0.9, ratio_max=0.5)
+
+
+def test_another_moving_thing_is_left_out_and_a_larger_one_does_not_capture_the_walker():
+    shots = list(synth.render_sequence(synth.Walker(stature=150), synth.Scene(seed=4), frames=40))
+    images = []
+    for index, shot in enumerate(shots):
+        image = shot.image.copy()
+        if index < 20:  # a small box drifting down on the right, then a larger one crossing fast
+            cv2.rectangle(image, (350, 20 + 3 * index), (370, 40 + 3 * index), (20, 200, 20), -1)
+        else:
+            cv2.rectangle(image, (380 - 12 * (index - 20), 10), (380 - 12 * (index - 20) + 80, 80), (20, 200, 20), -1)
+        images.append(image)
+    segmenter = Segmenter.from_frames(images)
+    for index, (image, shot) in enumerate(zip(images, shots)):
+        mask, _ = segmenter(image)
+        assert iou(mask, shot.mask) > 0.85, index
+
+
+# --- the pieces one by one ------------------------------------------------------------------
+
+
+def test_the_walker_keeps_its_detached_pieces_and_small_holes():
+    mask = np.zeros((100, 100), np.uint8)
+    mask[30:90, 40:55] = 255  # body
+    mask[15:26, 42:53] = 255  # head cut off at the neck
+    mask[50:60, 90:99] = 255  # something else, beside the walker
+    blob = select_walker(mask)
+    assert blob.mask[20, 47] == 255 and blob.mask[55, 95] == 0
+    assert blob.box == (40, 15, 15, 75)
+    holed = blob.mask.copy()
+    holed[40:43, 45:48] = 0  # 9 px hole
+    holed[60:80, 42:53] = 0  # 220 px gap: too big to fill at 50 px
+    filled = fill_holes(holed, 50)
+    assert filled[41, 46] == 255 and filled[70, 47] == 0
+
+
+def test_a_users_own_mask_gets_edges_and_silhouettes_get_their_outline():
+    mask = np.zeros((40, 40), np.uint8)
+    mask[10:30, 10:20] = 255
+    outline = edge_map(mask)
+    assert outline[10, 15] == outline[29, 15] == outline[20, 10] == 255 and outline[20, 15] == 0
+    image = np.zeros((40, 40, 3), np.uint8)  # black clothes on a black-masked background
+    image[10:20, 10:20] = 200  # a light shirt over dark trousers
+    edges = edge_map(mask, image)
+    assert edges[20, 15] == 255 and edges[25, 15] == 0  # the step inside, not the flat part
+    assert (edges >= outline).all()
+    assert not edge_map(np.zeros_like(mask), image).any()
+    with pytest.raises(InvalidInputError):
+        edge_map(mask.astype(bool))
+
+
+def test_bad_frames_and_settings_raise():
+    segmenter = Segmenter(np.full((10, 10, 3), 100, np.uint8), 0.01)
+    with pytest.raises(InvalidInputError, match="frame must be"):
+        segmenter(np.zeros((10, 11, 3), np.uint8))
+    with pytest.raises(InvalidInputError):
+        Segmenter(np.full((10, 10, 3), np.nan), 0.01)
+    with pytest.raises(InvalidInputError):
+        SegmentConfig(max_hole=2.0)
+    with pytest.raises(InvalidInputError):
+        background_from_frames([np.zeros((4, 4, 3), np.uint8), np.zeros((4, 5, 3), np.uint8)])
+    assert not segmenter(np.full((10, 10, 3), 100, np.uint8))[0].any()
+
+
+# --- the real indoor video --------------------------------------------------------------------
+
+
+def test_the_real_indoor_video_gives_one_whole_walker():
+    video = shared_data() / "video" / "sidewalk_indoor.mp4"
+    if not video.exists():
+        pytest.skip(f"real video not found at {video} (set GAITRS_SHARED_DATA)")
+    source = open_frames(video)
+    segmenter = Segmenter.from_source(source)
+    heights = {}
+    for frame in source:
+        mask, edges = segmenter(frame.image)
+        if frame.index in (60, 100, 140, 250, 300):
+            rows = np.flatnonzero(mask.any(axis=1))
+            heights[frame.index] = rows[-1] - rows[0] + 1
+            assert cv2.connectedComponents(mask)[0] == 2, frame.index  # one blob
+            assert edges.any()
+        if frame.index == 390:  # she has left
+            assert (mask > 0).sum() < 500
+    assert all(360 <= h <= 400 for h in heights.values()), heights  # she is about 380 px tall

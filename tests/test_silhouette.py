@@ -196,6 +196,21 @@ def test_the_shadow_test_passes_darkening_and_refuses_colour():
         ShadowTest(ratio_min=0.9, ratio_max=0.5)
 
 
+@pytest.mark.parametrize("test", [ShadowTest(), ShadowTest(0.85, 1.0, 0.01)])
+def test_the_shadow_test_is_its_definition_in_floats(test):
+    rng = np.random.default_rng(2)
+    image = rng.integers(0, 256, (150, 150, 3), dtype=np.uint8)
+    darkened = np.clip(image / rng.uniform(0.4, 1.05, (150, 150, 1)), 0, 255).astype(np.uint8)
+    for background in (rng.integers(0, 256, image.shape, dtype=np.uint8), darkened):
+        a, b = image.astype(float) + 1, background.astype(float) + 1
+        ratio = a / b
+        darker = np.all((ratio >= test.ratio_min) & (ratio <= test.ratio_max), axis=2)
+        shift = np.abs(a / a.sum(2, keepdims=True) - b / b.sum(2, keepdims=True)).max(2)
+        expected = darker & (shift <= test.chroma)
+        assert expected.sum() > 0
+        np.testing.assert_array_equal(test(image, background), expected)
+
+
 def test_another_moving_thing_is_left_out_and_a_larger_one_does_not_capture_the_walker():
     shots = list(synth.render_sequence(synth.Walker(stature=150), synth.Scene(seed=4), frames=40))
     images = []

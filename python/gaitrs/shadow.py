@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 
 from gaitrs.errors import InvalidInputError
@@ -32,13 +33,29 @@ class ShadowTest:
         if not (0 < self.ratio_min < self.ratio_max <= 1 and 0 <= self.chroma < 1):
             raise InvalidInputError(f"a shadow test needs 0 < ratio_min < ratio_max <= 1 and 0 <= chroma < 1; got {self}")
 
+    def ratio_bounds(self, background: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Per pixel and channel, the levels ``a`` darkened within the ratio bounds,
+        ``low ≤ a ≤ high`` (uint8, the background's shape): ``cv2.inRange`` on them is the
+        ratio test. The ratio is of levels plus one, so black stays defined."""
+        b = background.astype(np.float64) + 1.0
+        low = np.clip(np.ceil(self.ratio_min * b - 1.0 - 1e-9), 0, 255)
+        high = np.clip(np.floor(self.ratio_max * b - 1.0 + 1e-9), -1, 255)
+        empty = high < low  # no level qualifies: an interval nothing falls in
+        return np.where(empty, 255, low).astype(np.uint8), np.where(empty, 0, high).astype(np.uint8)
+
+    def same_chromaticity(self, image: np.ndarray, background: np.ndarray) -> np.ndarray:
+        """Whether each pixel's chromaticity (each channel's share of the sum, of levels plus
+        one) is within ``chroma`` of the background's: ``N × 3`` uint8 pixels, bool ``N``."""
+        a, b = image.astype(np.float32) + 1.0, background.astype(np.float32) + 1.0
+        shift = np.abs(a / a.sum(axis=-1, keepdims=True) - b / b.sum(axis=-1, keepdims=True))
+        return shift.max(axis=-1) <= self.chroma
+
     def __call__(self, image: np.ndarray, background: np.ndarray) -> np.ndarray:
         """Which pixels look like shadow on the background: bool ``H × W`` (uint8 BGR
         ``H × W × 3`` image and background levels, or crops of them)."""
         if image.ndim != 3 or image.shape != background.shape:
             raise InvalidInputError(f"the shadow test needs colour images of one shape; got {image.shape} and {background.shape}")
-        a, b = image.astype(np.float32) + 1.0, background.astype(np.float32) + 1.0
-        ratio = a / b
-        darker = np.all((ratio >= self.ratio_min) & (ratio <= self.ratio_max), axis=2)
-        shift = np.abs(a / a.sum(axis=2, keepdims=True) - b / b.sum(axis=2, keepdims=True)).max(axis=2)
-        return darker & (shift <= self.chroma)
+        low, high = self.ratio_bounds(background)
+        darker = cv2.inRange(image, low, high) > 0
+        darker[darker] = self.same_chromaticity(image[darker], background[darker])
+        return darker

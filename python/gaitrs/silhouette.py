@@ -95,6 +95,7 @@ class Segmenter:
         low, high = unchanged_range(threshold)
         self._low, self._high = low[self.background], high[self.background]
         self._open, self._close = _kernel(config.open_size), _kernel(config.close_size)
+        self._shadow_bounds = {test: test.ratio_bounds(self.background) for test in (config.shadow, config.faint_shadow) if test is not None}
         self._previous: tuple[float, float] | None = None
 
     @classmethod
@@ -136,26 +137,34 @@ class Segmenter:
             self._previous = blob.centroid
         return blob
 
+    def _shadow(self, test: ShadowTest, frame: np.ndarray, blob: Blob, rows: slice, cols: slice) -> tuple[np.ndarray, np.ndarray]:
+        """Rows and columns of the blob's pixels in ``[rows, cols]`` that ``test`` calls shadow."""
+        low, high = self._shadow_bounds[test]
+        darker = cv2.bitwise_and(cv2.inRange(frame[rows, cols], low[rows, cols], high[rows, cols]), blob.mask[rows, cols])
+        ys, xs = np.nonzero(darker)
+        ys, xs = ys + rows.start, xs + cols.start
+        same = test.same_chromaticity(frame[ys, xs], self.background[ys, xs])
+        return ys[same], xs[same]
+
     def suppress_shadows(self, frame: np.ndarray, blob: Blob) -> Blob | None:
         """Step 4: the blob without its shadow pixels (the ``shadow`` test in the lowest
         ``shadow_band`` of its height, the ``faint_shadow`` test anywhere), opened again and
         selected anew; ``None`` if nothing is left."""
         x, y, w, h = blob.box
-        box = (slice(y, y + h), slice(x, x + w))
-        shadow = np.zeros((h, w), bool)
+        cols = slice(x, x + w)
+        found = []
         if self.config.faint_shadow is not None:
-            shadow |= self.config.faint_shadow(frame[box], self.background[box])
-        top = int(round((1 - self.config.shadow_band) * h))
-        if self.config.shadow is not None and top < h:
-            band = (slice(y + top, y + h), box[1])
-            shadow[top:] |= self.config.shadow(frame[band], self.background[band])
-        shadow &= blob.mask[box] > 0
-        if not shadow.any():
+            found.append(self._shadow(self.config.faint_shadow, frame, blob, slice(y, y + h), cols))
+        top = y + int(round((1 - self.config.shadow_band) * h))
+        if self.config.shadow is not None and top < y + h:
+            found.append(self._shadow(self.config.shadow, frame, blob, slice(top, y + h), cols))
+        if not any(ys.size for ys, _ in found):
             return blob
         mask = blob.mask.copy()
-        mask[box][shadow] = 0
+        for ys, xs in found:
+            mask[ys, xs] = 0
         if self._open is not None:
-            mask[box] = cv2.morphologyEx(mask[box], cv2.MORPH_OPEN, self._open)
+            mask[y : y + h, cols] = cv2.morphologyEx(mask[y : y + h, cols], cv2.MORPH_OPEN, self._open)
         return select_walker(mask, blob.centroid)
 
     def fill(self, blob: Blob) -> np.ndarray:

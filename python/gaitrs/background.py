@@ -26,7 +26,7 @@ __all__ = ["DEFAULT_SAMPLES", "background_from_frames", "lmeds", "sample_frames"
 DEFAULT_SAMPLES = 41
 """How many frames the background is computed from: evenly spread over the sequence, so that
 a walker who stays on a pixel for less than half of it does not enter its background; 41
-frames at 384×288 hold 14 MB and take about 0.4 s (noisy frames; less on a real video)."""
+frames at 384×288 hold 14 MB and take at most about 0.4 s (measured on random frames)."""
 
 _CHUNK = 1 << 18
 """Pixel-channels sorted at once: bounds the working memory of :func:`lmeds` (about 60 MB at

@@ -2,9 +2,12 @@
 
 The body model, its projection, the pose evaluation function and every per-pixel computation
 are Rust (``gaitrs._native``);
-this package adds synthetic walkers (:mod:`gaitrs.synth`), real gait cycles
-(:mod:`gaitrs.gait_cycles`), the six key poses the tracker starts from (:mod:`gaitrs.key_poses`),
-``pose.csv`` (:mod:`gaitrs.posecsv`) and the ``gaitrs`` command (:mod:`gaitrs.cli`).
+this package adds frame input (:func:`open_frames`), the silhouette and edges
+(:class:`Segmenter`), the tracker (:class:`Tracker`), the whole pipeline from a video to its
+files (:func:`track_video`, :mod:`gaitrs.pipeline`), synthetic walkers (:mod:`gaitrs.synth`), real
+gait cycles (:mod:`gaitrs.gait_cycles`), the six key poses the tracker starts from
+(:mod:`gaitrs.key_poses`), ``pose.csv`` (:mod:`gaitrs.posecsv`) and the ``gaitrs`` command
+(:mod:`gaitrs.cli`).
 
 >>> import gaitrs
 >>> model = gaitrs.BodyModel(stature=200)
@@ -30,7 +33,11 @@ from gaitrs._native import (
     place_on_floor,
     render,
 )
+from gaitrs.edges import edge_map
 from gaitrs.errors import GaitrsError, InvalidInputError
+from gaitrs.frames import FrameSource, Truncation, open_frames
+from gaitrs.pipeline import TrackOptions, TrackResult, track_video
+from gaitrs.silhouette import SegmentConfig, Segmenter
 from gaitrs.tracking import TrackedFrame, Tracker
 
 __all__ = [
@@ -39,18 +46,27 @@ __all__ = [
     "BodyModel",
     "Camera",
     "Evaluation",
+    "FrameSource",
     "GaitrsError",
     "InvalidInputError",
     "Observation",
     "PartScore",
     "PefConfig",
     "Pose",
+    "SegmentConfig",
+    "Segmenter",
     "TrackConfig",
+    "TrackOptions",
+    "TrackResult",
     "TrackedFrame",
     "Tracker",
+    "Truncation",
     "__version__",
+    "edge_map",
     "evaluate",
     "landmarks",
+    "open_frames",
     "place_on_floor",
     "render",
+    "track_video",
 ]

@@ -1,10 +1,17 @@
 """The ``gaitrs`` command.
 
-``gaitrs demo`` runs the main job on an embedded default: it renders a synthetic walker (real
-walking motion on the project's body model) and writes the video and its ground truth.
-``gaitrs synth`` renders a synthetic sequence with the walker and scene you choose.
+``gaitrs track INPUT -o OUTDIR`` tracks the walker in a video, a folder of frames or a folder
+of silhouettes and writes pose.csv, summary.json, an overlay video, angles.png and pose.mot
+(:mod:`gaitrs.pipeline`). ``gaitrs demo`` runs the whole pipeline on an embedded default: it
+renders a synthetic walker (real walking motion on the project's body model), tracks it and
+says how far the angles are from the truth. ``gaitrs synth`` renders a synthetic sequence with
+the walker and scene you choose.
 
-Errors print one line to stderr and exit with status 2; nothing is left half-written.
+Exit status: 0 done; 3 done with a warning (a truncated video, whose frames that decode were
+tracked; no person in any frame): every file was written and one line per warning went to
+stderr; 2 an error (no such input, not a video, no frames, a person too small to fit, a bad
+argument): one line on stderr and nothing written; 130 interrupted (Ctrl-C): nothing written.
+No file is ever left half-written.
 """
 
 from __future__ import annotations
@@ -15,9 +22,25 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from gaitrs import __version__, gait_cycles, synth
+from gaitrs.accuracy import joint_errors
 from gaitrs.errors import GaitrsError
+from gaitrs.frames import KINDS
+from gaitrs.observe import DEFAULT_RESIZE
+from gaitrs.pipeline import TrackOptions, TrackResult, track_video
+from gaitrs.posecsv import read_pose_csv
 
-__all__ = ["main"]
+__all__ = ["EXIT_ERROR", "EXIT_INTERRUPTED", "EXIT_WARNING", "main"]
+
+EXIT_ERROR = 2
+"""Exit status after an error: nothing was written."""
+
+EXIT_WARNING = 3
+"""Exit status when every file was written but a warning was printed."""
+
+EXIT_INTERRUPTED = 130
+"""Exit status after Ctrl-C (128 + SIGINT, as shells report it): nothing was written."""
+
+_DIRECTIONS = {1: "right", -1: "left", 0: "standing"}
 
 
 def _synth_arguments(parser: argparse.ArgumentParser) -> None:
@@ -33,12 +56,28 @@ def _synth_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--masks", action="store_true", help="also write the true silhouettes as PNG")
 
 
+def _track_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("input", type=Path, help="a video, a folder of frames or a folder of silhouettes")
+    parser.add_argument("-o", "--output", type=Path, required=True, help="output folder")
+    parser.add_argument("--start", type=int, default=0, help="first frame to track (default 0)")
+    parser.add_argument("--end", type=int, default=None, help="frame to stop before (default: the last)")
+    parser.add_argument("--kind", choices=KINDS, default="auto", help="what INPUT is (default: auto)")
+    parser.add_argument("--fps", type=float, default=None, help="frames per second (default: the input's)")
+    parser.add_argument("--stature", type=float, default=None, help="the person's stature in pixels (default: measured)")
+    parser.add_argument("--resize", type=int, default=DEFAULT_RESIZE, metavar="WIDTH",
+                        help=f"downscale wider frames to WIDTH before segmentation; 0 keeps the size (default {DEFAULT_RESIZE})")
+    parser.add_argument("--quiet", action="store_true", help="no progress bars")
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="gaitrs", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"gaitrs {__version__}")
     commands = parser.add_subparsers(dest="command", required=True)
-    demo = commands.add_parser("demo", help="render and write a synthetic walking sequence, no input needed")
+    track = commands.add_parser("track", help="joint-angle curves from a video of a person walking")
+    _track_arguments(track)
+    demo = commands.add_parser("demo", help="render a synthetic walker and track it, no input needed")
     demo.add_argument("-o", "--output", type=Path, default=Path("gaitrs-demo"), help="output folder")
+    demo.add_argument("--quiet", action="store_true", help="no progress bars")
     made = commands.add_parser("synth", help="render a synthetic walking sequence of your choosing")
     made.add_argument("-o", "--output", type=Path, required=True, help="output folder")
     _synth_arguments(made)
@@ -53,18 +92,15 @@ def _size(text: str) -> tuple[int, int]:
     return width, height
 
 
-def _run_synth(arguments: argparse.Namespace) -> synth.SequenceFiles:
+def _run_synth(arguments: argparse.Namespace) -> list[str]:
     width, height = _size(arguments.size)
     walker = synth.Walker(arguments.stature, arguments.width, arguments.gait, arguments.direction)
     scene = synth.Scene(width, height, arguments.fps, noise=arguments.noise, seed=arguments.seed)
-    return synth.write_sequence(arguments.output, walker, scene, arguments.frames, masks=arguments.masks)
+    _report_sequence(synth.write_sequence(arguments.output, walker, scene, arguments.frames, masks=arguments.masks))
+    return []
 
 
-def _run_demo(arguments: argparse.Namespace) -> synth.SequenceFiles:
-    return synth.write_sequence(arguments.output, synth.Walker(), synth.Scene(), masks=True)
-
-
-def _report(files: synth.SequenceFiles) -> None:
+def _report_sequence(files: synth.SequenceFiles) -> None:
     print(f"wrote {files.frames} frames of a synthetic walker to {files.video.parent}/")
     print(f"  video         {files.video}")
     print(f"  ground truth  {files.truth}")
@@ -73,16 +109,58 @@ def _report(files: synth.SequenceFiles) -> None:
         print(f"  silhouettes   {files.masks}/")
 
 
+def _report_tracking(result: TrackResult) -> None:
+    summary = result.summary
+    width, height = summary["size"]
+    print(f"tracked {summary['frames']} frames of {summary['input']} ({width}×{height}, {summary['fps']:g} frames/s) "
+          f"into {result.out_dir}/")
+    for number, walk in enumerate(result.passes, start=1):
+        posed = sum(count for status, count in walk.statuses.items() if status not in ("no person", "too small"))
+        print(f"  pass {number}: frames {walk.first}–{walk.last}, moving {_DIRECTIONS[walk.motion]}, "
+              f"facing {_DIRECTIONS[walk.facing]}, {posed} frames with a pose")
+    for role, label in [("pose", "angles table"), ("angles", "angle curves"), ("overlay", "overlay video"),
+                        ("mot", "OpenSim motion"), ("summary", "summary")]:
+        print(f"  {label:<15} {result.files[role]}")
+
+
+def _options(arguments: argparse.Namespace) -> TrackOptions:
+    return TrackOptions(arguments.start, arguments.end, arguments.kind, arguments.fps, arguments.stature,
+                        arguments.resize, progress=not arguments.quiet)
+
+
+def _run_track(arguments: argparse.Namespace) -> list[str]:
+    result = track_video(arguments.input, arguments.output, _options(arguments))
+    _report_tracking(result)
+    return result.warnings
+
+
+def _run_demo(arguments: argparse.Namespace) -> list[str]:
+    walker = synth.Walker()
+    files = synth.write_sequence(arguments.output, walker, synth.Scene(), masks=True)
+    _report_sequence(files)
+    result = track_video(files.video, arguments.output, TrackOptions(progress=not arguments.quiet))
+    _report_tracking(result)
+    errors = joint_errors(read_pose_csv(result.files["pose"]), read_pose_csv(files.truth), walker.direction)
+    print(f"against {files.truth}:")
+    print(errors.table())
+    return result.warnings
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``gaitrs`` command; returns the exit status."""
     arguments = _parser().parse_args(argv)
-    run = {"demo": _run_demo, "synth": _run_synth}[arguments.command]
+    run = {"track": _run_track, "demo": _run_demo, "synth": _run_synth}[arguments.command]
     try:
-        _report(run(arguments))
+        warnings = run(arguments)
     except (GaitrsError, OSError) as error:
         print(f"gaitrs {arguments.command}: error: {error}", file=sys.stderr)
-        return 2
-    return 0
+        return EXIT_ERROR
+    except KeyboardInterrupt:
+        print(f"gaitrs {arguments.command}: interrupted; no file was left half-written", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    for warning in warnings:
+        print(f"gaitrs {arguments.command}: warning: {warning}", file=sys.stderr)
+    return EXIT_WARNING if warnings else 0
 
 
 if __name__ == "__main__":

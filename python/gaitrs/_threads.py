@@ -1,0 +1,104 @@
+"""Work in background threads, so that on two cores decoding and segmentation, tracking, and
+drawing and encoding the overlay run side by side (OpenCV and the tracker release the GIL for
+their per-pixel work).
+
+:func:`prefetch` runs an iterator ahead of its consumer; :class:`Sink` runs a consumer behind
+its producer. Both hold at most ``depth`` items in between, so memory stays bounded, and both
+hand an error in the thread on to the caller.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import queue
+import threading
+from collections.abc import Callable, Iterable, Iterator
+from typing import Generic, TypeVar
+
+__all__ = ["Sink", "prefetch"]
+
+T = TypeVar("T")
+
+_END = object()
+
+
+def _put(out: queue.Queue, entry: tuple, stop: threading.Event) -> bool:
+    """Put ``entry`` unless ``stop`` is set first; whether it was put."""
+    while not stop.is_set():
+        try:
+            out.put(entry, timeout=0.05)
+            return True
+        except queue.Full:
+            continue
+    return False
+
+
+def _produce(items: Iterable[T], out: queue.Queue, stop: threading.Event) -> None:
+    """Put each item, then ``(_END, error or None)``, on ``out`` until ``stop`` is set."""
+    iterator = iter(items)
+    try:
+        with contextlib.closing(iterator) if hasattr(iterator, "close") else contextlib.nullcontext():
+            for item in iterator:
+                if not _put(out, (item, None), stop):
+                    return
+        _put(out, (_END, None), stop)
+    except BaseException as error:  # handed to the consumer, which raises it
+        _put(out, (_END, error), stop)
+
+
+def prefetch(items: Iterable[T], depth: int = 4) -> Iterator[T]:
+    """Yield ``items``, produced in a background thread at most ``depth`` ahead. An error in
+    the producer is raised here; leaving the loop early (or an error here) stops the producer
+    and closes ``items``."""
+    out: queue.Queue = queue.Queue(maxsize=depth)
+    stop = threading.Event()
+    thread = threading.Thread(target=_produce, args=(items, out, stop), name="gaitrs-prefetch", daemon=True)
+    thread.start()
+    try:
+        while True:
+            item, error = out.get()
+            if item is _END:
+                if error is not None:
+                    raise error
+                return
+            yield item
+    finally:
+        stop.set()
+        thread.join()
+
+
+class Sink(Generic[T]):
+    """Calls ``consume`` on each item :meth:`put` to it, in a background thread, at most
+    ``depth`` items behind. Use as a context manager: leaving it waits for the last item (or,
+    on an error, drops the rest) and raises an error ``consume`` raised."""
+
+    def __init__(self, consume: Callable[[T], None], depth: int = 4) -> None:
+        self._consume, self._queue = consume, queue.Queue(maxsize=depth)
+        self._stop, self._error = threading.Event(), None
+        self._thread = threading.Thread(target=self._run, name="gaitrs-sink", daemon=True)
+        self._thread.start()
+
+    def _run(self) -> None:
+        while (item := self._queue.get()) is not _END:
+            if self._error is None and not self._stop.is_set():
+                try:
+                    self._consume(item)
+                except BaseException as error:  # raised by put() or on leaving
+                    self._error = error
+
+    def put(self, item: T) -> None:
+        """Hand ``item`` to the thread; raises an error ``consume`` raised on an earlier one."""
+        if self._error is not None:
+            raise self._error
+        self._queue.put(item)
+
+    def __enter__(self) -> Sink[T]:
+        return self
+
+    def __exit__(self, kind: type | None, *_: object) -> None:
+        if kind is not None:
+            self._stop.set()
+        self._queue.put(_END)
+        self._thread.join()
+        if kind is None and self._error is not None:
+            raise self._error

@@ -1,0 +1,53 @@
+"""The joint angles as an OpenSim motion file (``.mot``), as gait-analysis tools read them.
+
+The header is OpenSim's (``name``, ``version=1``, ``nRows``, ``nColumns``, ``inDegrees=yes``,
+``endheader``), then a tab-separated ``time`` column and one column per angle, named as
+OpenSim's gait2392 (and gait2354, gait10dof18musc) models name their coordinates, the arms as
+its full-body models do. One row per frame with a pose; frames without one are left out.
+
+Sign conventions (ours are method.md §7):
+
+- ``hip_flexion``: + flexion (thigh forward), as ours. OpenSim measures it from the pelvis, we
+  from the vertical with the trunk upright, so OpenSim's includes the pelvis tilt.
+- ``knee_angle``: in gait2392/2354 **flexion is negative** (its range is −120°…10°; the shared
+  ``gait2354_subject01_walk1_ik.mot`` swings to −70° in swing). Ours is flexion +, so the file
+  holds ``−knee``. (The Rajagopal 2015 model's ``knee_angle`` is flexion +; negate the column
+  for it.)
+- ``ankle_angle``: + dorsiflexion, as ours.
+- ``arm_flex``: + flexion (upper arm forward), as our shoulder; ``elbow_flex``: + flexion, as ours.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+
+from gaitrs._atomic import atomic_path
+from gaitrs.results import FrameRecord
+
+__all__ = ["MOT_COLUMNS", "write_mot"]
+
+MOT_COLUMNS: tuple[tuple[str, str, int], ...] = tuple(
+    (f"{coordinate}_{side}", f"{joint}_{side}", sign)
+    for side in ("r", "l")
+    for coordinate, joint, sign in (
+        ("hip_flexion", "hip", 1),
+        ("knee_angle", "knee", -1),
+        ("ankle_angle", "ankle", 1),
+        ("arm_flex", "shoulder", 1),
+        ("elbow_flex", "elbow", 1),
+    )
+)
+"""(OpenSim column, our joint, sign) of each angle column, in the file's order."""
+
+
+def write_mot(path: str | os.PathLike[str], records: Sequence[FrameRecord], name: str = "gaitrs") -> None:
+    """Write the posed ``records`` as an OpenSim ``.mot``; the file appears whole or not at all."""
+    posed = [r for r in records if r.pose is not None]
+    header = [name, "version=1", f"nRows={len(posed)}", f"nColumns={len(MOT_COLUMNS) + 1}", "inDegrees=yes", "endheader"]
+    lines = header + ["\t".join(("time", *(column for column, _, _ in MOT_COLUMNS)))]
+    for record in posed:
+        angles = (sign * getattr(record.pose, joint) for _, joint, sign in MOT_COLUMNS)
+        lines.append("\t".join((f"{record.time_s:.6f}", *(f"{a + 0.0:.3f}" for a in angles))))
+    with atomic_path(path) as temporary:
+        temporary.write_text("\n".join(lines) + "\n")

@@ -1,0 +1,95 @@
+"""The overlay video: each frame with the fitted model's outline drawn over it.
+
+Each visible part's outline is drawn one pixel wide in its side's colour (near side
+:data:`NEAR_COLOUR`, far side :data:`FAR_COLOUR`, trunk and head :data:`TRUNK_COLOUR`), where
+the label image of :func:`gaitrs.render` changes; a text line gives the frame, its status and S.
+The video is mp4 (``mp4v``) where OpenCV can write it, else MJPG ``.avi``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from gaitrs._native import PART_NAMES, BodyModel, Camera, Pose, render
+from gaitrs.errors import GaitrsError
+from gaitrs.results import FrameRecord
+
+__all__ = ["FAR_COLOUR", "NEAR_COLOUR", "TRUNK_COLOUR", "OverlayWriter", "draw_outline", "draw_status"]
+
+NEAR_COLOUR = (0, 215, 255)
+"""BGR of the near side's limbs (amber)."""
+
+FAR_COLOUR = (255, 160, 0)
+"""BGR of the far side's limbs (azure)."""
+
+TRUNK_COLOUR = (80, 220, 80)
+"""BGR of the torso, neck and head (green)."""
+
+
+def _palette(facing: int) -> np.ndarray:
+    """Colour of each label (row 0, background, unused) for a person facing ``facing``."""
+    near = "_r" if facing > 0 else "_l"
+    colours = np.zeros((len(PART_NAMES) + 1, 3), np.uint8)
+    for label, name in enumerate(PART_NAMES, start=1):
+        sided = name.endswith(("_l", "_r"))
+        colours[label] = (NEAR_COLOUR if name.endswith(near) else FAR_COLOUR) if sided else TRUNK_COLOUR
+    return colours
+
+
+_PALETTES = {facing: _palette(facing) for facing in (1, -1)}
+
+
+def draw_outline(image: np.ndarray, labels: np.ndarray, facing: int) -> None:
+    """Draw, in place on BGR ``image``, the outline of each part of a label image."""
+    x, y, w, h = cv2.boundingRect(labels)
+    if w == 0:
+        return
+    box = labels[max(y - 1, 0) : y + h + 1, max(x - 1, 0) : x + w + 1]
+    edge = np.zeros(box.shape, bool)
+    edge[:-1] |= box[:-1] != box[1:]
+    edge[1:] |= box[1:] != box[:-1]
+    edge[:, :-1] |= box[:, :-1] != box[:, 1:]
+    edge[:, 1:] |= box[:, 1:] != box[:, :-1]
+    edge &= box > 0
+    region = image[max(y - 1, 0) : y + h + 1, max(x - 1, 0) : x + w + 1]
+    region[edge] = _PALETTES[facing][box[edge]]
+
+
+def draw_status(image: np.ndarray, record: FrameRecord) -> None:
+    """Write ``frame N  status  S=…`` in the top-left corner of ``image``, in place."""
+    text = f"frame {record.index}  {record.status}" + (f"  S={record.pef:.3f}" if record.pef is not None else "")
+    scale = max(0.4, image.shape[0] / 720)
+    origin = (6, int(20 * scale) + 4)
+    cv2.putText(image, text, origin, cv2.FONT_HERSHEY_SIMPLEX, scale, (0, 0, 0), 3, cv2.LINE_AA)
+    cv2.putText(image, text, origin, cv2.FONT_HERSHEY_SIMPLEX, scale, (255, 255, 255), 1, cv2.LINE_AA)
+
+
+class OverlayWriter:
+    """Writes the overlay video of frames ``size`` = (width, height) at ``fps`` to
+    ``folder/overlay.mp4`` (or ``overlay.avi`` when OpenCV cannot write mp4 here)."""
+
+    def __init__(self, folder: Path, size: tuple[int, int], fps: float) -> None:
+        for name, codec in (("overlay.mp4", "mp4v"), ("overlay.avi", "MJPG")):
+            self.path = folder / name
+            self._writer = cv2.VideoWriter(str(self.path), cv2.VideoWriter_fourcc(*codec), fps, size)
+            if self._writer.isOpened():
+                return
+            self._writer.release()
+            self.path.unlink(missing_ok=True)
+        raise GaitrsError("OpenCV can write neither mp4v .mp4 nor MJPG .avi video here")
+
+    def write(self, image: np.ndarray, record: FrameRecord, pose: Pose | None, model: BodyModel | None,
+              camera: Camera) -> None:
+        """Draw ``pose`` (at the frame's own scale) and the status over BGR ``image`` (in
+        place) and append it."""
+        if pose is not None and model is not None and record.facing is not None:
+            draw_outline(image, render(model, pose, camera, record.facing)[1], record.facing)
+        draw_status(image, record)
+        self._writer.write(image)
+
+    def close(self) -> None:
+        """Finish the file."""
+        self._writer.release()

@@ -1,0 +1,253 @@
+"""``gaitrs track``: from a video, a folder of frames or of silhouettes to joint-angle curves.
+
+:func:`track_video` runs the whole job, streaming the frames (memory stays bounded):
+
+1. open the input (:func:`gaitrs.frames.open_frames`);
+2. *background*: one pass samples frames for the LMedS background and the threshold, and the
+   sampled frames' silhouettes give the person's stature (:mod:`gaitrs.observe`);
+3. per frame, *decode* and *segmentation* (downscale, silhouette, edges) run in a thread ahead
+   of *tracking* (:class:`gaitrs.Tracker`) and *writing* (the overlay frame);
+4. the files, all in the output folder:
+
+   ``pose.csv``
+       method.md §7's contract: one row per frame decoded in the range, ``frame`` the input's
+       frame index; pose fields empty where no person is seen, ``status`` saying why
+       (:data:`gaitrs.results.EMPTY_STATUSES`). Positions are in the input's pixels whatever
+       the processing size.
+   ``summary.json``
+       the input, frames, fps, size, the body model fitted, each walking pass
+       (:mod:`gaitrs.passes`: frames, motion, facing, statuses, angle ranges), frames per
+       status, warnings, the truncation if any, and seconds per stage (:data:`STAGES`;
+       decode and segmentation run beside tracking and writing, so the stages may add up to
+       more than ``total``).
+   ``overlay.mp4`` (``overlay.avi`` where mp4 cannot be written)
+       every frame at the processing size with the model drawn over it (:mod:`gaitrs.overlay`).
+   ``angles.png``
+       the joint-angle curves (:mod:`gaitrs.plots`).
+   ``pose.mot``
+       the angles for OpenSim (:mod:`gaitrs.mot`).
+
+Everything is written into a staging folder beside the output folder and moved into it only
+when the job has succeeded (:mod:`gaitrs._staging`), so an error or Ctrl-C leaves no file
+half-written and the output folder as it was.
+
+Errors (:class:`gaitrs.InvalidInputError`): no such input, not a video, no frame in the range,
+a person under :data:`MIN_STATURE` pixels tall. Warnings, with every file still written
+(:attr:`TrackResult.warnings`): a truncated video (the frames that decode are tracked), no
+person in any frame.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import time
+from collections import Counter
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from gaitrs._native import BodyModel, Camera, Pose, __version__
+from gaitrs._staging import staged_folder
+from gaitrs._threads import Sink, prefetch
+from gaitrs.errors import InvalidInputError
+from gaitrs.frames import FrameSource, open_frames
+from gaitrs.mot import write_mot
+from gaitrs.observe import DEFAULT_RESIZE, Observer, estimate_stature
+from gaitrs.overlay import OverlayWriter
+from gaitrs.passes import WalkingPass, find_passes
+from gaitrs.plots import plot_angles
+from gaitrs.posecsv import write_pose_csv
+from gaitrs.results import FrameRecord
+from gaitrs.tracking import Tracker
+
+__all__ = ["MIN_STATURE", "STAGES", "TrackOptions", "TrackResult", "track_video"]
+
+STAGES = ("decode", "background", "segmentation", "tracking", "writing")
+"""The stages ``summary.json`` times, in seconds."""
+
+MIN_STATURE = 40.0
+"""The shortest person, in processing pixels, the tracker is asked to fit: below it a limb is
+a few pixels wide and the body model's parts cannot be told apart."""
+
+
+@dataclass(frozen=True)
+class TrackOptions:
+    """How to run :func:`track_video`.
+
+    Attributes:
+        start, end: track frames ``start ≤ index < end`` (``end=None``: to the last).
+        kind: the input's kind, ``auto``, ``video``, ``frames`` or ``silhouettes``.
+        fps: frames per second, ``None`` for the input's own.
+        stature: the person's stature in input pixels, ``None`` to measure it.
+        resize: frames wider than this are downscaled to it; ``None`` or 0 keeps the size.
+        progress: show progress bars on stderr.
+    """
+
+    start: int = 0
+    end: int | None = None
+    kind: str = "auto"
+    fps: float | None = None
+    stature: float | None = None
+    resize: int | None = DEFAULT_RESIZE
+    progress: bool = False
+
+    def __post_init__(self) -> None:
+        if self.stature is not None and not (math.isfinite(self.stature) and self.stature > 0):
+            raise InvalidInputError(f"the stature must be a positive number of pixels; got {self.stature}")
+        if self.resize is not None and self.resize < 0:
+            raise InvalidInputError(f"resize must be a width in pixels, or 0 to keep the size; got {self.resize}")
+
+
+@dataclass(frozen=True)
+class TrackResult:
+    """What :func:`track_video` did: the output folder, the files by role (``pose``,
+    ``summary``, ``overlay``, ``angles``, ``mot``), every frame's record, the walking passes,
+    the warnings (one line each) and the summary as written."""
+
+    out_dir: Path
+    files: dict[str, Path]
+    records: list[FrameRecord]
+    passes: list[WalkingPass]
+    warnings: list[str]
+    summary: dict
+
+
+def _check_stature(stature: float, scale: float) -> None:
+    """Raise when ``stature`` (processing pixels) is under :data:`MIN_STATURE`."""
+    if stature >= MIN_STATURE:
+        return
+    where = f" after downscaling by {scale:.2f} (--resize 0 keeps the full size)" if scale < 1 else ""
+    raise InvalidInputError(
+        f"the person is only {stature:.0f} px tall{where}; tracking needs at least {MIN_STATURE:.0f} px"
+    )
+
+
+def _stature(options: TrackOptions, observer: Observer, samples: list[np.ndarray]) -> float | None:
+    """The stature in processing pixels: the user's, else measured on the samples, else
+    ``None`` (the tracker takes the first silhouette's)."""
+    stature = options.stature * observer.scale if options.stature is not None else estimate_stature(samples)
+    if stature is not None:
+        _check_stature(stature, observer.scale)
+    return stature
+
+
+def _empty_status(mask: np.ndarray, stature: float | None) -> str | None:
+    """Why the frame has no person (``no person``, ``too small``), ``None`` if it may have one."""
+    rows = np.flatnonzero(mask.any(axis=1))
+    if rows.size == 0:
+        return "no person"
+    if stature is not None and rows[-1] - rows[0] + 1 < stature / 2:
+        return "too small"
+    return None
+
+
+def _in_input_pixels(pose: Pose | None, scale: float) -> Pose | None:
+    return pose if pose is None or scale == 1.0 else pose.replace(x=pose.x / scale, y=pose.y / scale)
+
+
+def _track(observer: Observer, stature: float | None, overlay: OverlayWriter, progress: bool,
+           timings: dict[str, float]) -> tuple[list[FrameRecord], BodyModel | None]:
+    """Track every frame, drawing each into ``overlay`` (in a thread behind); the records and
+    the body model used."""
+    camera = Camera(*observer.size)
+    tracker = Tracker(BodyModel(stature) if stature is not None else None, camera)
+    empty = np.zeros(observer.size[::-1], np.uint8)
+    records: list[FrameRecord] = []
+    clock = time.perf_counter
+
+    def draw(frame: tuple) -> None:
+        start = clock()
+        overlay.write(*frame)
+        timings["writing"] += clock() - start
+
+    bar = tqdm(total=observer.source.expected, desc="tracking", unit="frame", leave=False, disable=not progress)
+    with bar, Sink(draw) as drawing:
+        for seen in prefetch(observer):
+            start = clock()
+            status = _empty_status(seen.mask, stature)
+            pose = tracker.step(seen.mask, seen.edges) if status is None else tracker.step(empty, empty)
+            if stature is None and tracker.model is not None:
+                stature = tracker.model.stature
+                _check_stature(stature, observer.scale)
+            timings["tracking"] += clock() - start
+            record = FrameRecord(seen.index, seen.time_s, _in_input_pixels(pose, observer.scale), tracker.score,
+                                 status or tracker.status, tracker.direction if pose is not None else None)
+            drawing.put((seen.image, record, pose, tracker.model, camera))
+            records.append(record)
+            bar.update()
+    if not records:
+        raise InvalidInputError(f"{observer.source.path}: no frame decodes from frame {observer.source.start} on")
+    return records, tracker.model
+
+
+def _warnings(source: FrameSource, records: list[FrameRecord]) -> list[str]:
+    """One line per thing the user should know although every file was written."""
+    warnings = [str(source.truncation)] if source.truncation is not None else []
+    if all(record.pose is None for record in records):
+        warnings.append(f"no person was seen in any of the {len(records)} frames; pose.csv has only empty rows")
+    return warnings
+
+
+def _summary(source: FrameSource, observer: Observer, options: TrackOptions, model: BodyModel | None,
+             records: list[FrameRecord], passes: list[WalkingPass], warnings: list[str], files: dict[str, Path],
+             seconds: dict[str, float]) -> dict:
+    """``summary.json``'s content."""
+    truncation = source.truncation
+    return {
+        "gaitrs": __version__,
+        "input": str(source.path),
+        "kind": source.kind,
+        "frames": len(records),
+        "frame_range": [records[0].index, records[-1].index],
+        "fps": source.fps,
+        "size": list(source.size),
+        "processing": {"size": list(observer.size), "scale": round(observer.scale, 6)},
+        "body_model": None if model is None else {
+            "stature": round(model.stature / observer.scale, 2),
+            "width": model.width,
+            "from": "--stature" if options.stature is not None else "silhouettes",
+        },
+        "statuses": dict(Counter(record.status for record in records)),
+        "passes": [walk.to_json() for walk in passes],
+        "truncated": None if truncation is None else {"stopped_at": truncation.stopped_at, "expected": truncation.expected},
+        "warnings": warnings,
+        "seconds": {name: round(value, 4) for name, value in seconds.items()},
+        "files": {role: path.name for role, path in files.items()},
+    }
+
+
+def track_video(path: str | os.PathLike[str], out_dir: str | os.PathLike[str],
+                options: TrackOptions = TrackOptions()) -> TrackResult:
+    """Track the person in ``path`` and write every output into ``out_dir`` (see the module
+    doc). Raises :class:`gaitrs.InvalidInputError` for input that cannot be tracked."""
+    began = time.perf_counter()
+    timings = dict.fromkeys(STAGES, 0.0)
+    source = open_frames(path, options.kind, options.start, options.end, options.fps)
+    out = Path(out_dir)
+    with staged_folder(out, last=("summary.json",)) as stage:
+        sampling = time.perf_counter()
+        observer, samples = Observer.prepare(source, options.resize, timings, options.progress)
+        timings["background"] = time.perf_counter() - sampling
+        stature = _stature(options, observer, samples)
+        overlay = OverlayWriter(stage, observer.size, source.fps)
+        try:
+            records, model = _track(observer, stature, overlay, options.progress, timings)
+        finally:
+            overlay.close()
+        writing = time.perf_counter()
+        warnings = _warnings(source, records)
+        passes = find_passes(records, source.fps, model.stature / observer.scale) if model is not None else []
+        files = {"pose": stage / "pose.csv", "summary": stage / "summary.json", "overlay": overlay.path,
+                 "angles": stage / "angles.png", "mot": stage / "pose.mot"}
+        write_pose_csv(files["pose"], [record.row() for record in records])
+        write_mot(files["mot"], records, name=source.path.stem)
+        plot_angles(files["angles"], records, passes, source.fps, f"{source.path.name}: joint angles")
+        timings["writing"] += time.perf_counter() - writing
+        seconds = timings | {"total": time.perf_counter() - began}
+        summary = _summary(source, observer, options, model, records, passes, warnings, files, seconds)
+        files["summary"].write_text(json.dumps(summary, indent=2, ensure_ascii=False) + "\n")
+    return TrackResult(out, {role: out / p.name for role, p in files.items()}, records, passes, warnings, summary)

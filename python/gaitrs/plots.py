@@ -1,0 +1,63 @@
+"""The joint-angle curves as a picture, like the paper's Fig. 15–16: ``angles.png``.
+
+Five panels (hip, knee, ankle, shoulder, elbow) against time, the subject's left side in
+:data:`LEFT_COLOUR` and right in :data:`RIGHT_COLOUR`, gaps where no person is seen, and each
+walking pass shaded and labelled with its motion and facing. Drawn with matplotlib's Agg
+canvas (no display, no pyplot state); matplotlib is imported only when a plot is drawn.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+
+import numpy as np
+
+from gaitrs._atomic import atomic_path
+from gaitrs.passes import WalkingPass
+from gaitrs.results import FrameRecord
+
+__all__ = ["JOINTS", "LEFT_COLOUR", "RIGHT_COLOUR", "plot_angles"]
+
+JOINTS = ("hip", "knee", "ankle", "shoulder", "elbow")
+"""The panels, top to bottom."""
+
+LEFT_COLOUR = "#d62728"
+"""The left side's curves (red, as gait laboratories draw it)."""
+
+RIGHT_COLOUR = "#1f77b4"
+"""The right side's curves (blue)."""
+
+_ARROWS = {1: "→", -1: "←", 0: "·"}
+
+
+def _series(records: Sequence[FrameRecord], name: str) -> np.ndarray:
+    """One angle per frame for plotting, NaN (a gap in the line) where there is no pose."""
+    return np.array([getattr(r.pose, name) if r.pose is not None else np.nan for r in records])
+
+
+def plot_angles(path: str | os.PathLike[str], records: Sequence[FrameRecord], passes: Sequence[WalkingPass],
+                fps: float, title: str) -> None:
+    """Draw the curves of ``records`` to the PNG ``path`` (whole or not at all)."""
+    from matplotlib.figure import Figure
+
+    times = np.array([r.time_s for r in records])
+    figure = Figure(figsize=(10, 11), dpi=100)
+    figure.subplots_adjust(left=0.08, right=0.98, bottom=0.05, top=0.93, hspace=0.12)
+    axes = figure.subplots(len(JOINTS), 1, sharex=True)
+    for ax, joint in zip(axes, JOINTS):
+        for number, walk in enumerate(passes, start=1):
+            ax.axvspan(walk.first / fps, walk.last / fps, color="0.93" if number % 2 else "0.86", lw=0)
+        ax.plot(times, _series(records, f"{joint}_l"), color=LEFT_COLOUR, lw=1.2, label="left")
+        ax.plot(times, _series(records, f"{joint}_r"), color=RIGHT_COLOUR, lw=1.2, label="right")
+        ax.axhline(0, color="0.5", lw=0.6)
+        ax.set_ylabel(f"{joint} (°)")
+        ax.grid(alpha=0.3)
+    for number, walk in enumerate(passes, start=1):
+        label = f"{number}: moving {_ARROWS[walk.motion]} facing {_ARROWS[walk.facing]}"
+        axes[0].annotate(label, (walk.first / fps, 1.02), xycoords=("data", "axes fraction"), va="bottom", fontsize=7)
+    axes[0].legend(loc="upper right", fontsize=8)
+    axes[-1].set_xlabel("time (s)")
+    figure.suptitle(title)
+    with atomic_path(path) as temporary:
+        figure.savefig(temporary, format="png")

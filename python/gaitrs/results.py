@@ -1,0 +1,46 @@
+"""What the pipeline keeps of each frame: its pose in the input's pixels, S, status and facing.
+
+A :class:`FrameRecord` is one row of ``pose.csv`` plus the facing the tracker found from the
+image, which ``summary.json`` reports per walking pass and the overlay draws with.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from gaitrs._native import Pose
+from gaitrs.posecsv import PoseRow
+
+__all__ = ["EMPTY_STATUSES", "FrameRecord"]
+
+EMPTY_STATUSES = {
+    "no person": "the silhouette is empty: nothing in view differs from the background",
+    "too small": "the silhouette is under half the person's stature tall: not a whole person",
+}
+"""The statuses of a frame without a pose, and what each means. The tracker's own statuses
+(``tracked``, ``initialized``, ``recovered``, ``started``) come with a pose."""
+
+
+@dataclass(frozen=True)
+class FrameRecord:
+    """One frame's outcome.
+
+    Attributes:
+        index: the frame's index in the input, counting from 0.
+        time_s: its time, ``index / fps``.
+        pose: the pose in the input's pixels (``None`` without a person).
+        pef: its whole-body S.
+        status: a tracker status, or a key of :data:`EMPTY_STATUSES`.
+        facing: +1 faces image right, -1 image left, ``None`` without a pose.
+    """
+
+    index: int
+    time_s: float
+    pose: Pose | None
+    pef: float | None
+    status: str
+    facing: int | None
+
+    def row(self) -> PoseRow:
+        """The frame as a row of ``pose.csv``."""
+        return PoseRow(self.index, self.time_s, self.pose, self.pef, self.status)

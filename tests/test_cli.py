@@ -11,8 +11,8 @@ def run(*arguments, cwd):
                           text=True, timeout=300)
 
 
-def test_demo_needs_no_input_and_says_what_it_wrote(tmp_path):
-    result = run("demo", cwd=tmp_path)
+def test_demo_needs_no_input_tracks_its_walker_and_says_what_it_wrote(tmp_path):
+    result = run("demo", "--quiet", cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     out = tmp_path / "gaitrs-demo"
     assert "gaitrs-demo/walk.mp4" in result.stdout and "truth.csv" in result.stdout
@@ -20,6 +20,12 @@ def test_demo_needs_no_input_and_says_what_it_wrote(tmp_path):
     assert len(rows) > 40 and all(row.status == "visible" for row in rows)
     assert len(list((out / "masks").glob("*.png"))) == len(rows)
     assert (out / "walk.mp4").stat().st_size > 10_000
+    for name in ("pose.csv", "summary.json", "overlay.mp4", "angles.png", "pose.mot"):
+        assert f"gaitrs-demo/{name}" in result.stdout
+    assert len(read_pose_csv(out / "pose.csv")) == len(rows)
+    errors = {line.split()[0]: line.split()[1:] for line in result.stdout.splitlines() if line.startswith("  ")}
+    assert float(errors["hip"][0].rstrip("°")) < 5 and float(errors["knee"][0].rstrip("°")) < 5
+    assert float(errors["pelvis"][0]) < 3
 
 
 def test_synth_takes_a_walker_and_a_scene(tmp_path):

@@ -11,12 +11,14 @@ Exit status: 0 done; 3 done with a warning (a truncated video, whose frames that
 tracked; no person in any frame): every file was written and one line per warning went to
 stderr; 2 an error (no such input, not a video, no frames, a person too small to fit, a bad
 argument): one line on stderr and nothing written; 130 interrupted (Ctrl-C): nothing written.
-No file is ever left half-written.
+No file is ever left half-written. FFmpeg's own messages about a damaged file are silenced, as
+the line gaitrs prints says what happened; set ``OPENCV_FFMPEG_LOGLEVEL`` (e.g. to 16) to see them.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -148,6 +150,7 @@ def _run_demo(arguments: argparse.Namespace) -> list[str]:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``gaitrs`` command; returns the exit status."""
+    os.environ.setdefault("OPENCV_FFMPEG_LOGLEVEL", "-8")  # FFmpeg's own messages: see the module doc
     arguments = _parser().parse_args(argv)
     run = {"track": _run_track, "demo": _run_demo, "synth": _run_synth}[arguments.command]
     try:

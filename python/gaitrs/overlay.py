@@ -59,12 +59,12 @@ def draw_outline(image: np.ndarray, labels: np.ndarray, facing: int) -> None:
 
 
 def draw_status(image: np.ndarray, record: FrameRecord) -> None:
-    """Write ``frame N  status  S=…`` in the top-left corner of ``image``, in place."""
+    """Write ``frame N  status  S=…`` on a dark band in the top-left corner of ``image``, in place."""
     text = f"frame {record.index}  {record.status}" + (f"  S={record.pef:.3f}" if record.pef is not None else "")
     scale = max(0.4, image.shape[0] / 720)
-    origin = (6, int(20 * scale) + 4)
-    cv2.putText(image, text, origin, cv2.FONT_HERSHEY_SIMPLEX, scale, (0, 0, 0), 3, cv2.LINE_AA)
-    cv2.putText(image, text, origin, cv2.FONT_HERSHEY_SIMPLEX, scale, (255, 255, 255), 1, cv2.LINE_AA)
+    (width, height), baseline = cv2.getTextSize(text, cv2.FONT_HERSHEY_SIMPLEX, scale, 1)
+    cv2.rectangle(image, (0, 0), (width + 10, height + baseline + 8), (32, 32, 32), cv2.FILLED)
+    cv2.putText(image, text, (5, height + 4), cv2.FONT_HERSHEY_SIMPLEX, scale, (255, 255, 255), 1, cv2.LINE_AA)
 
 
 class OverlayWriter:

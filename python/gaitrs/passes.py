@@ -2,9 +2,11 @@
 
 A pass is a maximal run of frames with a pose (gaps of up to :data:`MAX_GAP_S` seconds without
 one do not end it), split where the motion reverses. The motion is the sign of the pelvis's
-x velocity, taken over :data:`VELOCITY_WINDOW_S` seconds; below :data:`MOVING_SPEED` statures
-per second the person counts as standing, and a run that reverses after standing still is split
-halfway through the stand. The motion is *not* the facing: someone walking backward moves one
+x velocity, taken over :data:`VELOCITY_WINDOW_S` seconds on the frames whose silhouette lies
+wholly inside the image (one cut by the border moves with what is in view, not with the
+person); below :data:`MOVING_SPEED` statures per second the person counts as standing, and a
+run that reverses after standing still is split halfway through the stand. The angle ranges,
+too, are taken over the whole-silhouette frames (over all posed ones where there are none). The motion is *not* the facing: someone walking backward moves one
 way and faces the other, and the facing is what the tracker found from the image.
 
 >>> from gaitrs import Pose
@@ -52,7 +54,9 @@ class WalkingPass:
         facing: the facing most of its frames were fitted in (+1 right, -1 left).
         facing_share: the fraction of its posed frames with that facing.
         statuses: frames per status (``tracked``, ``initialized``, ``recovered``, ``no person`` …).
-        angle_ranges: per joint, the :data:`RANGE_PERCENTILES` of its angle over the pass.
+        partial: how many of its posed frames have a silhouette cut by the image's border.
+        angle_ranges: per joint, the :data:`RANGE_PERCENTILES` of its angle over the pass's
+            whole-silhouette frames.
     """
 
     first: int
@@ -61,6 +65,7 @@ class WalkingPass:
     facing: int
     facing_share: float
     statuses: dict[str, int]
+    partial: int
     angle_ranges: dict[str, tuple[float, float]]
 
     def to_json(self) -> dict:
@@ -71,6 +76,7 @@ class WalkingPass:
             "facing": self.facing,
             "facing_share": round(self.facing_share, 3),
             "statuses": self.statuses,
+            "partial": self.partial,
             "angle_ranges": {name: list(bounds) for name, bounds in self.angle_ranges.items()},
         }
 
@@ -98,12 +104,16 @@ def _velocities(times: np.ndarray, xs: np.ndarray) -> np.ndarray:
 
 
 def _motions(run: Sequence[FrameRecord], moving: float) -> list[tuple[int, int]]:
-    """(position in ``run``, motion sign) of each posed record, 0 when standing."""
-    posed = [(i, r) for i, r in enumerate(run) if r.pose is not None]
-    times = np.array([r.time_s for _, r in posed])
-    xs = np.array([r.pose.x for _, r in posed])
-    speeds = _velocities(times, xs)
-    return [(i, int(np.sign(v)) if abs(v) >= moving else 0) for (i, _), v in zip(posed, speeds)]
+    """(position in ``run``, motion sign) of each posed record: 0 when standing, or when cut
+    by the border (its speed is then unknown)."""
+    whole = [(i, r) for i, r in enumerate(run) if r.pose is not None and not r.partial]
+    signs = {}
+    if whole:
+        times = np.array([r.time_s for _, r in whole])
+        xs = np.array([r.pose.x for _, r in whole])
+        for (i, _), v in zip(whole, _velocities(times, xs)):
+            signs[i] = int(np.sign(v)) if abs(v) >= moving else 0
+    return [(i, signs.get(i, 0)) for i, r in enumerate(run) if r.pose is not None]
 
 
 def _split(motions: list[tuple[int, int]], length: int) -> list[tuple[int, int]]:
@@ -123,12 +133,13 @@ def _split(motions: list[tuple[int, int]], length: int) -> list[tuple[int, int]]
 def _describe(frames: Sequence[FrameRecord], motions: list[int]) -> WalkingPass:
     """A pass from its records and its posed frames' motion signs."""
     posed = [r for r in frames if r.pose is not None]
+    whole = [r for r in posed if not r.partial] or posed
     moving = Counter(m for m in motions if m != 0)
     facings = Counter(r.facing for r in posed if r.facing is not None)
     facing, count = facings.most_common(1)[0] if facings else (0, 0)
     ranges = {}
     for name in JOINT_NAMES:
-        low, high = np.percentile([getattr(r.pose, name) for r in posed], RANGE_PERCENTILES)
+        low, high = np.percentile([getattr(r.pose, name) for r in whole], RANGE_PERCENTILES)
         ranges[name] = (round(float(low), 1), round(float(high), 1))
     return WalkingPass(
         frames[0].index,
@@ -137,6 +148,7 @@ def _describe(frames: Sequence[FrameRecord], motions: list[int]) -> WalkingPass:
         int(facing),
         count / len(posed),
         dict(Counter(r.status for r in frames)),
+        sum(r.partial for r in posed),
         ranges,
     )
 

@@ -145,6 +145,11 @@ def _empty_status(mask: np.ndarray, stature: float | None) -> str | None:
     return None
 
 
+def _touches_border(mask: np.ndarray) -> bool:
+    """Whether the silhouette reaches the image's border (the person partly out of view)."""
+    return bool(mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any())
+
+
 def _in_input_pixels(pose: Pose | None, scale: float) -> Pose | None:
     return pose if pose is None or scale == 1.0 else pose.replace(x=pose.x / scale, y=pose.y / scale)
 
@@ -175,7 +180,8 @@ def _track(observer: Observer, stature: float | None, overlay: OverlayWriter, pr
                 _check_stature(stature, observer.scale)
             timings["tracking"] += clock() - start
             record = FrameRecord(seen.index, seen.time_s, _in_input_pixels(pose, observer.scale), tracker.score,
-                                 status or tracker.status, tracker.direction if pose is not None else None)
+                                 status or tracker.status, tracker.direction if pose is not None else None,
+                                 _touches_border(seen.mask))
             drawing.put((seen.image, record, pose, tracker.model, camera))
             records.append(record)
             bar.update()

@@ -32,6 +32,7 @@ class FrameRecord:
         pef: its whole-body S.
         status: a tracker status, or a key of :data:`EMPTY_STATUSES`.
         facing: +1 faces image right, -1 image left, ``None`` without a pose.
+        partial: the silhouette touches the image's border (the person is partly out of view).
     """
 
     index: int
@@ -40,6 +41,7 @@ class FrameRecord:
     pef: float | None
     status: str
     facing: int | None
+    partial: bool = False
 
     def row(self) -> PoseRow:
         """The frame as a row of ``pose.csv``."""

@@ -1,0 +1,272 @@
+"""``gaitrs track``, run as a user runs it, on short synthetic videos (and the real indoor one
+where ../shared/data is present): the files' contents, the walking passes, and bad input."""
+
+import csv
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+from gaitrs import synth
+from gaitrs.mot import MOT_COLUMNS
+from gaitrs.posecsv import POSE_COLUMNS, read_pose_csv
+
+TRACKER_STATUSES = {"tracked", "initialized", "recovered"}
+SCENE = synth.Scene(320, 240, fps=25.0, seed=4)
+WALKER = synth.Walker(stature=150, gait="cgm23", direction=1)
+
+
+def gaitrs(*arguments, cwd):
+    return subprocess.run([sys.executable, "-m", "gaitrs", *map(str, arguments)], cwd=cwd, capture_output=True,
+                          text=True, timeout=120)
+
+
+def shared_data() -> Path:
+    default = Path(__file__).resolve().parents[1].parent / "shared" / "data"
+    return Path(os.environ.get("GAITRS_SHARED_DATA", default))
+
+
+def one_line(result) -> str:
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in result.stderr, result.stderr
+    return lines[0]
+
+
+@pytest.fixture(scope="module")
+def walk(tmp_path_factory):
+    """A synthetic walk (mp4) with its truth and silhouettes, tracked once into ``out``."""
+    folder = tmp_path_factory.mktemp("walk")
+    files = synth.write_sequence(folder, WALKER, SCENE, masks=True)
+    result = gaitrs("track", files.video, "-o", "out", "--quiet", cwd=folder)
+    assert result.returncode == 0, result.stderr
+    return files, folder / "out", result
+
+
+def test_pose_csv_has_one_row_per_frame_in_the_contracts_columns(walk):
+    files, out, _ = walk
+    text = (out / "pose.csv").read_text()
+    assert text.splitlines()[0] == ",".join(POSE_COLUMNS) and "nan" not in text.lower()
+    rows = read_pose_csv(out / "pose.csv")
+    assert [row.frame for row in rows] == list(range(files.frames))
+    assert all(row.time_s == pytest.approx(row.frame / SCENE.fps) for row in rows)
+    assert all(row.pose is not None and row.status in TRACKER_STATUSES for row in rows)
+
+
+def test_the_poses_match_the_synthetic_truth(walk):
+    files, out, _ = walk
+    found, truth = read_pose_csv(out / "pose.csv"), read_pose_csv(files.truth)
+    error = {name: np.median([abs(getattr(f.pose, name) - getattr(t.pose, name)) for f, t in zip(found, truth)])
+             for name in ("hip_r", "knee_r", "hip_l", "knee_l")}
+    pelvis = np.median([np.hypot(f.pose.x - t.pose.x, f.pose.y - t.pose.y) for f, t in zip(found, truth)])
+    assert error["hip_r"] < 5 and error["knee_r"] < 5, error  # the near side (facing right)
+    assert error["hip_l"] < 8 and error["knee_l"] < 8, error
+    assert pelvis < 3
+
+
+def test_summary_json_describes_the_input_the_model_and_the_pass(walk):
+    files, out, _ = walk
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["input"].endswith("walk.mp4") and summary["kind"] == "video"
+    assert (summary["frames"], summary["fps"], summary["size"]) == (files.frames, 25.0, [320, 240])
+    assert summary["body_model"]["stature"] == pytest.approx(WALKER.stature, rel=0.05)
+    (walk_pass,) = summary["passes"]
+    assert walk_pass["frames"] == [0, files.frames - 1] and (walk_pass["motion"], walk_pass["facing"]) == (1, 1)
+    assert sum(walk_pass["statuses"].values()) == sum(summary["statuses"].values()) == files.frames
+    assert -20 < walk_pass["angle_ranges"]["hip_r"][0] < 0 < 20 < walk_pass["angle_ranges"]["hip_r"][1] < 40
+    assert set(summary["seconds"]) == {"decode", "background", "segmentation", "tracking", "writing", "total"}
+    assert all(value >= 0 for value in summary["seconds"].values())
+    assert summary["truncated"] is None and summary["warnings"] == []
+
+
+def test_the_mot_file_is_an_opensim_motion_with_flexion_negative_knees(walk):
+    files, out, _ = walk
+    lines = (out / "pose.mot").read_text().splitlines()
+    assert lines[:6] == ["walk", "version=1", f"nRows={files.frames}", "nColumns=11", "inDegrees=yes", "endheader"]
+    header = lines[6].split("\t")
+    assert header == ["time", *(column for column, _, _ in MOT_COLUMNS)]
+    assert header[1:4] == ["hip_flexion_r", "knee_angle_r", "ankle_angle_r"] and "elbow_flex_l" in header
+    rows = [dict(zip(header, map(float, line.split("\t")), strict=True)) for line in lines[7:]]
+    poses = read_pose_csv(out / "pose.csv")
+    assert len(rows) == files.frames
+    for row, pose in zip(rows, poses):
+        assert row["time"] == pytest.approx(pose.time_s)
+        assert row["knee_angle_r"] == pytest.approx(-pose.pose.knee_r, abs=1e-3)
+        assert row["hip_flexion_l"] == pytest.approx(pose.pose.hip_l, abs=1e-3)
+
+
+def test_the_overlay_has_every_frame_with_the_model_drawn(walk):
+    files, out, _ = walk
+    capture = cv2.VideoCapture(str(out / "overlay.mp4"))
+    frames = []
+    while (image := capture.read()[1]) is not None:
+        frames.append(image)
+    assert len(frames) == files.frames and frames[0].shape == (240, 320, 3)
+    amber = cv2.inRange(frames[10], (0, 150, 200), (90, 255, 255))  # the near side's outline
+    assert amber.sum() / 255 > 50
+
+
+def test_angles_png_is_a_picture(walk):
+    _, out, _ = walk
+    assert (out / "angles.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert cv2.imread(str(out / "angles.png")).shape == (1100, 1000, 3)
+
+
+def test_the_output_folder_holds_only_whole_files(walk):
+    _, out, result = walk
+    assert sorted(p.name for p in out.iterdir()) == ["angles.png", "overlay.mp4", "pose.csv", "pose.mot", "summary.json"]
+    assert not list(out.parent.glob(".out.partial-*"))
+    assert "out/pose.csv" in result.stdout and "moving right, facing right" in result.stdout
+
+
+def test_a_range_keeps_the_inputs_frame_numbers(walk):
+    files, out, _ = walk
+    result = gaitrs("track", files.video, "-o", "part", "--start", 5, "--end", 25, "--quiet", cwd=out.parent)
+    assert result.returncode == 0, result.stderr
+    rows = read_pose_csv(out.parent / "part" / "pose.csv")
+    assert [row.frame for row in rows] == list(range(5, 25))
+    assert rows[0].time_s == pytest.approx(5 / SCENE.fps)
+    summary = json.loads((out.parent / "part" / "summary.json").read_text())
+    assert summary["frames"] == 20 and summary["frame_range"] == [5, 24]
+
+
+def test_a_folder_of_silhouettes_is_tracked_without_a_background(walk):
+    files, out, _ = walk
+    result = gaitrs("track", files.masks, "-o", "silhouettes", "--quiet", cwd=out.parent)
+    assert result.returncode == 0, result.stderr
+    summary = json.loads((out.parent / "silhouettes" / "summary.json").read_text())
+    assert summary["kind"] == "silhouettes" and summary["frames"] == files.frames
+    found, truth = read_pose_csv(out.parent / "silhouettes" / "pose.csv"), read_pose_csv(files.truth)
+    assert np.median([abs(f.pose.hip_r - t.pose.hip_r) for f, t in zip(found, truth)]) < 5
+
+
+def test_walking_backward_is_a_second_pass_with_the_same_facing(tmp_path):
+    """A walker crossing leftward, then the same frames reversed: walking backward, rightward,
+    still facing left (the real indoor video's two passes)."""
+    frames = [shot.image for shot in synth.render_sequence(synth.Walker(stature=150, direction=-1), SCENE)]
+    writer = cv2.VideoWriter(str(tmp_path / "there_and_back.avi"), cv2.VideoWriter_fourcc(*"MJPG"), SCENE.fps,
+                             (SCENE.width, SCENE.height))
+    for image in frames + frames[::-1]:
+        writer.write(image)
+    writer.release()
+    result = gaitrs("track", "there_and_back.avi", "-o", "out", "--quiet", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    passes = json.loads((tmp_path / "out" / "summary.json").read_text())["passes"]
+    assert [(p["motion"], p["facing"]) for p in passes] == [(-1, -1), (1, -1)]
+    assert abs(passes[0]["frames"][1] - (len(frames) - 1)) <= 3 and passes[1]["frames"][1] == 2 * len(frames) - 1
+    assert "moving left, facing left" in result.stdout and "moving right, facing left" in result.stdout
+
+
+# --- bad input ------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("make, message", [
+    (lambda folder: folder / "missing.mp4", "no such file"),
+    (lambda folder: (folder / "notes.mp4").write_text("not a video") and folder / "notes.mp4", "not a video"),
+    (lambda folder: (folder / "empty").mkdir() or folder / "empty", "holds no"),
+])
+def test_unusable_input_gets_one_line_exit_2_and_no_files(tmp_path, make, message):
+    result = gaitrs("track", make(tmp_path), "-o", "out", cwd=tmp_path)
+    assert result.returncode == 2 and message in one_line(result)
+    assert not (tmp_path / "out").exists() and not list(tmp_path.glob(".out.partial-*"))
+
+
+def test_a_start_past_the_end_and_bad_options_are_errors(walk, tmp_path):
+    files, _, _ = walk
+    for options, message in [(("--start", 500), "no frames from 500 on"), (("--stature", 0), "stature must be"),
+                             (("--resize", -5), "resize must be")]:
+        result = gaitrs("track", files.video, "-o", "out", "--quiet", *options, cwd=tmp_path)
+        assert result.returncode == 2 and message in one_line(result), options
+    (tmp_path / "taken").write_text("")
+    result = gaitrs("track", files.video, "-o", "taken", "--quiet", cwd=tmp_path)
+    assert result.returncode == 2 and "is not a folder" in one_line(result)
+
+
+def test_a_person_too_small_to_fit_is_an_error(tmp_path):
+    video = synth.write_sequence(tmp_path, synth.Walker(stature=30), synth.Scene(160, 120), frames=12).video
+    result = gaitrs("track", video, "-o", "out", "--quiet", cwd=tmp_path)
+    assert result.returncode == 2
+    assert re.search(r"the person is only 3\d px tall; tracking needs at least 40 px$", one_line(result))
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_truncated_video_is_tracked_as_far_as_it_decodes(walk, tmp_path):
+    files, _, _ = walk
+    capture = cv2.VideoCapture(str(files.video))
+    writer = cv2.VideoWriter(str(tmp_path / "whole.avi"), cv2.VideoWriter_fourcc(*"MJPG"), SCENE.fps,
+                             (SCENE.width, SCENE.height))
+    while (image := capture.read()[1]) is not None:
+        writer.write(image)
+    writer.release()
+    data = (tmp_path / "whole.avi").read_bytes()
+    (tmp_path / "cut.avi").write_bytes(data[: len(data) // 2])
+    result = gaitrs("track", "cut.avi", "-o", "out", "--quiet", cwd=tmp_path)
+    assert result.returncode == 3
+    line = one_line(result)
+    assert line.startswith("gaitrs track: warning: cut.avi: decoding stopped at frame") and f"of {files.frames}" in line
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    stopped = summary["truncated"]["stopped_at"]
+    assert 0 < stopped < files.frames and summary["truncated"]["expected"] == files.frames
+    assert len(read_pose_csv(tmp_path / "out" / "pose.csv")) == stopped == summary["frames"]
+
+
+def test_no_person_at_all_writes_empty_rows_and_warns(tmp_path):
+    scene = synth.Scene(160, 120)
+    wall = synth.background(scene).astype(float)
+    rng = np.random.default_rng(1)
+    writer = cv2.VideoWriter(str(tmp_path / "empty.avi"), cv2.VideoWriter_fourcc(*"MJPG"), 25.0, (160, 120))
+    for _ in range(15):
+        writer.write(np.clip(wall + rng.normal(0, 3, wall.shape), 0, 255).astype(np.uint8))
+    writer.release()
+    result = gaitrs("track", "empty.avi", "-o", "out", "--quiet", cwd=tmp_path)
+    assert result.returncode == 3 and "no person was seen in any of the 15 frames" in one_line(result)
+    with open(tmp_path / "out" / "pose.csv", newline="") as table:
+        rows = list(csv.DictReader(table))
+    assert len(rows) == 15 and all(row["x"] == "" and row["status"] == "no person" for row in rows)
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert summary["passes"] == [] and summary["body_model"] is None
+    assert (tmp_path / "out" / "pose.mot").read_text().splitlines()[2] == "nRows=0"
+
+
+def test_ctrl_c_leaves_nothing_behind(walk, tmp_path):
+    files, _, _ = walk
+    process = subprocess.Popen([sys.executable, "-m", "gaitrs", "track", str(files.video), "-o", "out", "--quiet"],
+                               cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 30
+    while not list(tmp_path.glob(".out.partial-*")) and time.monotonic() < deadline and process.poll() is None:
+        time.sleep(0.005)
+    process.send_signal(signal.SIGINT)
+    _, stderr = process.communicate(timeout=30)
+    assert process.returncode == 130 and stderr.strip().endswith("interrupted; no file was left half-written")
+    assert not (tmp_path / "out").exists() and not list(tmp_path.glob(".out.partial-*"))
+
+
+# --- the real indoor video -------------------------------------------------------------------
+
+
+def test_the_real_indoor_video_gives_two_passes_facing_left(tmp_path):
+    """She walks right→left, stops, walks backward left→right, facing left all the while."""
+    video = shared_data() / "video" / "sidewalk_indoor.mp4"
+    if not video.exists():
+        pytest.skip(f"real video not found at {video} (set GAITRS_SHARED_DATA)")
+    result = gaitrs("track", video, "-o", "out", "--quiet", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert summary["frames"] == 401 and summary["body_model"]["stature"] == pytest.approx(380, rel=0.05)
+    passes = [p for p in summary["passes"] if p["frames"][1] - p["frames"][0] >= 30]
+    assert [(p["motion"], p["facing"]) for p in passes] == [(-1, -1), (1, -1)]
+    forward, backward = passes
+    assert forward["frames"][0] <= 30 and 160 <= forward["frames"][1] < backward["frames"][0] <= 195
+    assert 320 <= backward["frames"][1] <= 360
+    for walk_pass in passes:
+        for side in ("l", "r"):
+            hip, knee = walk_pass["angle_ranges"][f"hip_{side}"], walk_pass["angle_ranges"][f"knee_{side}"]
+            assert -30 <= hip[0] and hip[1] <= 45 and hip[1] - hip[0] >= 25, (walk_pass["frames"], side, hip)
+            assert -15 <= knee[0] and knee[1] <= 90 and knee[1] - knee[0] >= 40, (walk_pass["frames"], side, knee)

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import contextlib
 import time
+from concurrent.futures import ThreadPoolExecutor
 from collections.abc import Iterator
 from dataclasses import dataclass
 
@@ -21,19 +22,40 @@ import cv2
 import numpy as np
 from tqdm import tqdm
 
-from gaitrs.background import DEFAULT_SAMPLES, sample_indices
+from gaitrs.background import DEFAULT_SAMPLES, lmeds, sample_indices
 from gaitrs.edges import edge_map
 from gaitrs.errors import InvalidInputError
 from gaitrs.frames import Frame, FrameSource
 from gaitrs.silhouette import SegmentConfig, Segmenter
+from gaitrs.threshold import automatic_threshold
 from gaitrs.tracking import silhouette_height
 
-__all__ = ["DEFAULT_RESIZE", "Observed", "Observer", "estimate_stature", "processing_size"]
+__all__ = ["DEFAULT_RESIZE", "STATURE_STRIDE", "Observed", "Observer", "estimate_stature", "processing_size"]
 
 DEFAULT_RESIZE = 640
 """Frames wider than this are downscaled to it before segmentation: a 720p walker (≈ 380 px
 tall) becomes ≈ 190 px, where the tracker is accurate and fast, and segmentation costs a
 quarter as much."""
+
+
+STATURE_STRIDE = 2
+"""Every this many of the background's sampled frames is segmented to measure the stature
+(21 of 41: the median height hardly changes, and each costs a frame's segmentation)."""
+
+
+def _background(images: list[np.ndarray]) -> np.ndarray:
+    """:func:`gaitrs.background.background_from_frames`, its rows split over two threads
+    (numpy's sort releases the GIL: twice as fast on two cores, and the same result)."""
+    stack = np.stack(images)
+    halves = (slice(0, stack.shape[1] // 2), slice(stack.shape[1] // 2, stack.shape[1]))
+    with ThreadPoolExecutor(len(halves)) as pool:
+        return np.concatenate(list(pool.map(lambda rows: lmeds(stack[:, rows]), halves)), axis=0)
+
+
+def _segmenter(images: list[np.ndarray], config: SegmentConfig) -> Segmenter:
+    """:meth:`gaitrs.Segmenter.from_frames` with the background made by :func:`_background`."""
+    levels = np.clip(np.rint(_background(images)), 0, 255).astype(np.uint8)
+    return Segmenter(levels, automatic_threshold(images, levels, config.noise_multiple), config)
 
 
 @dataclass(frozen=True)
@@ -80,15 +102,16 @@ class Observer:
     @classmethod
     def prepare(cls, source: FrameSource, resize: int | None, timings: dict[str, float], progress: bool = False,
                 config: SegmentConfig = SegmentConfig()) -> tuple[Observer, list[np.ndarray]]:
-        """An observer of ``source`` and the silhouettes of the frames it sampled (for the
-        stature). One pass over the input, with a progress bar if ``progress``."""
+        """An observer of ``source`` and the silhouettes of some frames it sampled (for the
+        stature, every :data:`STATURE_STRIDE`-th). One pass over the input, with a progress
+        bar if ``progress``."""
         size, scale = processing_size(source.size, resize)
         observer = cls(source, size, scale, None, timings)
         samples = observer._samples(progress)
         if source.kind == "silhouettes":
             return observer, [observer._silhouette(image) for image in samples]
-        observer.segmenter = Segmenter.from_frames(samples, config)
-        masks = [observer.segmenter(image)[0] for image in samples]
+        observer.segmenter = _segmenter(samples, config)
+        masks = [observer.segmenter(image)[0] for image in samples[::STATURE_STRIDE]]
         observer.segmenter.reset()
         return observer, masks
 

@@ -1,0 +1,112 @@
+"""The pipeline's parts on their own: walking passes, the threads, the staging folder, .mot."""
+
+import os
+
+import pytest
+
+from gaitrs import InvalidInputError, Pose
+from gaitrs._staging import staged_folder
+from gaitrs._threads import Sink, prefetch
+from gaitrs.mot import write_mot
+from gaitrs.passes import find_passes
+from gaitrs.results import FrameRecord
+
+FPS, STATURE = 25.0, 100.0
+
+
+def records(xs, facing=-1, partial=()):
+    """One record per x (``None``: no person), 25 frames/s."""
+    return [FrameRecord(i, i / FPS, None if x is None else Pose(x, 150, hip_l=float(i % 30)), 0.1,
+                        "no person" if x is None else "tracked", None if x is None else facing, i in partial)
+            for i, x in enumerate(xs)]
+
+
+def test_a_stand_between_two_walks_is_split_halfway():
+    xs = [300 - 3 * i for i in range(40)] + [180] * 20 + [180 + 2 * i for i in range(40)]
+    first, second = find_passes(records(xs), FPS, STATURE)
+    assert (first.motion, second.motion) == (-1, 1) and first.facing == second.facing == -1
+    assert first.first == 0 and second.last == 99 and 45 <= first.last <= 55 and second.first == first.last + 1
+
+
+def test_a_short_gap_is_bridged_and_a_long_one_ends_the_pass():
+    xs = [100 + 3 * i for i in range(20)]
+    bridged = find_passes(records(xs[:10] + [None] * 3 + xs[13:]), FPS, STATURE)
+    assert [(p.first, p.last, p.statuses.get("no person")) for p in bridged] == [(0, 19, 3)]
+    apart = find_passes(records(xs[:8] + [None] * 8 + xs[16:]), FPS, STATURE)
+    assert [(p.first, p.last) for p in apart] == [(0, 7), (16, 19)]
+
+
+def test_frames_cut_by_the_border_do_not_vote_on_the_motion():
+    xs = [20 - 2 * i for i in range(8)] + [200 - 3 * i for i in range(30)]  # the model drifts off the edge first
+    (walk,) = find_passes(records(xs, partial=range(8)), FPS, STATURE)
+    assert (walk.first, walk.last, walk.motion, walk.partial) == (0, 37, -1, 8)
+
+
+def test_facing_is_the_majority_and_ranges_are_percentiles():
+    walk_records = records([100 + 3 * i for i in range(30)])
+    walk_records[3] = FrameRecord(3, 3 / FPS, walk_records[3].pose, 0.1, "recovered", 1)
+    (walk,) = find_passes(walk_records, FPS, STATURE)
+    assert walk.facing == -1 and walk.facing_share == pytest.approx(29 / 30)
+    assert walk.angle_ranges["hip_l"] == pytest.approx((1.4, 27.6), abs=0.11)
+    assert walk.statuses == {"tracked": 29, "recovered": 1}
+
+
+def test_prefetch_yields_in_order_and_hands_on_an_error():
+    assert list(prefetch(range(50), depth=2)) == list(range(50))
+
+    def failing():
+        yield 1
+        raise InvalidInputError("bad frame")
+
+    with pytest.raises(InvalidInputError, match="bad frame"):
+        list(prefetch(failing()))
+
+
+def test_leaving_a_prefetch_early_closes_its_producer():
+    closed = []
+
+    def endless():
+        try:
+            while True:
+                yield 0
+        finally:
+            closed.append(True)
+
+    for _ in prefetch(endless()):
+        break
+    assert closed == [True]
+
+
+def test_a_sink_consumes_everything_and_hands_on_an_error():
+    seen = []
+    with Sink(seen.append, depth=2) as sink:
+        for item in range(20):
+            sink.put(item)
+    assert seen == list(range(20))
+
+    def consume(item):
+        raise OSError("disk full")
+
+    with pytest.raises(OSError, match="disk full"), Sink(consume) as sink:
+        sink.put(1)
+
+
+def test_a_failed_job_leaves_the_output_folder_as_it_was(tmp_path):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "pose.csv").write_text("old")
+    with pytest.raises(RuntimeError), staged_folder(out) as stage:
+        (stage / "pose.csv").write_text("half")
+        raise RuntimeError
+    assert (out / "pose.csv").read_text() == "old" and list(tmp_path.iterdir()) == [out]
+    with staged_folder(out) as stage:
+        (stage / "pose.csv").write_text("new")
+    umask = os.umask(0)
+    os.umask(umask)
+    assert (out / "pose.csv").read_text() == "new" and (out / "pose.csv").stat().st_mode & 0o777 == 0o666 & ~umask
+
+
+def test_the_mot_file_leaves_out_frames_without_a_pose(tmp_path):
+    write_mot(tmp_path / "a.mot", records([100, None, 106]), name="a")
+    lines = (tmp_path / "a.mot").read_text().splitlines()
+    assert lines[2] == "nRows=2" and [line.split("\t")[0] for line in lines[7:]] == ["0.000000", "0.080000"]

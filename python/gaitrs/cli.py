@@ -42,7 +42,8 @@ EXIT_WARNING = 3
 EXIT_INTERRUPTED = 130
 """Exit status after Ctrl-C (128 + SIGINT, as shells report it): nothing was written."""
 
-_DIRECTIONS = {1: "right", -1: "left", 0: "standing"}
+_MOTIONS = {1: "moving right", -1: "moving left", 0: "not moving across the image"}
+_FACINGS = {1: "facing right", -1: "facing left", 0: "facing unknown"}
 
 
 def _synth_arguments(parser: argparse.ArgumentParser) -> None:
@@ -118,8 +119,8 @@ def _report_tracking(result: TrackResult) -> None:
           f"into {result.out_dir}/")
     for number, walk in enumerate(result.passes, start=1):
         posed = sum(count for status, count in walk.statuses.items() if status not in ("no person", "too small"))
-        print(f"  pass {number}: frames {walk.first}–{walk.last}, moving {_DIRECTIONS[walk.motion]}, "
-              f"facing {_DIRECTIONS[walk.facing]}, {posed} frames with a pose")
+        print(f"  pass {number}: frames {walk.first}–{walk.last}, {_MOTIONS[walk.motion]}, {_FACINGS[walk.facing]}, "
+              f"{posed} frames with a pose")
     for role, label in [("pose", "angles table"), ("angles", "angle curves"), ("overlay", "overlay video"),
                         ("mot", "OpenSim motion"), ("summary", "summary")]:
         print(f"  {label:<15} {result.files[role]}")

@@ -8,7 +8,7 @@ near and far side apart, the pelvis error, the fraction of frames tracked (of th
 the walker is in view), how often the facing found is the true one, frames per second and PEF
 evaluations per frame.
 
-    python benchmarks/track_accuracy.py [--sequences 12] [--frames 60] [--set NAME=VALUE …]
+    python benchmarks/track_accuracy.py [--sequences 24] [--frames 60] [--set NAME=VALUE …]
 
 ``--set`` overrides a gaitrs.TrackConfig field (``--set mirror_far_arm=false``,
 ``--set polish_rounds=0``) to measure what it does.
@@ -88,7 +88,7 @@ def run(walker: synth.Walker, scene: synth.Scene, frames: int, config: gaitrs.Tr
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--sequences", type=int, default=12)
+    parser.add_argument("--sequences", type=int, default=24)
     parser.add_argument("--frames", type=int, default=60)
     parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE")
     arguments = parser.parse_args()

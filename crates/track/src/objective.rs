@@ -7,16 +7,23 @@ use nalgebra::Vector2;
 
 use crate::refine::angle_step;
 
+/// The weight of the upper arm's S, relative to its area, in the shoulder's objective.
+///
+/// The upper arm lies over a torso of the same cloth for much of the cycle, so its own outline
+/// is mostly edgeless and its S is least 3–4° from the true shoulder angle (measured on clean
+/// frames, every other joint true); where the forearm is shows the shoulder angle better.
+/// Measured with benchmarks/track_accuracy.py (24 sequences), near shoulder / elbow error:
+/// weight 1: 3.8° / 5.1°; 0.1: 3.4° / 3.9°; 0: 3.1° / 4.6°.
+const UPPER_ARM_WEIGHT: f64 = 0.1;
+
 /// What Algorithm 1 minimizes for one joint, and how its force turns the joint.
 ///
-/// A leg joint is scored by its own part, as the paper does. An arm joint is scored by its
-/// subtree (the upper arm with the forearm), its parts' S weighted by their areas: the upper arm
-/// lies over a torso of the same cloth for much of the cycle, so its own outline is mostly
-/// hidden or edgeless, and where the forearm is shows the shoulder angle. The subtree turns by
-/// the torque of its parts' forces, each at its centroid, over twice their moment,
-/// `Δθ = Σ w r × F / (2 Σ w |r|²)`, which for one part pulled at the middle of its axis is
-/// Eq. (12)'s `F⊥ / L`. Measured with benchmarks/track_accuracy.py: the arms gain (near
-/// shoulder and elbow), the legs lose when scored by their subtrees too.
+/// A leg joint and the elbow are scored by their own part, as the paper does. The shoulder is
+/// scored by its subtree, the upper arm with the forearm, their S weighted by their areas and
+/// the upper arm's by [`UPPER_ARM_WEIGHT`]. The subtree turns by the torque of its parts'
+/// forces, each at its centroid, over twice their moment, `Δθ = Σ w r × F / (2 Σ w |r|²)`,
+/// which for one part pulled at the middle of its axis is Eq. (12)'s `F⊥ / L`. Measured with
+/// benchmarks/track_accuracy.py: scoring the legs' joints by their subtrees too loses accuracy.
 #[derive(Debug, Clone, Copy)]
 pub struct Objective {
     joint: Joint,
@@ -33,7 +40,8 @@ impl Objective {
         let parts = if part.limb_class() == LimbClass::Arm { part.subtree() } else { &part.subtree()[..1] };
         let mut weights = [0.0; PART_COUNT];
         for (weight, &p) in weights.iter_mut().zip(parts) {
-            *weight = projection.part(p).area() as f64 + 1.0;
+            let relative = if p == part && parts.len() > 1 { UPPER_ARM_WEIGHT } else { 1.0 };
+            *weight = (projection.part(p).area() as f64 + 1.0) * relative;
         }
         Objective { joint, parts, weights, facing_sign: projection.facing().sign() }
     }

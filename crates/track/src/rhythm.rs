@@ -63,6 +63,11 @@ impl Rhythm {
         self.poses.push_back(pose);
     }
 
+    /// The sum of `joint`'s angles over the poses held, and their number.
+    pub fn sum(&self, joint: Joint) -> (f64, usize) {
+        (self.poses.iter().map(|pose| pose.get(joint)).sum(), self.poses.len())
+    }
+
     /// Forgets every pose: the walker was lost.
     pub fn clear(&mut self) {
         self.poses.clear();

@@ -58,6 +58,10 @@ fn chains(facing: Facing) -> [&'static [Joint]; 4] {
     }
 }
 
+/// How many frames' worth the key poses' mean arm angle counts for against the near arm's
+/// own angles so far, in the far arm's anti-symmetric prediction of the first cycle.
+const PRIOR_FRAMES: f64 = 10.0;
+
 /// The far arm's joints, which [`Rhythm::mirror`] predicts.
 fn far_arm(facing: Facing) -> [Joint; 2] {
     match facing {
@@ -274,8 +278,11 @@ impl Tracker {
                     if mirrored.is_none() {
                         for joint in far_arm {
                             let (min, max) = joint.motion_range();
-                            let twin = pose.get(joint.opposite());
-                            pose.set(joint, (2.0 * self.arm_means[joint.index()] - twin).clamp(min, max));
+                            let twin = joint.opposite();
+                            let (sum, n) = self.rhythm.sum(twin);
+                            let mean = (PRIOR_FRAMES * self.arm_means[joint.index()] + sum)
+                                / (PRIOR_FRAMES + n as f64);
+                            pose.set(joint, (2.0 * mean - pose.get(twin)).clamp(min, max));
                         }
                     }
                     continue;

@@ -8,9 +8,10 @@ near and far side apart, the pelvis error, the fraction of frames tracked (of th
 the walker is in view), how often the facing found is the true one, frames per second and PEF
 evaluations per frame.
 
-    python benchmarks/track_accuracy.py [--sequences 24] [--frames 60] [--set NAME=VALUE …]
+    python benchmarks/track_accuracy.py [--sequences 24] [--frames 60] [--fit-model] [--set NAME=VALUE …]
 
-``--set`` overrides a gaitrs.TrackConfig field (``--set mirror_far_arm=false``,
+``--fit-model`` lets the tracker fit stature and build to the first frames (as ``gaitrs track``
+does) instead of giving it the walker's true model. ``--set`` overrides a gaitrs.TrackConfig field (``--set mirror_far_arm=false``,
 ``--set polish_rounds=0``) to measure what it does.
 """
 
@@ -43,8 +44,8 @@ def sequences(count: int) -> list[tuple[synth.Walker, synth.Scene]]:
     for i in range(count):
         width, height = sizes[i % 2]
         stature = min(statures[(i // 2) % 4], 0.85 * height)
-        walker = synth.Walker(stature=stature, direction=1 if i % 3 else -1, gait=gaits[i % len(gaits)],
-                              phase=(0.37 * i) % 1.0)
+        walker = synth.Walker(stature=stature, width=(0.85, 1.0, 1.15)[i % 3], direction=1 if i % 3 else -1,
+                              gait=gaits[i % len(gaits)], phase=(0.37 * i) % 1.0)
         pairs.append((walker, synth.Scene(width, height, seed=i)))
     return pairs
 
@@ -59,11 +60,12 @@ def config_from(settings: list[str]) -> gaitrs.TrackConfig:
     return gaitrs.TrackConfig(**fields)
 
 
-def run(walker: synth.Walker, scene: synth.Scene, frames: int, config: gaitrs.TrackConfig) -> dict:
+def run(walker: synth.Walker, scene: synth.Scene, frames: int, config: gaitrs.TrackConfig, fit: bool) -> dict:
     """Track one sequence; errors per joint name, pelvis errors, statuses and time."""
     shots = list(synth.render_sequence(walker, scene, frames=frames))
     observations = [(shot.mask, sobel_edges(shot.image, shot.mask)) for shot in shots]
-    tracker = gaitrs.Tracker(model=gaitrs.BodyModel(walker.stature), camera=scene.camera(), config=config)
+    model = None if fit else gaitrs.BodyModel(walker.stature, walker.width)
+    tracker = gaitrs.Tracker(model=model, camera=scene.camera(), config=config)
     start = time.perf_counter()
     results, facings = [], []
     for result in tracker.track(observations):
@@ -82,6 +84,7 @@ def run(walker: synth.Walker, scene: synth.Scene, frames: int, config: gaitrs.Tr
     tracked = sum(r.pose is not None for r in present) / len(present)
     return {"errors": errors, "pelvis": pelvis, "tracked": tracked, "seconds": elapsed, "frames": len(results),
             "evaluations": tracker.evaluations,
+            "model": (tracker.model.stature - walker.stature, tracker.model.width - walker.width),
             "near": "r" if walker.direction > 0 else "l",
             "facing": np.mean([f == walker.direction for f, r in zip(facings, results) if r.pose is not None])}
 
@@ -90,15 +93,16 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sequences", type=int, default=24)
     parser.add_argument("--frames", type=int, default=60)
+    parser.add_argument("--fit-model", action="store_true", help="fit stature and build instead of giving them")
     parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE")
     arguments = parser.parse_args()
     config = config_from(arguments.set)
     print(config)
     near = {joint: [] for joint in JOINTS}
     far = {joint: [] for joint in JOINTS}
-    pelvis, tracked, seconds, frames, facing, evaluations = [], [], 0.0, 0, [], 0
+    pelvis, tracked, seconds, frames, facing, evaluations, models = [], [], 0.0, 0, [], 0, []
     for walker, scene in sequences(arguments.sequences):
-        result = run(walker, scene, arguments.frames, config)
+        result = run(walker, scene, arguments.frames, config, arguments.fit_model)
         for joint in JOINTS:
             for side, bucket in ((result["near"], near), ("l" if result["near"] == "r" else "r", far)):
                 bucket[joint].extend(result["errors"][f"{joint}_{side}"])
@@ -108,6 +112,7 @@ def main() -> None:
         frames += result["frames"]
         evaluations += result["evaluations"]
         facing.append(result["facing"])
+        models.append(result["model"])
         near_joints = " ".join(f"{joint} {np.mean(result['errors'][f'{joint}_' + result['near']]):5.1f}" for joint in JOINTS)
         print(f"{walker.gait:24} {walker.stature:4.0f} px {walker.direction:+d} {scene.width}x{scene.height}: "
               f"pelvis {np.mean(result['pelvis']):5.2f} px, near° {near_joints}, "
@@ -117,6 +122,9 @@ def main() -> None:
     for joint in JOINTS:
         print(f"{joint:10} {np.mean(near[joint]):7.2f} {np.mean(far[joint]):7.2f}")
     print(f"pelvis     {np.mean(pelvis):7.2f} px")
+    if arguments.fit_model:
+        stature, width = np.abs(np.array(models)).mean(axis=0)
+        print(f"model      stature fitted within {stature:.2f} px, width within {width:.3f} on average")
     print(f"tracked    {np.mean(tracked):7.1%} of frames with the walker in view; "
           f"facing right in {np.mean(facing):.1%} of tracked frames")
     print(f"speed      {frames / seconds:7.1f} frames/s (tracking only, this process, one core)")

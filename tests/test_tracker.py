@@ -106,6 +106,34 @@ def test_track_estimates_the_stature_over_the_first_frames():
     assert tracker.model.stature == pytest.approx(170, rel=0.015)
 
 
+@pytest.mark.parametrize(("width", "stature", "direction"), [(0.8, 150, 1), (1.25, 120, -1)])
+def test_track_fits_the_build_of_a_lean_and_a_broad_walker(width, stature, direction):
+    """Stature within 1.5 % and width within 0.04 (measured within 0.021 on six walkers)."""
+    walker = synth.Walker(stature=stature, width=width, direction=direction, gait="schwartz2008_free")
+    tracker = Tracker()
+    results = list(tracker.track(observation for _, observation in clean_frames(walker, 26)))
+    assert len(results) == 26
+    assert tracker.model.stature == pytest.approx(stature, rel=0.015)
+    assert tracker.model.width == pytest.approx(width, abs=0.04)
+
+
+def test_a_model_given_overrides_the_estimate():
+    walker = synth.Walker(stature=150, width=1.2)
+    tracker = Tracker(model=gaitrs.BodyModel(140, 0.9))
+    list(tracker.track(observation for _, observation in clean_frames(walker, 5)))
+    assert (tracker.model.stature, tracker.model.width) == (140, 0.9)
+
+
+def test_fit_width_refuses_mismatched_lists():
+    observation = gaitrs.Observation(np.zeros((20, 30), np.uint8), np.zeros((20, 30), np.uint8))
+    with pytest.raises(InvalidInputError, match="as many poses"):
+        gaitrs.fit_width([observation], [], [], 100.0)
+    with pytest.raises(InvalidInputError, match="direction"):
+        gaitrs.fit_width([observation], [gaitrs.Pose(x=10, y=10)], [0], 100.0)
+    assert gaitrs.fit_width([], [], [], 100.0) is None
+    assert gaitrs.fit_build([(np.zeros((20, 30), np.uint8),) * 2]) is None
+
+
 def test_silhouette_height_ignores_a_person_cut_by_the_image():
     mask = np.zeros((50, 20), np.uint8)
     mask[10:40, 5:8] = 1

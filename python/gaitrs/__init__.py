@@ -26,12 +26,13 @@ from gaitrs._native import (
     TrackConfig,
     __version__,
     evaluate,
+    fit_width,
     landmarks,
     place_on_floor,
     render,
 )
 from gaitrs.errors import GaitrsError, InvalidInputError
-from gaitrs.tracking import TrackedFrame, Tracker
+from gaitrs.tracking import TrackedFrame, Tracker, fit_build
 
 __all__ = [
     "JOINT_NAMES",
@@ -50,6 +51,8 @@ __all__ = [
     "Tracker",
     "__version__",
     "evaluate",
+    "fit_build",
+    "fit_width",
     "landmarks",
     "place_on_floor",
     "render",

@@ -156,6 +156,15 @@ def evaluate(
 ) -> Evaluation:
     """The PEF of ``model`` at ``pose`` against one frame's mask and edges."""
 
+def fit_width(
+    observations: list[Observation],
+    poses: list[Pose],
+    directions: list[int],
+    stature: float,
+    camera: Camera | None = None,
+) -> float | None:
+    """The width factor whose model of ``stature`` at ``poses`` overlaps the silhouettes best."""
+
 class TrackConfig:
     """The tracker's constants: search radius r (px), Algorithm 1's gamma, epsilon (deg), delta and
     max_iterations (K), the joints' polish (polish_step in deg, polish_rounds),

@@ -227,8 +227,8 @@ impl PyEvaluation {
 /// meaning foreground and edge), prepared once and evaluated against any number of poses.
 #[pyclass(name = "Observation", module = "gaitrs", frozen)]
 pub struct PyObservation {
-    inner: Observation,
-    config: PefConfig,
+    pub inner: Observation,
+    pub config: PefConfig,
 }
 
 #[pymethods]

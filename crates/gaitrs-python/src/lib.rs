@@ -3,6 +3,7 @@
 
 use pyo3::prelude::*;
 
+mod build;
 mod config;
 mod errors;
 mod evaluate;
@@ -28,6 +29,7 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_class::<evaluate::PyEvaluation>()?;
     module.add_class::<evaluate::PyScore>()?;
     module.add_function(wrap_pyfunction!(evaluate::evaluate, module)?)?;
+    module.add_function(wrap_pyfunction!(build::fit_width, module)?)?;
     module.add_function(wrap_pyfunction!(render::render, module)?)?;
     module.add_function(wrap_pyfunction!(render::landmarks, module)?)?;
     module.add_function(wrap_pyfunction!(render::place_on_floor, module)?)?;

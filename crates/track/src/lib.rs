@@ -5,6 +5,7 @@
 
 #![warn(missing_docs)]
 
+pub mod build;
 mod config;
 
 pub mod objective;

@@ -1,15 +1,17 @@
 """Tracking accuracy on synthetic walkers rendered from real motion (not a test).
 
 Renders sequences with gaitrs.synth (both directions, statures 100–250 px, 352×240 and
-384×288, several real gaits, sensor noise), observes each frame by its true silhouette and the
-Sobel edges of the masked frame (the video pipeline's own segmentation comes with its issue),
-tracks them with gaitrs.Tracker initialized by itself, and prints per-joint mean absolute error,
+384×288, several real gaits and builds, sensor noise), observes each frame by its true
+silhouette and the pipeline's edge map (gaitrs.edges: Sobel edges of the masked frame and the
+silhouette's outline) or, with ``--segment``, by the pipeline's own segmentation of the frames
+(LMedS background over the sequence, gaitrs.silhouette.Segmenter), tracks them with gaitrs.Tracker initialized by itself, and prints per-joint mean absolute error,
 near and far side apart, the pelvis error, the fraction of frames tracked (of those where some of
 the walker is in view), how often the facing found is the true one, frames per second and PEF
 evaluations per frame.
 
-    python benchmarks/track_accuracy.py [--sequences 24] [--frames 60] [--fit-model] [--set NAME=VALUE …]
+    python benchmarks/track_accuracy.py [--sequences 24] [--frames 60] [--segment] [--fit-model] [--set NAME=VALUE …]
 
+``--segment`` observes as ``gaitrs track`` does instead of through the true silhouettes;
 ``--fit-model`` lets the tracker fit stature and build to the first frames (as ``gaitrs track``
 does) instead of giving it the walker's true model. ``--set`` overrides a gaitrs.TrackConfig field (``--set mirror_far_arm=false``,
 ``--set polish_rounds=0``) to measure what it does.
@@ -20,20 +22,14 @@ from __future__ import annotations
 import argparse
 import time
 
-import cv2
 import numpy as np
 
 import gaitrs
 from gaitrs import synth
+from gaitrs.edges import edge_map
+from gaitrs.silhouette import Segmenter
 
 JOINTS = ("hip", "knee", "ankle", "shoulder", "elbow")
-
-
-def sobel_edges(image: np.ndarray, mask: np.ndarray, threshold: float = 40.0) -> np.ndarray:
-    """Sobel magnitude of the masked grey frame above a threshold, uint8 0/1."""
-    grey = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY).astype(np.float32) * (mask > 0)
-    magnitude = np.hypot(cv2.Sobel(grey, cv2.CV_32F, 1, 0), cv2.Sobel(grey, cv2.CV_32F, 0, 1))
-    return (magnitude > threshold).astype(np.uint8)
 
 
 def sequences(count: int) -> list[tuple[synth.Walker, synth.Scene]]:
@@ -60,11 +56,19 @@ def config_from(settings: list[str]) -> gaitrs.TrackConfig:
     return gaitrs.TrackConfig(**fields)
 
 
-def run(walker: synth.Walker, scene: synth.Scene, frames: int, config: gaitrs.TrackConfig, fit: bool) -> dict:
+def observe(shots: list[synth.SyntheticFrame], segment: bool) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Each frame's (mask, edges): the true silhouette and its edge map, or the pipeline's."""
+    if not segment:
+        return [(shot.mask, edge_map(shot.mask, shot.image)) for shot in shots]
+    segmenter = Segmenter.from_frames([shot.image for shot in shots[:: max(1, len(shots) // 41)]])
+    return [segmenter(shot.image) for shot in shots]
+
+
+def run(walker: synth.Walker, scene: synth.Scene, frames: int, config: gaitrs.TrackConfig, options) -> dict:
     """Track one sequence; errors per joint name, pelvis errors, statuses and time."""
     shots = list(synth.render_sequence(walker, scene, frames=frames))
-    observations = [(shot.mask, sobel_edges(shot.image, shot.mask)) for shot in shots]
-    model = None if fit else gaitrs.BodyModel(walker.stature, walker.width)
+    observations = observe(shots, options.segment)
+    model = None if options.fit_model else gaitrs.BodyModel(walker.stature, walker.width)
     tracker = gaitrs.Tracker(model=model, camera=scene.camera(), config=config)
     start = time.perf_counter()
     results, facings = [], []
@@ -93,6 +97,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sequences", type=int, default=24)
     parser.add_argument("--frames", type=int, default=60)
+    parser.add_argument("--segment", action="store_true", help="observe by the pipeline's segmentation")
     parser.add_argument("--fit-model", action="store_true", help="fit stature and build instead of giving them")
     parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE")
     arguments = parser.parse_args()
@@ -102,7 +107,7 @@ def main() -> None:
     far = {joint: [] for joint in JOINTS}
     pelvis, tracked, seconds, frames, facing, evaluations, models = [], [], 0.0, 0, [], 0, []
     for walker, scene in sequences(arguments.sequences):
-        result = run(walker, scene, arguments.frames, config, arguments.fit_model)
+        result = run(walker, scene, arguments.frames, config, arguments)
         for joint in JOINTS:
             for side, bucket in ((result["near"], near), ("l" if result["near"] == "r" else "r", far)):
                 bucket[joint].extend(result["errors"][f"{joint}_{side}"])

@@ -5,7 +5,11 @@ a ratio within ``[ratio_min, ratio_max]`` of the background's and its chromatici
 channel's share of the sum) moves by at most ``chroma`` (after Horprasert et al. 1999 and
 Cucchiara et al. 2003). Dark clothing on a grey floor passes the chromaticity test too, which
 is why the lower ratio bound matters and why :class:`gaitrs.silhouette.Segmenter` applies the
-test only near the walker's feet.
+test only near the walker's feet. **Decision:** ``ratio_min`` = 0.65: the real indoor video's
+floor shadow darkens by 0.70–0.87; dark shoes on a grey floor darken it by 0.4–0.6 where the
+floor's texture varies (the synthetic walker's do), and a bound of 0.5 took the toes of a foot
+on the floor for shadow (near-ankle error 8.3° against 4.0° with 0.65, measured with
+``benchmarks/track_accuracy.py --segment`` on 12 sequences).
 """
 
 from __future__ import annotations
@@ -25,7 +29,7 @@ class ShadowTest:
     """The shadow test's bounds: brightness ratio (current over background, per channel) and
     the largest change of chromaticity."""
 
-    ratio_min: float = 0.5
+    ratio_min: float = 0.65
     ratio_max: float = 0.92
     chroma: float = 0.03
 

@@ -29,6 +29,7 @@ from gaitrs._native import (
     TrackConfig,
     __version__,
     evaluate,
+    fit_width,
     landmarks,
     place_on_floor,
     render,
@@ -38,7 +39,7 @@ from gaitrs.errors import GaitrsError, InvalidInputError
 from gaitrs.frames import FrameSource, Truncation, open_frames
 from gaitrs.pipeline import TrackOptions, TrackResult, track_video
 from gaitrs.silhouette import SegmentConfig, Segmenter
-from gaitrs.tracking import TrackedFrame, Tracker
+from gaitrs.tracking import TrackedFrame, Tracker, fit_build
 
 __all__ = [
     "JOINT_NAMES",
@@ -64,6 +65,8 @@ __all__ = [
     "__version__",
     "edge_map",
     "evaluate",
+    "fit_build",
+    "fit_width",
     "landmarks",
     "open_frames",
     "place_on_floor",

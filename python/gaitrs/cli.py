@@ -66,7 +66,8 @@ def _track_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--end", type=int, default=None, help="frame to stop before (default: the last)")
     parser.add_argument("--kind", choices=KINDS, default="auto", help="what INPUT is (default: auto)")
     parser.add_argument("--fps", type=float, default=None, help="frames per second (default: the input's)")
-    parser.add_argument("--stature", type=float, default=None, help="the person's stature in pixels (default: measured)")
+    parser.add_argument("--stature", type=float, default=None,
+                        help="the person's stature in pixels, with the generic build (default: both fitted)")
     parser.add_argument("--resize", type=int, default=DEFAULT_RESIZE, metavar="WIDTH",
                         help=f"downscale wider frames to WIDTH before segmentation; 0 keeps the size (default {DEFAULT_RESIZE})")
     parser.add_argument("--quiet", action="store_true", help="no progress bars")

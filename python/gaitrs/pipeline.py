@@ -4,9 +4,11 @@
 
 1. open the input (:func:`gaitrs.frames.open_frames`);
 2. *background*: one pass samples frames for the LMedS background and the threshold, and the
-   sampled frames' silhouettes give the person's stature (:mod:`gaitrs.observe`);
+   sampled frames' silhouettes measure the person (:mod:`gaitrs.observe`): too small to fit
+   is an error, and a frame's silhouette under half that tall is no person (``too small``);
 3. per frame, *decode* and *segmentation* (downscale, silhouette, edges) run in a thread ahead
-   of *tracking* (:class:`gaitrs.Tracker`) and *writing* (the overlay frame);
+   of *tracking* (:meth:`gaitrs.Tracker.track`, which fits the body model's stature and build
+   to the first frames) and *writing* (the overlay frame, drawn and encoded in a thread behind);
 4. the files, all in the output folder:
 
    ``pose.csv``
@@ -39,11 +41,13 @@ person in any frame.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import os
 import time
-from collections import Counter
+from collections import Counter, deque
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -56,7 +60,7 @@ from gaitrs._threads import Sink, prefetch
 from gaitrs.errors import InvalidInputError
 from gaitrs.frames import FrameSource, open_frames
 from gaitrs.mot import write_mot
-from gaitrs.observe import DEFAULT_RESIZE, Observer, estimate_stature
+from gaitrs.observe import DEFAULT_RESIZE, Observed, Observer, estimate_stature
 from gaitrs.overlay import OverlayWriter
 from gaitrs.passes import WalkingPass, find_passes
 from gaitrs.plots import plot_angles
@@ -82,7 +86,8 @@ class TrackOptions:
         start, end: track frames ``start ≤ index < end`` (``end=None``: to the last).
         kind: the input's kind, ``auto``, ``video``, ``frames`` or ``silhouettes``.
         fps: frames per second, ``None`` for the input's own.
-        stature: the person's stature in input pixels, ``None`` to measure it.
+        stature: the person's stature in input pixels, used with the generic build; ``None``
+            fits stature and build to the first frames (:meth:`gaitrs.Tracker.track`).
         resize: frames wider than this are downscaled to it; ``None`` or 0 keeps the size.
         progress: show progress bars on stderr.
     """
@@ -127,8 +132,8 @@ def _check_stature(stature: float, scale: float) -> None:
 
 
 def _stature(options: TrackOptions, observer: Observer, samples: list[np.ndarray]) -> float | None:
-    """The stature in processing pixels: the user's, else measured on the samples, else
-    ``None`` (the tracker takes the first silhouette's)."""
+    """The stature in processing pixels, for the frames' gate and the size check: the user's,
+    else measured on the samples, else ``None``."""
     stature = options.stature * observer.scale if options.stature is not None else estimate_stature(samples)
     if stature is not None:
         _check_stature(stature, observer.scale)
@@ -154,13 +159,39 @@ def _in_input_pixels(pose: Pose | None, scale: float) -> Pose | None:
     return pose if pose is None or scale == 1.0 else pose.replace(x=pose.x / scale, y=pose.y / scale)
 
 
-def _track(observer: Observer, stature: float | None, overlay: OverlayWriter, progress: bool,
-           timings: dict[str, float]) -> tuple[list[FrameRecord], BodyModel | None]:
-    """Track every frame, drawing each into ``overlay`` (in a thread behind); the records and
-    the body model used."""
+class _Gate:
+    """The observed frames as the tracker gets them: a frame whose silhouette cannot be a whole
+    person (:func:`_empty_status`) goes in empty. Remembers each frame until its result comes
+    back (:meth:`Tracker.track` reads a few frames ahead), and the seconds spent waiting for
+    frames, which are not the tracker's."""
+
+    def __init__(self, observer: Observer, stature: float | None) -> None:
+        self.observer, self.stature = observer, stature
+        self.pending: deque[tuple[Observed, str | None]] = deque()
+        self.waiting = 0.0
+
+    def __iter__(self) -> Iterator[tuple[np.ndarray, np.ndarray]]:
+        empty = np.zeros(self.observer.size[::-1], np.uint8)
+        frames = iter(prefetch(self.observer))
+        with contextlib.closing(frames):
+            while True:
+                start = time.perf_counter()
+                seen = next(frames, None)
+                self.waiting += time.perf_counter() - start
+                if seen is None:
+                    return
+                status = _empty_status(seen.mask, self.stature)
+                self.pending.append((seen, status))
+                yield (seen.mask, seen.edges) if status is None else (empty, empty)
+
+
+def _track(observer: Observer, stature: float | None, model: BodyModel | None, overlay: OverlayWriter,
+           progress: bool, timings: dict[str, float]) -> tuple[list[FrameRecord], BodyModel | None]:
+    """Track every frame with ``model`` (``None``: fitted by :meth:`Tracker.track` to the first
+    frames), drawing each into ``overlay`` in a thread behind; the records and the model used."""
     camera = Camera(*observer.size)
-    tracker = Tracker(BodyModel(stature) if stature is not None else None, camera)
-    empty = np.zeros(observer.size[::-1], np.uint8)
+    tracker = Tracker(model, camera)
+    gate = _Gate(observer, stature)
     records: list[FrameRecord] = []
     clock = time.perf_counter
 
@@ -170,17 +201,21 @@ def _track(observer: Observer, stature: float | None, overlay: OverlayWriter, pr
         timings["writing"] += clock() - start
 
     bar = tqdm(total=observer.source.expected, desc="tracking", unit="frame", leave=False, disable=not progress)
-    with bar, Sink(draw) as drawing:
-        for seen in prefetch(observer):
-            start = clock()
-            status = _empty_status(seen.mask, stature)
-            pose = tracker.step(seen.mask, seen.edges) if status is None else tracker.step(empty, empty)
+    results = tracker.track(gate)
+    with bar, Sink(draw) as drawing, contextlib.closing(results):
+        while True:
+            start, waited = clock(), gate.waiting
+            result = next(results, None)
+            timings["tracking"] += clock() - start - (gate.waiting - waited)
+            if result is None:
+                break
             if stature is None and tracker.model is not None:
                 stature = tracker.model.stature
                 _check_stature(stature, observer.scale)
-            timings["tracking"] += clock() - start
-            record = FrameRecord(seen.index, seen.time_s, _in_input_pixels(pose, observer.scale), tracker.score,
-                                 status or tracker.status, tracker.direction if pose is not None else None,
+            seen, status = gate.pending.popleft()
+            pose = result.pose
+            record = FrameRecord(seen.index, seen.time_s, _in_input_pixels(pose, observer.scale), result.score,
+                                 status or result.status, tracker.direction if pose is not None else None,
                                  _touches_border(seen.mask))
             drawing.put((seen.image, record, pose, tracker.model, camera))
             records.append(record)
@@ -215,7 +250,7 @@ def _summary(source: FrameSource, observer: Observer, options: TrackOptions, mod
         "body_model": None if model is None else {
             "stature": round(model.stature / observer.scale, 2),
             "width": model.width,
-            "from": "--stature" if options.stature is not None else "silhouettes",
+            "from": "--stature" if options.stature is not None else "fitted to the first frames",
         },
         "statuses": dict(Counter(record.status for record in records)),
         "passes": [walk.to_json() for walk in passes],
@@ -241,7 +276,8 @@ def track_video(path: str | os.PathLike[str], out_dir: str | os.PathLike[str],
         stature = _stature(options, observer, samples)
         overlay = OverlayWriter(stage, observer.size, source.fps)
         try:
-            records, model = _track(observer, stature, overlay, options.progress, timings)
+            given = BodyModel(stature) if options.stature is not None else None
+            records, model = _track(observer, stature, given, overlay, options.progress, timings)
         finally:
             overlay.close()
         writing = time.perf_counter()

@@ -2,7 +2,9 @@
 
 Five panels (hip, knee, ankle, shoulder, elbow) against time, the subject's left side in
 :data:`LEFT_COLOUR` and right in :data:`RIGHT_COLOUR`, gaps where no person is seen, and each
-walking pass shaded and labelled with its motion and facing. Drawn with matplotlib's Agg
+walking pass shaded and labelled with its motion and facing. Frames where the silhouette is cut
+by the image's border (the person entering or leaving) are drawn faint and dotted, and the
+panels' scales are set by the other frames, as the model is then fitted to part of a body. Drawn with matplotlib's Agg
 canvas (no display, no pyplot state); matplotlib is imported only when a plot is drawn.
 """
 
@@ -31,9 +33,18 @@ RIGHT_COLOUR = "#1f77b4"
 _ARROWS = {1: "→", -1: "←", 0: "·"}
 
 
-def _series(records: Sequence[FrameRecord], name: str) -> np.ndarray:
-    """One angle per frame for plotting, NaN (a gap in the line) where there is no pose."""
-    return np.array([getattr(r.pose, name) if r.pose is not None else np.nan for r in records])
+def _series(records: Sequence[FrameRecord], name: str, partial: bool) -> np.ndarray:
+    """One angle per frame for plotting, NaN (a gap in the line) where there is no pose or the
+    frame's ``partial`` flag differs."""
+    return np.array([getattr(r.pose, name) if r.pose is not None and r.partial == partial else np.nan
+                     for r in records])
+
+
+def _limits(records: Sequence[FrameRecord], joint: str) -> tuple[float, float] | None:
+    """A panel's y range: the whole-silhouette frames' angles, 10° beyond either way."""
+    values = [getattr(r.pose, f"{joint}_{side}") for r in records if r.pose is not None and not r.partial
+              for side in ("l", "r")]
+    return (min(values) - 10, max(values) + 10) if values else None
 
 
 def plot_angles(path: str | os.PathLike[str], records: Sequence[FrameRecord], passes: Sequence[WalkingPass],
@@ -48,8 +59,11 @@ def plot_angles(path: str | os.PathLike[str], records: Sequence[FrameRecord], pa
     for ax, joint in zip(axes, JOINTS):
         for number, walk in enumerate(passes, start=1):
             ax.axvspan(walk.first / fps, walk.last / fps, color="0.93" if number % 2 else "0.86", lw=0)
-        ax.plot(times, _series(records, f"{joint}_l"), color=LEFT_COLOUR, lw=1.2, label="left")
-        ax.plot(times, _series(records, f"{joint}_r"), color=RIGHT_COLOUR, lw=1.2, label="right")
+        for side, colour, label in (("l", LEFT_COLOUR, "left"), ("r", RIGHT_COLOUR, "right")):
+            ax.plot(times, _series(records, f"{joint}_{side}", False), color=colour, lw=1.2, label=label)
+            ax.plot(times, _series(records, f"{joint}_{side}", True), color=colour, lw=0.8, ls=":", alpha=0.5)
+        if (limits := _limits(records, joint)) is not None:
+            ax.set_ylim(*limits)
         ax.axhline(0, color="0.5", lw=0.6)
         ax.set_ylabel(f"{joint} (°)")
         ax.grid(alpha=0.3)

@@ -183,6 +183,7 @@ class TrackConfig:
         mirror_far_arm: bool | None = None,
         passes: int | None = None,
         failure_score: float | None = None,
+        failure_ratio: float | None = None,
         pef: PefConfig | None = None,
     ) -> None: ...
     search_radius: int
@@ -195,6 +196,7 @@ class TrackConfig:
     mirror_far_arm: bool
     passes: int
     failure_score: float
+    failure_ratio: float
     pef: PefConfig
 
 class _Tracker:

@@ -54,7 +54,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from gaitrs._native import BodyModel, Camera, Pose, __version__
+from gaitrs._native import BodyModel, Camera, Pose, TrackConfig, __version__
 from gaitrs._staging import staged_folder
 from gaitrs._threads import Sink, prefetch
 from gaitrs.errors import InvalidInputError
@@ -90,6 +90,7 @@ class TrackOptions:
             fits stature and build to the first frames (:meth:`gaitrs.Tracker.track`).
         resize: frames wider than this are downscaled to it; ``None`` or 0 keeps the size.
         progress: show progress bars on stderr.
+        config: the tracker's constants (:class:`gaitrs.TrackConfig`), ``None`` for ours.
     """
 
     start: int = 0
@@ -99,6 +100,7 @@ class TrackOptions:
     stature: float | None = None
     resize: int | None = DEFAULT_RESIZE
     progress: bool = False
+    config: TrackConfig | None = None
 
     def __post_init__(self) -> None:
         if self.stature is not None and not (math.isfinite(self.stature) and self.stature > 0):
@@ -186,11 +188,11 @@ class _Gate:
 
 
 def _track(observer: Observer, stature: float | None, model: BodyModel | None, overlay: OverlayWriter,
-           progress: bool, timings: dict[str, float]) -> tuple[list[FrameRecord], BodyModel | None]:
+           options: TrackOptions, timings: dict[str, float]) -> tuple[list[FrameRecord], BodyModel | None]:
     """Track every frame with ``model`` (``None``: fitted by :meth:`Tracker.track` to the first
     frames), drawing each into ``overlay`` in a thread behind; the records and the model used."""
     camera = Camera(*observer.size)
-    tracker = Tracker(model, camera)
+    tracker = Tracker(model, camera, options.config)
     gate = _Gate(observer, stature)
     records: list[FrameRecord] = []
     clock = time.perf_counter
@@ -200,7 +202,7 @@ def _track(observer: Observer, stature: float | None, model: BodyModel | None, o
         overlay.write(*frame)
         timings["writing"] += clock() - start
 
-    bar = tqdm(total=observer.source.expected, desc="tracking", unit="frame", leave=False, disable=not progress)
+    bar = tqdm(total=observer.source.expected, desc="tracking", unit="frame", leave=False, disable=not options.progress)
     results = tracker.track(gate)
     with bar, Sink(draw) as drawing, contextlib.closing(results):
         while True:
@@ -277,7 +279,7 @@ def track_video(path: str | os.PathLike[str], out_dir: str | os.PathLike[str],
         overlay = OverlayWriter(stage, observer.size, source.fps)
         try:
             given = BodyModel(stature) if options.stature is not None else None
-            records, model = _track(observer, stature, given, overlay, options.progress, timings)
+            records, model = _track(observer, stature, given, overlay, options, timings)
         finally:
             overlay.close()
         writing = time.perf_counter()

@@ -9,7 +9,8 @@ use crate::evaluate::{PyPefConfig, keyword_constructor};
 
 /// The tracker's constants: the search radius r (px), Algorithm 1's γ, ε (degrees), δ and K,
 /// the joints' polish (first step in degrees, rounds), whether the far arm follows the
-/// walker's rhythm, the passes per frame, the failure threshold on S, and the PEF's constants.
+/// walker's rhythm, the passes per frame, the failure threshold on S (absolute and relative to the
+/// last frames'), and the PEF's constants.
 #[pyclass(name = "TrackConfig", module = "gaitrs", frozen, eq)]
 #[derive(Clone, PartialEq)]
 pub struct PyTrackConfig {
@@ -21,7 +22,7 @@ impl PyTrackConfig {
     #[new]
     #[pyo3(signature = (
         *, search_radius = None, gamma = None, epsilon = None, delta = None, max_iterations = None,
-        polish_step = None, polish_rounds = None, mirror_far_arm = None, passes = None, failure_score = None, pef = None
+        polish_step = None, polish_rounds = None, mirror_far_arm = None, passes = None, failure_score = None, failure_ratio = None, pef = None
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -35,6 +36,7 @@ impl PyTrackConfig {
         mirror_far_arm: Option<bool>,
         passes: Option<u32>,
         failure_score: Option<f64>,
+        failure_ratio: Option<f64>,
         pef: Option<&PyPefConfig>,
     ) -> PyResult<Self> {
         let d = TrackConfig::default();
@@ -49,6 +51,7 @@ impl PyTrackConfig {
             mirror_far_arm: mirror_far_arm.unwrap_or(d.mirror_far_arm),
             passes: passes.unwrap_or(d.passes),
             failure_score: failure_score.unwrap_or(d.failure_score),
+            failure_ratio: failure_ratio.unwrap_or(d.failure_ratio),
             pef: pef.map_or(d.pef, |p| p.inner),
         };
         inner.validate().map_err(|e| invalid(e.to_string()))?;
@@ -116,6 +119,12 @@ impl PyTrackConfig {
         self.inner.failure_score
     }
 
+    /// ... and with a larger S than this times the median S of the last frames.
+    #[getter]
+    fn failure_ratio(&self) -> f64 {
+        self.inner.failure_ratio
+    }
+
     /// The PEF's constants.
     #[getter]
     fn pef(&self) -> PyPefConfig {
@@ -135,6 +144,7 @@ impl PyTrackConfig {
         kwargs.set_item("mirror_far_arm", c.mirror_far_arm)?;
         kwargs.set_item("passes", c.passes)?;
         kwargs.set_item("failure_score", c.failure_score)?;
+        kwargs.set_item("failure_ratio", c.failure_ratio)?;
         kwargs.set_item("pef", PyPefConfig { inner: c.pef })?;
         keyword_constructor(slf.get_type().into_any(), kwargs)
     }
@@ -143,7 +153,7 @@ impl PyTrackConfig {
         let c = &self.inner;
         format!(
             "TrackConfig(search_radius={}, gamma={}, epsilon={}, delta={}, max_iterations={}, polish_step={}, \
-             polish_rounds={}, mirror_far_arm={}, passes={}, failure_score={})",
+             polish_rounds={}, mirror_far_arm={}, passes={}, failure_score={}, failure_ratio={})",
             c.search_radius,
             c.gamma,
             c.epsilon,
@@ -153,7 +163,8 @@ impl PyTrackConfig {
             c.polish_rounds,
             if c.mirror_far_arm { "True" } else { "False" },
             c.passes,
-            c.failure_score
+            c.failure_score,
+            c.failure_ratio
         )
     }
 }

@@ -16,7 +16,8 @@ use crate::pose::PyPose;
 /// centroid.
 type PickledHistory = (Vec<f64>, Option<Vec<f64>>, (f64, f64));
 
-/// A pickled tracker's state: last status, score, facing, history and the rhythm's poses.
+/// A pickled tracker's state: last status, score, facing, history and the rhythm's frames
+/// (`[x, y, ten angles, S]` each).
 type State = (String, Option<f64>, Option<i64>, Option<PickledHistory>, Vec<Vec<f64>>);
 
 /// A pose as `[x, y, ten angles]`.
@@ -179,7 +180,12 @@ impl PyTracker {
         let args = (key_poses, model, camera, config).into_pyobject(slf.py())?;
         let (facing, history, rhythm) = match this.tracker.as_ref().map(Tracker::state) {
             Some((facing, history, rhythm)) => {
-                (Some(facing.direction()), history, rhythm.poses().map(to_fields).collect())
+                let frames = rhythm.frames().map(|(pose, score)| {
+                    let mut fields = to_fields(pose);
+                    fields.push(score);
+                    fields
+                });
+                (Some(facing.direction()), history, frames.collect())
             }
             None => (None, None, Vec::new()),
         };
@@ -205,8 +211,14 @@ impl PyTracker {
                 .transpose()?;
             let mut tracker = Tracker::new(model, &camera, self.config, self.key_poses.clone())
                 .map_err(|e| invalid(e.to_string()))?;
-            let poses = rhythm.iter().map(|fields| from_fields(fields)).collect::<PyResult<Vec<Pose>>>()?;
-            tracker.restore(facing, history, Rhythm::from_poses(facing, poses));
+            let frames = rhythm
+                .iter()
+                .map(|fields| match fields.split_last() {
+                    Some((&score, pose)) if score.is_finite() => Ok((from_fields(pose)?, score)),
+                    _ => Err(invalid("a pickled rhythm frame is [x, y, ten angles, S]".to_string())),
+                })
+                .collect::<PyResult<Vec<_>>>()?;
+            tracker.restore(facing, history, Rhythm::from_frames(facing, frames));
             self.tracker = Some(tracker);
         }
         Ok(())

@@ -55,6 +55,15 @@ pub struct TrackConfig {
     /// Failure threshold (Sec. 5.3): a tracked frame whose whole-body S exceeds it is
     /// initialized again from the key poses, and the better of the two kept. Ours: 0.02.
     pub failure_score: f64,
+    /// The failure threshold relative to how well the walker is usually fitted: when above 0,
+    /// a frame is initialized again only if its S also exceeds this times the median S of the
+    /// last frames (up to a gait cycle's). Real silhouettes fit worse than synthetic ones, and
+    /// the absolute threshold alone sends a quarter of the real indoor video's frames to
+    /// recovery. But recovery is also what resets a drifting arm: measured, 1.5 cut the real
+    /// video's recoveries from 81 to 16 and its hip jumps over 20° from 23 to 10, and its time
+    /// by 17 %, while its elbows drifted past 120° and the synthetic near elbow went from 4.3°
+    /// to 7.8° (benchmarks/track_accuracy.py). Ours: 0, the absolute threshold alone.
+    pub failure_ratio: f64,
     /// The pose evaluation function's constants.
     pub pef: PefConfig,
 }
@@ -72,6 +81,7 @@ impl Default for TrackConfig {
             mirror_far_arm: true,
             passes: PASSES_DEFAULT,
             failure_score: FAILURE_DEFAULT,
+            failure_ratio: 0.0,
             pef: PefConfig::default(),
         }
     }
@@ -96,6 +106,7 @@ impl TrackConfig {
         check("polish_rounds", f64::from(self.polish_rounds), 0.0, 20.0)?;
         check("passes", f64::from(self.passes), 1.0, 20.0)?;
         check("failure_score", self.failure_score, 0.0, 1.0)?;
+        check("failure_ratio", self.failure_ratio, 0.0, 100.0)?;
         self.pef.validate().map_err(|_| ConfigError { name: "pef", value: f64::NAN, min: 0.0, max: 0.0 })
     }
 }

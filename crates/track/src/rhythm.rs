@@ -23,20 +23,29 @@ const SHORTEST_HALF: usize = 4;
 /// How anti-correlated the hip difference must be at the half period for it to count.
 const ANTI_CORRELATION: f64 = -0.6;
 
-/// The poses of the last consecutive frames with the walker, oldest first, all in one facing.
+/// How many of the last frames' scores [`Rhythm::typical_score`] takes the median of: a gait
+/// cycle at 25 frames/s.
+const SCORE_WINDOW: usize = 25;
+
+/// The fewest scores [`Rhythm::typical_score`] gives a median of.
+const FEWEST_SCORES: usize = 5;
+
+/// The poses of the last consecutive frames with the walker, oldest first, all in one facing,
+/// with their whole-body S.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Rhythm {
     facing: Option<Facing>,
     poses: VecDeque<Pose>,
+    scores: VecDeque<f64>,
 }
 
 impl Rhythm {
-    /// A rhythm from `poses` of consecutive frames in `facing`, oldest first (the last
-    /// [`CAPACITY`] kept).
-    pub fn from_poses(facing: Facing, poses: impl IntoIterator<Item = Pose>) -> Rhythm {
+    /// A rhythm from `frames` (pose and S) of consecutive frames in `facing`, oldest first (the
+    /// last [`CAPACITY`] kept).
+    pub fn from_frames(facing: Facing, frames: impl IntoIterator<Item = (Pose, f64)>) -> Rhythm {
         let mut rhythm = Rhythm::default();
-        for pose in poses {
-            rhythm.push(pose, facing);
+        for (pose, score) in frames {
+            rhythm.push(pose, score, facing);
         }
         rhythm
     }
@@ -46,21 +55,40 @@ impl Rhythm {
         self.facing
     }
 
-    /// The poses held, oldest first.
-    pub fn poses(&self) -> impl Iterator<Item = &Pose> {
-        self.poses.iter()
+    /// The frames held, pose and S, oldest first.
+    pub fn frames(&self) -> impl Iterator<Item = (&Pose, f64)> {
+        self.poses.iter().zip(self.scores.iter().copied())
     }
 
-    /// Adds the latest frame's pose; a new facing (the walker turned) starts the rhythm anew.
-    pub fn push(&mut self, pose: Pose, facing: Facing) {
+    /// Adds the latest frame's pose and S; a new facing (the walker turned) starts the rhythm
+    /// anew.
+    pub fn push(&mut self, pose: Pose, score: f64, facing: Facing) {
         if self.facing != Some(facing) {
             self.clear();
             self.facing = Some(facing);
         }
         if self.poses.len() == CAPACITY {
             self.poses.pop_front();
+            self.scores.pop_front();
         }
         self.poses.push_back(pose);
+        self.scores.push_back(score);
+    }
+
+    /// The median S of the last frames (up to [`SCORE_WINDOW`]), `None` before
+    /// [`FEWEST_SCORES`]: how well this walker in this video is usually fitted.
+    pub fn typical_score(&self) -> Option<f64> {
+        let n = self.scores.len().min(SCORE_WINDOW);
+        if n < FEWEST_SCORES {
+            return None;
+        }
+        let mut last = [0.0; SCORE_WINDOW];
+        for (slot, &score) in last.iter_mut().zip(self.scores.iter().skip(self.scores.len() - n)) {
+            *slot = score;
+        }
+        let last = &mut last[..n];
+        last.sort_by(f64::total_cmp);
+        Some(if n % 2 == 1 { last[n / 2] } else { 0.5 * (last[n / 2 - 1] + last[n / 2]) })
     }
 
     /// The sum of `joint`'s angles over the poses held, and their number.
@@ -71,6 +99,7 @@ impl Rhythm {
     /// Forgets every pose: the walker was lost.
     pub fn clear(&mut self) {
         self.poses.clear();
+        self.scores.clear();
         self.facing = None;
     }
 
@@ -156,7 +185,7 @@ mod tests {
 
     /// A walk whose sides are sinusoids half a cycle apart, `period` frames long.
     fn walk(period: f64, frames: usize) -> Rhythm {
-        Rhythm::from_poses(
+        Rhythm::from_frames(
             Facing::Right,
             (0..frames).map(|t| {
                 let phase = std::f64::consts::TAU * t as f64 / period;
@@ -165,7 +194,7 @@ mod tests {
                 pose.set(Joint::HipR, 10.0 - 25.0 * phase.sin());
                 pose.set(Joint::ShoulderL, 5.0 - 20.0 * phase.sin());
                 pose.set(Joint::ShoulderR, 5.0 + 20.0 * phase.sin());
-                pose
+                (pose, 0.01)
             }),
         )
     }
@@ -182,7 +211,8 @@ mod tests {
     fn less_than_a_cycle_gives_no_half_period() {
         assert_eq!(walk(40.0, 30).half_period(), None);
         assert_eq!(
-            Rhythm::from_poses(Facing::Right, (0..80).map(|_| Pose::standing(0.0, 0.0))).half_period(),
+            Rhythm::from_frames(Facing::Right, (0..80).map(|_| (Pose::standing(0.0, 0.0), 0.01)))
+                .half_period(),
             None
         );
     }
@@ -192,7 +222,7 @@ mod tests {
         let (period, frames) = (30.0, 70);
         let rhythm = walk(period, frames);
         let half = rhythm.half_period().unwrap();
-        let next = walk(period, frames + 1).poses().last().copied().unwrap();
+        let next = *walk(period, frames + 1).frames().last().unwrap().0;
         let mirrored = rhythm.mirrored(Joint::ShoulderL, half).unwrap();
         assert!(
             (mirrored - next.get(Joint::ShoulderL)).abs() < 0.5,
@@ -200,5 +230,21 @@ mod tests {
             next.get(Joint::ShoulderL)
         );
         assert_eq!(rhythm.mirrored(Joint::ShoulderL, frames as f64 + 1.0), None);
+    }
+
+    #[test]
+    fn the_typical_score_is_the_median_of_the_last_cycle() {
+        let pose = Pose::standing(0.0, 0.0);
+        let mut rhythm = Rhythm::default();
+        for i in 0..4 {
+            rhythm.push(pose, 0.01 * f64::from(i), Facing::Left);
+        }
+        assert_eq!(rhythm.typical_score(), None);
+        for i in 0..40 {
+            rhythm.push(pose, if i % 5 == 0 { 0.5 } else { 0.02 }, Facing::Left);
+        }
+        assert_eq!(rhythm.typical_score(), Some(0.02));
+        rhythm.push(pose, 0.02, Facing::Right);
+        assert_eq!(rhythm.typical_score(), None, "a turn starts anew");
     }
 }

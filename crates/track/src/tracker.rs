@@ -5,7 +5,7 @@ use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Joint, Pose, Projectio
 use gaitrs_pef::{Evaluator, Observation};
 
 use crate::config::{ConfigError, TrackConfig};
-use crate::polish::polish_joint;
+use crate::polish::{polish_arm, polish_joint};
 use crate::position::{predict_position, search_position};
 use crate::refine::refine_joint;
 use crate::rhythm::Rhythm;
@@ -205,7 +205,7 @@ impl Tracker {
             return self.initialize_fit(observation);
         };
         let tracked = self.track(history, centroid, observation);
-        if tracked.score.is_some_and(|s| s <= self.config.failure_score) {
+        if !self.failed(tracked.score) {
             return tracked;
         }
         let (facing, kept) = (self.facing, self.history);
@@ -218,11 +218,21 @@ impl Tracker {
         }
     }
 
-    /// Adds a frame's outcome to the rhythm: its pose, or a break without one.
+    /// Whether a tracked frame's S calls for initializing again (Sec. 5.3): above the failure
+    /// threshold and, once the last frames show how well this walker is usually fitted, above
+    /// [`TrackConfig::failure_ratio`] times that.
+    fn failed(&self, score: Option<f64>) -> bool {
+        let Some(score) = score else { return true };
+        let typical = self.rhythm.typical_score().filter(|_| self.rhythm.facing() == Some(self.facing));
+        let relative = self.config.failure_ratio;
+        score > self.config.failure_score && (relative <= 0.0 || typical.is_none_or(|t| score > relative * t))
+    }
+
+    /// Adds a frame's outcome to the rhythm: its pose and S, or a break without one.
     fn remember(&mut self, step: Step) -> Step {
-        match step.pose {
-            Some(pose) => self.rhythm.push(pose, self.facing),
-            None => self.rhythm.clear(),
+        match (step.pose, step.score) {
+            (Some(pose), Some(score)) => self.rhythm.push(pose, score, self.facing),
+            _ => self.rhythm.clear(),
         }
         step
     }
@@ -309,6 +319,18 @@ impl Tracker {
                             &mut self.evaluator,
                         );
                     }
+                }
+                if let &[shoulder, elbow] = chain
+                    && chain != far_arm.as_slice()
+                {
+                    polish_arm(
+                        (shoulder, elbow),
+                        model,
+                        &mut pose,
+                        (config.polish_step, config.polish_rounds),
+                        observation,
+                        (&mut self.projection, &mut self.evaluator),
+                    );
                 }
             }
         }

@@ -39,22 +39,22 @@ fn ceil(x: f64) -> i64 {
 impl Spans {
     /// The pixels of `cone` within rows `-1 ..= height`, reusing this buffer.
     pub fn rasterize(&mut self, cone: &ProjectedCone, height: usize) {
-        self.runs.clear();
         let (_, y_min, _, y_max) = cone.bounds();
         let first = ceil(y_min.max(-2.0)).max(-1);
         let last = floor(y_max.min(height as f64 + 1.0)).min(height as i64);
         self.y0 = first;
-        self.bounds = None;
-        for y in first..=last {
-            let run = cone.row_span(y as f64).map_or(EMPTY, |(l, r)| (ceil(l), floor(r)));
-            self.runs.push(run);
+        self.runs.clear();
+        self.runs.resize((last - first + 1).max(0) as usize, EMPTY);
+        // Rows, columns reached: kept in locals so that rows do not wait on one another.
+        let (mut top, mut bottom, mut left, mut right) = (i64::MAX, i64::MIN, i64::MAX, i64::MIN);
+        for (y, run) in (first..).zip(&mut self.runs) {
+            *run = cone.row_span(y as f64).map_or(EMPTY, |(l, r)| (ceil(l), floor(r)));
             if run.0 <= run.1 {
-                self.bounds = Some(match self.bounds {
-                    None => ((y, y), run),
-                    Some(((top, _), (left, right))) => ((top, y), (left.min(run.0), right.max(run.1))),
-                });
+                (top, bottom) = (top.min(y), y);
+                (left, right) = (left.min(run.0), right.max(run.1));
             }
         }
+        self.bounds = (top <= bottom).then_some(((top, bottom), (left, right)));
     }
 
     /// The pixels of `cone`, in a new buffer.

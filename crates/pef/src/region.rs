@@ -6,6 +6,8 @@
 //! paper's `c1→c2` points the other way, which raises `E_r`). Only pixels inside the image
 //! count: the foreground outside it is unknown.
 
+use std::cmp::Reverse;
+
 use gaitrs_body::{PART_COUNT, Spans};
 use nalgebra::Vector2;
 
@@ -84,38 +86,71 @@ impl RegionMatch {
 /// to right, into `out` (cleared first).
 pub fn union_runs(regions: &[&Spans], out: &mut Vec<(i64, i64, i64)>) {
     out.clear();
-    let live: Vec<(&Spans, (i64, i64))> =
-        regions.iter().filter_map(|region| Some((*region, region.bounds()?.0))).collect();
-    let Some((top, bottom)) =
-        live.iter().map(|(_, rows)| *rows).reduce(|(t0, b0), (t1, b1)| (t0.min(t1), b0.max(b1)))
-    else {
-        return;
-    };
-    let mut spans = [(0i64, -1i64); PART_COUNT];
-    for y in top..=bottom {
-        let mut count = 0;
-        for (region, (t, b)) in &live {
-            if *t <= y && y <= *b {
-                spans[count] = region.run(y);
-                count += 1;
+    // A sweep down the rows that reads, on each, only the regions active there: those holding
+    // pixels wait, `(top, bottom, index)` with the highest top last, until it reaches them.
+    let mut waiting = [(0i64, 0i64, 0usize); PART_COUNT];
+    let mut pending = 0;
+    for (i, region) in regions.iter().enumerate() {
+        if let Some(((top, bottom), _)) = region.bounds() {
+            waiting[pending] = (top, bottom, i);
+            pending += 1;
+        }
+    }
+    waiting[..pending].sort_unstable_by_key(|&(top, _, _)| Reverse(top));
+    // Active regions `(bottom, index, run on the row)`, kept sorted by where their runs start:
+    // from one row to the next that order barely changes, so sorting them again costs little.
+    let (mut active, mut live) = ([(0i64, 0usize, (0i64, -1i64)); PART_COUNT], 0);
+    let mut y = 0;
+    while pending + live > 0 {
+        if live == 0 {
+            y = waiting[pending - 1].0;
+        }
+        while pending > 0 && waiting[pending - 1].0 <= y {
+            let (_, bottom, i) = waiting[pending - 1];
+            (active[live], live, pending) = ((bottom, i, (0, -1)), live + 1, pending - 1);
+        }
+        for (_, i, run) in &mut active[..live] {
+            *run = regions[*i].run(y);
+        }
+        insertion_sort_by_start(&mut active[..live]);
+        merge_row(y, active[..live].iter().map(|&(_, _, run)| run), out);
+        let mut kept = 0;
+        for k in 0..live {
+            if active[k].0 > y {
+                (active[kept], kept) = (active[k], kept + 1);
             }
         }
-        let runs = &mut spans[..count];
-        runs.sort_unstable_by_key(|run| run.0);
-        let mut current: Option<(i64, i64)> = None;
-        for &(x0, x1) in runs.iter().filter(|(x0, x1)| x0 <= x1) {
-            current = match current {
-                Some((c0, c1)) if x0 <= c1 + 1 => Some((c0, c1.max(x1))),
-                Some((c0, c1)) => {
-                    out.push((y, c0, c1));
-                    Some((x0, x1))
-                }
-                None => Some((x0, x1)),
-            };
+        (live, y) = (kept, y + 1);
+    }
+}
+
+/// Sorts a few entries, nearly in order already, by the start of their runs.
+fn insertion_sort_by_start(entries: &mut [(i64, usize, (i64, i64))]) {
+    for i in 1..entries.len() {
+        let mut j = i;
+        while j > 0 && entries[j - 1].2.0 > entries[j].2.0 {
+            entries.swap(j - 1, j);
+            j -= 1;
         }
-        if let Some((c0, c1)) = current {
-            out.push((y, c0, c1));
-        }
+    }
+}
+
+/// Appends the union of one row's runs (inclusive, possibly empty; sorted by start) as
+/// disjoint runs, left to right.
+fn merge_row(y: i64, runs: impl Iterator<Item = (i64, i64)>, out: &mut Vec<(i64, i64, i64)>) {
+    let mut current: Option<(i64, i64)> = None;
+    for (x0, x1) in runs.filter(|(x0, x1)| x0 <= x1) {
+        current = match current {
+            Some((c0, c1)) if x0 <= c1 + 1 => Some((c0, c1.max(x1))),
+            Some((c0, c1)) => {
+                out.push((y, c0, c1));
+                Some((x0, x1))
+            }
+            None => Some((x0, x1)),
+        };
+    }
+    if let Some((c0, c1)) = current {
+        out.push((y, c0, c1));
     }
 }
 
@@ -124,6 +159,37 @@ mod tests {
     use super::*;
     use gaitrs_body::ProjectedCone;
     use nalgebra::Point2;
+    use proptest::prelude::*;
+
+    proptest! {
+        #[test]
+        fn the_union_holds_each_pixel_of_any_region_once(
+            cones in proptest::collection::vec(
+                (-5.0..45.0f64, -5.0..35.0f64, -5.0..45.0f64, -5.0..35.0f64, 0.3..6.0f64, 0.3..6.0f64), 0..PART_COUNT
+            )
+        ) {
+            let regions: Vec<Spans> = cones
+                .iter()
+                .map(|&(ax, ay, bx, by, ra, rb)| {
+                    Spans::of(&ProjectedCone::new(Point2::new(ax, ay), Point2::new(bx, by), ra, rb), 30)
+                })
+                .collect();
+            let mut runs = Vec::new();
+            union_runs(&regions.iter().collect::<Vec<_>>(), &mut runs);
+            let got: Vec<(i64, i64)> = runs.iter().flat_map(|&(y, x0, x1)| (x0..=x1).map(move |x| (x, y))).collect();
+            let mut expected = Vec::new();
+            for y in -1..=30 {
+                for x in -20..=60 {
+                    if regions.iter().any(|region| region.contains(x, y)) {
+                        expected.push((x, y));
+                    }
+                }
+            }
+            prop_assert_eq!(got, expected);
+            // Disjoint and maximal: runs on a row neither touch nor overlap.
+            prop_assert!(runs.windows(2).all(|w| w[0].0 < w[1].0 || w[0].2 + 1 < w[1].1));
+        }
+    }
 
     #[test]
     fn a_region_half_off_the_foreground() {

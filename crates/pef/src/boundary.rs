@@ -38,21 +38,12 @@ pub fn spring(
     shift: (i64, i64),
     mu: f64,
 ) -> Option<(Vector2<f64>, f64)> {
-    let (x, y) = (probe.x + shift.0, probe.y + shift.1);
-    let (w, h) = (observation.width() as i64, observation.height() as i64);
-    if x < 0 || y < 0 || x >= w || y >= h {
-        return None;
-    }
-    let (x, y) = (x as usize, y as usize);
+    // Pixels off the image map to offsets past it, outside the searched window.
+    let at = |v: i64| usize::try_from(v).unwrap_or(usize::MAX);
+    let (x, y) = (at(probe.x + shift.0), at(probe.y + shift.1));
     let out = probe.direction;
-    let forward = observation.half_steps_to_edge(x, y, out);
-    let backward = observation.half_steps_to_edge(x, y, out.opposite());
-    let (half_steps, sign) = match (forward, backward) {
-        (Some(f), Some(b)) if b < f => (b, -1.0),
-        (Some(f), _) => (f, 1.0),
-        (None, Some(b)) => (b, -1.0),
-        (None, None) => return None,
-    };
+    let (half_steps, ahead) = observation.half_steps_along(x, y, out)?;
+    let sign = if ahead { 1.0 } else { -1.0 };
     let steps = f64::from(half_steps) / 2.0;
     let length = steps * out.step_length();
     if length > mu {
@@ -91,16 +82,19 @@ impl BoundaryMatch {
         shift: (i64, i64),
         config: &PefConfig,
     ) {
+        // Sums in locals: stores to `self` on every probe would cost as much as the search.
+        let (mut error_sum, mut force_sum, mut matched) = (self.error_sum, self.force_sum, self.matched);
         for probe in probes {
             match spring(observation, probe, shift, config.mu) {
                 Some((f, length)) => {
-                    self.error_sum += length;
-                    self.force_sum += if length > config.rho { f * (config.rho / length) } else { f };
-                    self.matched += 1;
+                    error_sum += length;
+                    force_sum += if length > config.rho { f * (config.rho / length) } else { f };
+                    matched += 1;
                 }
-                None => self.error_sum += config.mu,
+                None => error_sum += config.mu,
             }
         }
+        (self.error_sum, self.force_sum, self.matched) = (error_sum, force_sum, matched);
         self.pixels += probes.len();
     }
 

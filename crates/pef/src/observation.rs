@@ -154,13 +154,31 @@ impl Observation {
     /// pixel itself is an edge, odd for a pixel beside a diagonal step); `None` beyond the
     /// search range or the image.
     pub fn half_steps_to_edge(&self, x: usize, y: usize, direction: Direction) -> Option<u8> {
-        let w = self.searched;
-        if x < w.x0 || y < w.y0 || x >= w.x0 + w.width || y >= w.y0 + w.height {
-            return None;
-        }
-        let index = (y - w.y0 + 1) * (w.width + 2) + (x - w.x0 + 1);
-        let steps = self.half_steps[direction as usize][index];
+        let steps = self.half_steps[direction as usize][self.searched_index(x, y)?];
         (steps != NONE).then_some(steps)
+    }
+
+    /// Half steps from pixel `(x, y)` to the nearest edge pixel on the line through it in
+    /// `direction`, and whether it lies that way (`true`, also on a tie) or the other; `None`
+    /// when neither way has one within the search range and the image.
+    #[inline]
+    pub fn half_steps_along(&self, x: usize, y: usize, direction: Direction) -> Option<(u8, bool)> {
+        let index = self.searched_index(x, y)?;
+        let ahead = self.half_steps[direction as usize][index];
+        let behind = self.half_steps[direction.opposite() as usize][index];
+        // NONE is larger than any count.
+        let half_steps = ahead.min(behind);
+        (half_steps != NONE).then_some((half_steps, ahead <= behind))
+    }
+
+    /// Where pixel `(x, y)` is in the step maps; `None` outside the searched window (within
+    /// the image), where no edge lies within reach.
+    #[inline]
+    fn searched_index(&self, x: usize, y: usize) -> Option<usize> {
+        let w = self.searched;
+        // One comparison per axis: a pixel left of or above the window wraps round to a huge offset.
+        let (u, v) = (x.wrapping_sub(w.x0), y.wrapping_sub(w.y0));
+        if u < w.width && v < w.height { Some((v + 1) * (w.width + 2) + u + 1) } else { None }
     }
 }
 

@@ -170,19 +170,20 @@ impl Projection {
         let (width, height) = (self.camera.width(), self.camera.height());
         let projection = &mut self.parts[part.index()];
         projection.region.rasterize(&cone, height);
-        let (mut area, mut sum_x, mut sum_y) = (0usize, 0.0, 0.0);
+        // Integer sums (twice Σx, to stay whole): exact, as sums of these f64 terms are too.
+        let (mut area, mut twice_sum_x, mut sum_y) = (0u64, 0u64, 0u64);
         for (y, left, right) in projection.region.clipped(width, height) {
-            let count = right - left + 1;
+            let count = (right - left + 1) as u64;
             area += count;
-            sum_x += (left + right) as f64 * count as f64 / 2.0;
-            sum_y += y as f64 * count as f64;
+            twice_sum_x += (left + right) as u64 * count;
+            sum_y += y as u64 * count;
         }
         projection.centroid = if area > 0 {
-            Point2::new(sum_x / area as f64, sum_y / area as f64)
+            Point2::new(twice_sum_x as f64 / 2.0 / area as f64, sum_y as f64 / area as f64)
         } else {
             Point2::from((cone.start().coords + cone.end().coords) / 2.0)
         };
-        projection.area = area;
+        projection.area = area as usize;
         projection.joint = self.camera.project(&skeleton.joint(part));
         projection.cone = cone;
     }

@@ -136,6 +136,7 @@ impl Observation {
 
     /// The number of foreground pixels in row `y`, columns `x0 ..= x1` (clipped to the
     /// image), and the sum of their x coordinates.
+    #[inline]
     pub fn foreground_in_run(&self, y: usize, x0: usize, x1: usize) -> (u64, u64) {
         let f = self.foreground;
         if y < f.y0 || y >= f.y0 + f.height {

@@ -29,35 +29,40 @@ pub struct RegionMatch {
 impl RegionMatch {
     /// Adds the run `x0 ..= x1` of row `y` (any integers: clipped to the image here).
     pub fn add_run(&mut self, observation: &Observation, y: i64, x0: i64, x1: i64) {
-        let (w, h) = (observation.width() as i64, observation.height() as i64);
-        let (x0, x1) = (x0.max(0), x1.min(w - 1));
-        if y < 0 || y >= h || x0 > x1 {
-            return;
-        }
-        let n = (x1 - x0 + 1) as u64;
-        let (on, on_x) = observation.foreground_in_run(y as usize, x0 as usize, x1 as usize);
-        self.area += n;
-        self.inside += on;
-        self.sum += Vector2::new((x0 + x1) as f64 * n as f64 / 2.0, (y as u64 * n) as f64);
-        self.inside_sum += Vector2::new(on_x as f64, (y as u64 * on) as f64);
+        let mut sums = RunSums::default();
+        sums.add_run(observation, y, x0, x1);
+        self.add(&sums);
     }
 
     /// Matches one part's region, moved by `shift`.
     pub fn of(observation: &Observation, region: &Spans, shift: (i64, i64)) -> RegionMatch {
-        let mut sums = RegionMatch::default();
+        let mut sums = RunSums::default();
         for (y, (x0, x1)) in region.rows() {
             sums.add_run(observation, y + shift.1, x0 + shift.0, x1 + shift.0);
         }
-        sums
+        let mut region = RegionMatch::default();
+        region.add(&sums);
+        region
     }
 
     /// Matches runs `(y, x0, x1)`, each moved by `shift`.
     pub fn of_runs(observation: &Observation, runs: &[(i64, i64, i64)], shift: (i64, i64)) -> RegionMatch {
-        let mut sums = RegionMatch::default();
+        let mut sums = RunSums::default();
         for &(y, x0, x1) in runs {
             sums.add_run(observation, y + shift.1, x0 + shift.0, x1 + shift.0);
         }
-        sums
+        let mut region = RegionMatch::default();
+        region.add(&sums);
+        region
+    }
+
+    /// Adds integer sums: each becomes exactly the f64 sum of its terms (all whole or half
+    /// pixels, far below 2⁵³), so summing runs first changes no bit.
+    fn add(&mut self, sums: &RunSums) {
+        self.area += sums.area;
+        self.inside += sums.inside;
+        self.sum += Vector2::new(sums.twice_sum_x as f64 / 2.0, sums.sum_y as f64);
+        self.inside_sum += Vector2::new(sums.inside_sum_x as f64, sums.inside_sum_y as f64);
     }
 
     /// `|P2|`: the region's pixels off the foreground.
@@ -79,6 +84,37 @@ impl RegionMatch {
         let c1 = self.inside_sum / self.inside as f64;
         let c2 = (self.sum - self.inside_sum) / outside as f64;
         c1 - c2
+    }
+}
+
+/// The sums of [`RegionMatch`] over runs, in integers (Σx twice over, to stay whole).
+#[derive(Debug, Clone, Copy, Default)]
+struct RunSums {
+    area: u64,
+    inside: u64,
+    twice_sum_x: u64,
+    sum_y: u64,
+    inside_sum_x: u64,
+    inside_sum_y: u64,
+}
+
+impl RunSums {
+    /// Adds the run `x0 ..= x1` of row `y` (any integers: clipped to the image here).
+    #[inline]
+    fn add_run(&mut self, observation: &Observation, y: i64, x0: i64, x1: i64) {
+        let (w, h) = (observation.width() as i64, observation.height() as i64);
+        let (x0, x1) = (x0.max(0), x1.min(w - 1));
+        if y < 0 || y >= h || x0 > x1 {
+            return;
+        }
+        let (n, y) = ((x1 - x0 + 1) as u64, y as u64);
+        let (on, on_x) = observation.foreground_in_run(y as usize, x0 as usize, x1 as usize);
+        self.area += n;
+        self.inside += on;
+        self.twice_sum_x += (x0 + x1) as u64 * n;
+        self.sum_y += y * n;
+        self.inside_sum_x += on_x;
+        self.inside_sum_y += y * on;
     }
 }
 

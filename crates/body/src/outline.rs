@@ -120,9 +120,15 @@ impl Outlines {
             let label = part.index() as u8 + 1;
             let (labels, out) = (&self.labels, &mut self.parts[part.index()]);
             let image = projection.part(part);
-            image.region().for_each_outline_row(width, height, |y, runs| {
+            let region = image.region();
+            for i in region.image_rows(height) {
+                let pieces = region.outline_pieces(i, width);
+                if pieces.iter().all(|(x0, x1)| x0 > x1) {
+                    continue;
+                }
+                let y = region.row_at(i);
                 let row = &labels[(y - top) as usize * stride..];
-                for &(x0, x1) in runs {
+                for (x0, x1) in pieces {
                     for x in x0..=x1 {
                         if row[(x - left) as usize] == label && !zones.covers(projection, x, y) {
                             let outward = image.cone().outward(&Point2::new(x as f64, y as f64));
@@ -130,7 +136,7 @@ impl Outlines {
                         }
                     }
                 }
-            });
+            }
         }
     }
 }

@@ -4,6 +4,8 @@
 //! convex, so each row holds one run of pixels, computed exactly from the outline: rendering
 //! costs one span per row plus a fill, not a test per pixel.
 
+use std::ops::Range;
+
 use crate::cone::ProjectedCone;
 
 /// The pixels of one shape, one inclusive `[x0, x1]` run per row (empty when `x0 > x1`).
@@ -79,11 +81,26 @@ impl Spans {
 
     /// The rows and their runs clipped to an image of `width × height`, empty runs skipped.
     pub fn clipped(&self, width: usize, height: usize) -> impl Iterator<Item = (usize, usize, usize)> + '_ {
-        let (w, h) = (width as i64, height as i64);
-        self.rows().filter_map(move |(y, (x0, x1))| {
-            let (x0, x1) = (x0.max(0), x1.min(w - 1));
-            (y >= 0 && y < h && x0 <= x1).then_some((y as usize, x0 as usize, x1 as usize))
+        let last_column = width as i64 - 1;
+        let rows = self.image_rows(height);
+        self.runs[rows.clone()].iter().zip(rows).filter_map(move |(&(x0, x1), i)| {
+            let (x0, x1) = (x0.max(0), x1.min(last_column));
+            (x0 <= x1).then_some((self.row_at(i) as usize, x0 as usize, x1 as usize))
         })
+    }
+
+    /// The indices into the runs of the rows inside an image `height` rows high.
+    #[inline]
+    pub(crate) fn image_rows(&self, height: usize) -> Range<usize> {
+        let first = usize::try_from(-self.y0).unwrap_or(0).min(self.runs.len());
+        let end = usize::try_from(height as i64 - self.y0).unwrap_or(0).clamp(first, self.runs.len());
+        first..end
+    }
+
+    /// The row of run `i`.
+    #[inline]
+    pub(crate) fn row_at(&self, i: usize) -> i64 {
+        self.y0 + i as i64
     }
 
     /// Every rasterized row with its unclipped run (possibly empty).
@@ -100,33 +117,31 @@ impl Spans {
         height: usize,
         mut visit: impl FnMut(i64, &[(i64, i64)]),
     ) {
-        let (w, h) = (width as i64, height as i64);
-        let runs = &self.runs;
-        for (i, &(x0, x1)) in runs.iter().enumerate() {
-            let y = self.y0 + i as i64;
-            if y < 0 || y >= h || x0 > x1 {
-                continue;
-            }
-            let above = if i > 0 { runs[i - 1] } else { EMPTY };
-            let below = runs.get(i + 1).copied().unwrap_or(EMPTY);
-            // Interior pixels have both horizontal neighbours and both vertical ones inside.
-            let inner0 = (x0 + 1).max(above.0).max(below.0);
-            let inner1 = (x1 - 1).min(above.1).min(below.1);
-            let clip = |(from, to): (i64, i64)| (from.max(0), to.min(w - 1));
-            let mut runs = [EMPTY; 2];
-            let mut count = 0;
-            let pieces =
-                if inner0 > inner1 { [(x0, x1), EMPTY] } else { [(x0, inner0 - 1), (inner1 + 1, x1)] };
-            for piece in pieces.map(clip) {
-                if piece.0 <= piece.1 {
-                    runs[count] = piece;
-                    count += 1;
-                }
-            }
-            if count > 0 {
-                visit(y, &runs[..count]);
+        for i in self.image_rows(height) {
+            let [left, right] = self.outline_pieces(i, width);
+            let y = self.row_at(i);
+            match (left.0 <= left.1, right.0 <= right.1) {
+                (true, true) => visit(y, &[left, right]),
+                (true, false) => visit(y, &[left]),
+                (false, true) => visit(y, &[right]),
+                (false, false) => {}
             }
         }
+    }
+
+    /// The outline pixels of `runs[i]` within columns `0 .. width`, as two runs, left to right,
+    /// either or both possibly empty.
+    #[inline(always)]
+    pub(crate) fn outline_pieces(&self, i: usize, width: usize) -> [(i64, i64); 2] {
+        let runs = &self.runs;
+        let (x0, x1) = runs[i];
+        let above = if i > 0 { runs[i - 1] } else { EMPTY };
+        let below = if i + 1 < runs.len() { runs[i + 1] } else { EMPTY };
+        // Interior pixels have both horizontal neighbours and both vertical ones inside.
+        let inner0 = (x0 + 1).max(above.0).max(below.0);
+        let inner1 = (x1 - 1).min(above.1).min(below.1);
+        let pieces = if inner0 > inner1 { [(x0, x1), EMPTY] } else { [(x0, inner0 - 1), (inner1 + 1, x1)] };
+        pieces.map(|(from, to)| (from.max(0), to.min(width as i64 - 1)))
     }
 
     /// The rows `(first, last)` and columns `(first, last)` the shape reaches, unclipped;

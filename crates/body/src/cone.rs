@@ -185,7 +185,11 @@ impl ProjectedCone {
             Shape::Disc { centre, radius } => disc_span(centre, *radius, y),
             Shape::Hull { edges, .. } => {
                 let mut span = (f64::INFINITY, f64::NEG_INFINITY);
-                let mut widen = |(l, r): (f64, f64)| span = (span.0.min(l), span.1.max(r));
+                // Comparisons, not `f64::min` and `max`, whose NaN handling costs as much again
+                // (no candidate is NaN).
+                let mut widen = |(l, r): (f64, f64)| {
+                    span = (if l < span.0 { l } else { span.0 }, if r > span.1 { r } else { span.1 })
+                };
                 if let Some(interval) = disc_span(&self.a, self.ra, y) {
                     widen(interval);
                 }

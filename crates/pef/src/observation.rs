@@ -65,8 +65,10 @@ pub struct Observation {
     sum_x: Vec<u32>,
     /// The edges' bounding box grown by the search range.
     searched: Window,
-    /// Per direction, over `searched` with a one-pixel border: half steps to the nearest edge.
-    half_steps: [Vec<u8>; 8],
+    /// Per pixel of `searched` with a one-pixel border, per direction (by `Direction as
+    /// usize`): half steps to the nearest edge. A pixel's eight share a cache line, so the
+    /// search both ways along a normal reads memory once.
+    half_steps: Vec<[u8; 8]>,
     /// Foreground pixels, and the sums of their x and y.
     area: u64,
     sum: (f64, f64),
@@ -96,8 +98,10 @@ impl Observation {
         let (count, sum_x) = prefix_sums(mask, width, foreground);
         let searched = Window::around(edges, width, max_steps as usize + 1);
         let padded = padded_edges(edges, width, searched);
-        let half_steps =
-            Direction::ALL.map(|direction| half_steps_to_edge(&padded, searched, direction, max_half_steps));
+        let mut half_steps = vec![[NONE; 8]; padded.len()];
+        for direction in Direction::ALL {
+            half_steps_to_edge(&padded, searched, direction, max_half_steps, &mut half_steps);
+        }
         let (mut area, mut sum) = (0u64, (0.0, 0.0));
         let stride = foreground.width + 1;
         for row in 0..foreground.height {
@@ -155,7 +159,7 @@ impl Observation {
     /// pixel itself is an edge, odd for a pixel beside a diagonal step); `None` beyond the
     /// search range or the image.
     pub fn half_steps_to_edge(&self, x: usize, y: usize, direction: Direction) -> Option<u8> {
-        let steps = self.half_steps[direction as usize][self.searched_index(x, y)?];
+        let steps = self.half_steps[self.searched_index(x, y)?][direction as usize];
         (steps != NONE).then_some(steps)
     }
 
@@ -164,9 +168,8 @@ impl Observation {
     /// when neither way has one within the search range and the image.
     #[inline]
     pub fn half_steps_along(&self, x: usize, y: usize, direction: Direction) -> Option<(u8, bool)> {
-        let index = self.searched_index(x, y)?;
-        let ahead = self.half_steps[direction as usize][index];
-        let behind = self.half_steps[direction.opposite() as usize][index];
+        let steps = &self.half_steps[self.searched_index(x, y)?];
+        let (ahead, behind) = (steps[direction as usize], steps[direction.opposite() as usize]);
         // NONE is larger than any count.
         let half_steps = ahead.min(behind);
         (half_steps != NONE).then_some((half_steps, ahead <= behind))
@@ -215,25 +218,32 @@ fn padded_edges(edges: &[u8], width: usize, window: Window) -> Vec<u8> {
 }
 
 /// For every pixel of `window`, the half steps to the nearest edge pixel going in `direction`,
-/// up to `max_half_steps`, else [`NONE`]: one sweep, each pixel taking the count of the pixel a
-/// step ahead plus two, unless it, or for a diagonal a pixel beside the step, is an edge. The
-/// map has the padded layout of `padded` (its border [`NONE`]): a walk that leaves the window
-/// never comes back to it, and no edge lies outside it within reach.
-fn half_steps_to_edge(padded: &[u8], window: Window, direction: Direction, max_half_steps: u8) -> Vec<u8> {
+/// up to `max_half_steps`, else [`NONE`], into that direction's slot of `steps`: one sweep,
+/// each pixel taking the count of the pixel a step ahead plus two, unless it, or for a diagonal
+/// a pixel beside the step, is an edge. The map has the padded layout of `padded` (its border
+/// left [`NONE`]): a walk that leaves the window never comes back to it, and no edge lies
+/// outside it within reach.
+fn half_steps_to_edge(
+    padded: &[u8],
+    window: Window,
+    direction: Direction,
+    max_half_steps: u8,
+    steps: &mut [[u8; 8]],
+) {
     let (dx, dy) = direction.step();
     let diagonal = dx != 0 && dy != 0;
     let stride = window.width + 2;
-    let mut steps = vec![NONE; padded.len()];
+    let slot = direction as usize;
     let ahead = dy * stride as i64 + dx;
     let (beside_x, beside_y) = (dx, dy * stride as i64);
     let mut visit = |i: usize| {
         let at = |offset: i64| (i as i64 + offset) as usize;
-        steps[i] = if padded[i] != 0 {
+        steps[i][slot] = if padded[i] != 0 {
             0
         } else if diagonal && (padded[at(beside_x)] != 0 || padded[at(beside_y)] != 0) {
             1
         } else {
-            let next = steps[at(ahead)];
+            let next = steps[at(ahead)][slot];
             if next <= max_half_steps - 2 { next + 2 } else { NONE }
         };
     };
@@ -245,7 +255,6 @@ fn half_steps_to_edge(padded: &[u8], window: Window, direction: Direction, max_h
             visit(row * stride + column);
         }
     }
-    steps
 }
 
 #[cfg(test)]

@@ -182,6 +182,7 @@ class TrackConfig:
         polish_rounds: int | None = None,
         mirror_far_arm: bool | None = None,
         passes: int | None = None,
+        arm_passes: int | None = None,
         failure_score: float | None = None,
         failure_ratio: float | None = None,
         pef: PefConfig | None = None,
@@ -195,6 +196,7 @@ class TrackConfig:
     polish_rounds: int
     mirror_far_arm: bool
     passes: int
+    arm_passes: int
     failure_score: float
     failure_ratio: float
     pef: PefConfig

@@ -22,7 +22,7 @@ impl PyTrackConfig {
     #[new]
     #[pyo3(signature = (
         *, search_radius = None, gamma = None, epsilon = None, delta = None, max_iterations = None,
-        polish_step = None, polish_rounds = None, mirror_far_arm = None, passes = None, failure_score = None, failure_ratio = None, pef = None
+        polish_step = None, polish_rounds = None, mirror_far_arm = None, passes = None, arm_passes = None, failure_score = None, failure_ratio = None, pef = None
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -35,6 +35,7 @@ impl PyTrackConfig {
         polish_rounds: Option<u32>,
         mirror_far_arm: Option<bool>,
         passes: Option<u32>,
+        arm_passes: Option<u32>,
         failure_score: Option<f64>,
         failure_ratio: Option<f64>,
         pef: Option<&PyPefConfig>,
@@ -50,6 +51,7 @@ impl PyTrackConfig {
             polish_rounds: polish_rounds.unwrap_or(d.polish_rounds),
             mirror_far_arm: mirror_far_arm.unwrap_or(d.mirror_far_arm),
             passes: passes.unwrap_or(d.passes),
+            arm_passes: arm_passes.unwrap_or(d.arm_passes),
             failure_score: failure_score.unwrap_or(d.failure_score),
             failure_ratio: failure_ratio.unwrap_or(d.failure_ratio),
             pef: pef.map_or(d.pef, |p| p.inner),
@@ -113,6 +115,12 @@ impl PyTrackConfig {
         self.inner.passes
     }
 
+    /// How many of the passes refine the arms (the first ones).
+    #[getter]
+    fn arm_passes(&self) -> u32 {
+        self.inner.arm_passes
+    }
+
     /// A tracked frame with a larger S is initialized again.
     #[getter]
     fn failure_score(&self) -> f64 {
@@ -143,6 +151,7 @@ impl PyTrackConfig {
         kwargs.set_item("polish_rounds", c.polish_rounds)?;
         kwargs.set_item("mirror_far_arm", c.mirror_far_arm)?;
         kwargs.set_item("passes", c.passes)?;
+        kwargs.set_item("arm_passes", c.arm_passes)?;
         kwargs.set_item("failure_score", c.failure_score)?;
         kwargs.set_item("failure_ratio", c.failure_ratio)?;
         kwargs.set_item("pef", PyPefConfig { inner: c.pef })?;
@@ -153,7 +162,7 @@ impl PyTrackConfig {
         let c = &self.inner;
         format!(
             "TrackConfig(search_radius={}, gamma={}, epsilon={}, delta={}, max_iterations={}, polish_step={}, \
-             polish_rounds={}, mirror_far_arm={}, passes={}, failure_score={}, failure_ratio={})",
+             polish_rounds={}, mirror_far_arm={}, passes={}, arm_passes={}, failure_score={}, failure_ratio={})",
             c.search_radius,
             c.gamma,
             c.epsilon,
@@ -163,6 +172,7 @@ impl PyTrackConfig {
             c.polish_rounds,
             if c.mirror_far_arm { "True" } else { "False" },
             c.passes,
+            c.arm_passes,
             c.failure_score,
             c.failure_ratio
         )

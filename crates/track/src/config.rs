@@ -52,6 +52,11 @@ pub struct TrackConfig {
     /// How many times per frame the whole hierarchy is searched (position, then every joint);
     /// the paper searches it once. Ours: 2.
     pub passes: u32,
+    /// How many of the passes refine the arms (the first ones; the legs and the position are
+    /// refined in every pass). Ours: 1 — measured with benchmarks/track_accuracy.py, a second
+    /// pass lets the arms drift (near elbow 4.3° against 4.1° with one) and costs a sixth of
+    /// the frame's PEF evaluations.
+    pub arm_passes: u32,
     /// Failure threshold (Sec. 5.3): a tracked frame whose whole-body S exceeds it is
     /// initialized again from the key poses, and the better of the two kept. Ours: 0.02.
     pub failure_score: f64,
@@ -80,6 +85,7 @@ impl Default for TrackConfig {
             polish_rounds: 3,
             mirror_far_arm: true,
             passes: PASSES_DEFAULT,
+            arm_passes: 1,
             failure_score: FAILURE_DEFAULT,
             failure_ratio: 0.0,
             pef: PefConfig::default(),
@@ -105,6 +111,7 @@ impl TrackConfig {
         check("polish_step", self.polish_step, 0.0, 45.0)?;
         check("polish_rounds", f64::from(self.polish_rounds), 0.0, 20.0)?;
         check("passes", f64::from(self.passes), 1.0, 20.0)?;
+        check("arm_passes", f64::from(self.arm_passes), 0.0, 20.0)?;
         check("failure_score", self.failure_score, 0.0, 1.0)?;
         check("failure_ratio", self.failure_ratio, 0.0, 100.0)?;
         self.pef.validate().map_err(|_| ConfigError { name: "pef", value: f64::NAN, min: 0.0, max: 0.0 })

@@ -1,7 +1,7 @@
 //! The hierarchical search frame by frame: predict, search the global position, refine each
 //! joint along each chain from the root (Sec. 5).
 
-use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Joint, Pose, Projection, floor};
+use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Joint, LimbClass, Pose, Projection, floor};
 use gaitrs_pef::{Evaluator, Observation};
 
 use crate::config::{ConfigError, TrackConfig};
@@ -273,7 +273,7 @@ impl Tracker {
                 pose.set(joint, angle);
             }
         }
-        for _ in 0..config.passes {
+        for pass in 0..config.passes {
             (pose, _) = search_position(
                 model,
                 &pose,
@@ -284,6 +284,9 @@ impl Tracker {
                 &mut self.evaluator,
             );
             for chain in chains(facing) {
+                if chain[0].part().limb_class() == LimbClass::Arm && pass >= config.arm_passes {
+                    continue;
+                }
                 if config.mirror_far_arm && chain == far_arm.as_slice() {
                     if mirrored.is_none() {
                         for joint in far_arm {

@@ -185,6 +185,9 @@ class TrackConfig:
         arm_passes: int | None = None,
         failure_score: float | None = None,
         failure_ratio: float | None = None,
+        particles: int | None = None,
+        particle_layers: int | None = None,
+        particle_spread: float | None = None,
         pef: PefConfig | None = None,
     ) -> None: ...
     search_radius: int
@@ -199,6 +202,9 @@ class TrackConfig:
     arm_passes: int
     failure_score: float
     failure_ratio: float
+    particles: int
+    particle_layers: int
+    particle_spread: float
     pef: PefConfig
 
 class _Tracker:

@@ -10,7 +10,7 @@ use crate::evaluate::{PyPefConfig, keyword_constructor};
 /// The tracker's constants: the search radius r (px), Algorithm 1's γ, ε (degrees), δ and K,
 /// the joints' polish (first step in degrees, rounds), whether the far arm follows the
 /// walker's rhythm, the passes per frame, the failure threshold on S (absolute and relative to the
-/// last frames'), and the PEF's constants.
+/// last frames'), the refiner (forces, or a particle filter to compare), and the PEF's constants.
 #[pyclass(name = "TrackConfig", module = "gaitrs", frozen, eq)]
 #[derive(Clone, PartialEq)]
 pub struct PyTrackConfig {
@@ -22,7 +22,8 @@ impl PyTrackConfig {
     #[new]
     #[pyo3(signature = (
         *, search_radius = None, gamma = None, epsilon = None, delta = None, max_iterations = None,
-        polish_step = None, polish_rounds = None, mirror_far_arm = None, passes = None, arm_passes = None, failure_score = None, failure_ratio = None, pef = None
+        polish_step = None, polish_rounds = None, mirror_far_arm = None, passes = None, arm_passes = None, failure_score = None, failure_ratio = None, particles = None, particle_layers = None,
+        particle_spread = None, pef = None
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -38,6 +39,9 @@ impl PyTrackConfig {
         arm_passes: Option<u32>,
         failure_score: Option<f64>,
         failure_ratio: Option<f64>,
+        particles: Option<u32>,
+        particle_layers: Option<u32>,
+        particle_spread: Option<f64>,
         pef: Option<&PyPefConfig>,
     ) -> PyResult<Self> {
         let d = TrackConfig::default();
@@ -54,6 +58,9 @@ impl PyTrackConfig {
             arm_passes: arm_passes.unwrap_or(d.arm_passes),
             failure_score: failure_score.unwrap_or(d.failure_score),
             failure_ratio: failure_ratio.unwrap_or(d.failure_ratio),
+            particles: particles.unwrap_or(d.particles),
+            particle_layers: particle_layers.unwrap_or(d.particle_layers),
+            particle_spread: particle_spread.unwrap_or(d.particle_spread),
             pef: pef.map_or(d.pef, |p| p.inner),
         };
         inner.validate().map_err(|e| invalid(e.to_string()))?;
@@ -133,6 +140,24 @@ impl PyTrackConfig {
         self.inner.failure_ratio
     }
 
+    /// 0: refine by forces (Algorithm 1); N > 0: by a particle filter of N particles instead.
+    #[getter]
+    fn particles(&self) -> u32 {
+        self.inner.particles
+    }
+
+    /// The particle filter's layers per frame (1: CONDENSATION; more: annealed).
+    #[getter]
+    fn particle_layers(&self) -> u32 {
+        self.inner.particle_layers
+    }
+
+    /// The particle filter's noise on each joint angle, degrees.
+    #[getter]
+    fn particle_spread(&self) -> f64 {
+        self.inner.particle_spread
+    }
+
     /// The PEF's constants.
     #[getter]
     fn pef(&self) -> PyPefConfig {
@@ -154,6 +179,9 @@ impl PyTrackConfig {
         kwargs.set_item("arm_passes", c.arm_passes)?;
         kwargs.set_item("failure_score", c.failure_score)?;
         kwargs.set_item("failure_ratio", c.failure_ratio)?;
+        kwargs.set_item("particles", c.particles)?;
+        kwargs.set_item("particle_layers", c.particle_layers)?;
+        kwargs.set_item("particle_spread", c.particle_spread)?;
         kwargs.set_item("pef", PyPefConfig { inner: c.pef })?;
         keyword_constructor(slf.get_type().into_any(), kwargs)
     }
@@ -162,7 +190,8 @@ impl PyTrackConfig {
         let c = &self.inner;
         format!(
             "TrackConfig(search_radius={}, gamma={}, epsilon={}, delta={}, max_iterations={}, polish_step={}, \
-             polish_rounds={}, mirror_far_arm={}, passes={}, arm_passes={}, failure_score={}, failure_ratio={})",
+             polish_rounds={}, mirror_far_arm={}, passes={}, arm_passes={}, failure_score={}, failure_ratio={}, \
+             particles={}, particle_layers={}, particle_spread={})",
             c.search_radius,
             c.gamma,
             c.epsilon,
@@ -174,7 +203,10 @@ impl PyTrackConfig {
             c.passes,
             c.arm_passes,
             c.failure_score,
-            c.failure_ratio
+            c.failure_ratio,
+            c.particles,
+            c.particle_layers,
+            c.particle_spread
         )
     }
 }

@@ -69,6 +69,16 @@ pub struct TrackConfig {
     /// by 17 %, while its elbows drifted past 120° and the synthetic near elbow went from 4.3°
     /// to 7.8° (benchmarks/track_accuracy.py). Ours: 0, the absolute threshold alone.
     pub failure_ratio: f64,
+    /// The refiner: 0 refines by forces, the hierarchical search with Algorithm 1 (the paper's
+    /// method, ours); N > 0 by a particle filter of N particles over the whole pose instead
+    /// ([`crate::particle`]), to compare the two. A tracker restored from its state starts
+    /// its cloud again at the last pose.
+    pub particles: u32,
+    /// The particle filter's layers per frame: 1 is CONDENSATION, more anneal. Ours: 1.
+    pub particle_layers: u32,
+    /// The particle filter's noise on each joint angle, degrees (a third of it in pixels on
+    /// the position). Ours: 4°, about a frame's change of a knee at 25 frames/s.
+    pub particle_spread: f64,
     /// The pose evaluation function's constants.
     pub pef: PefConfig,
 }
@@ -88,6 +98,9 @@ impl Default for TrackConfig {
             arm_passes: 1,
             failure_score: FAILURE_DEFAULT,
             failure_ratio: 0.0,
+            particles: 0,
+            particle_layers: 1,
+            particle_spread: 4.0,
             pef: PefConfig::default(),
         }
     }
@@ -114,6 +127,9 @@ impl TrackConfig {
         check("arm_passes", f64::from(self.arm_passes), 0.0, 20.0)?;
         check("failure_score", self.failure_score, 0.0, 1.0)?;
         check("failure_ratio", self.failure_ratio, 0.0, 100.0)?;
+        check("particles", f64::from(self.particles), 0.0, 100_000.0)?;
+        check("particle_layers", f64::from(self.particle_layers), 1.0, 50.0)?;
+        check("particle_spread", self.particle_spread, 0.0, 90.0)?;
         self.pef.validate().map_err(|_| ConfigError { name: "pef", value: f64::NAN, min: 0.0, max: 0.0 })
     }
 }

@@ -5,6 +5,7 @@ use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Joint, LimbClass, Pose
 use gaitrs_pef::{Evaluator, Observation};
 
 use crate::config::{ConfigError, TrackConfig};
+use crate::particle::{ParticleFilter, Sampling};
 use crate::polish::{polish_arm, polish_joint};
 use crate::position::{predict_position, search_position};
 use crate::refine::refine_joint;
@@ -81,6 +82,7 @@ pub struct Tracker {
     evaluator: Evaluator,
     history: Option<History>,
     rhythm: Rhythm,
+    filter: ParticleFilter,
     /// Each joint's mean angle over the key poses, both sides.
     arm_means: [f64; JOINT_COUNT],
 }
@@ -110,6 +112,7 @@ impl Tracker {
             evaluator,
             history: None,
             rhythm: Rhythm::default(),
+            filter: ParticleFilter::new(0),
             arm_means,
         })
     }
@@ -209,11 +212,15 @@ impl Tracker {
             return tracked;
         }
         let (facing, kept) = (self.facing, self.history);
+        let cloud = (self.config.particles > 0).then(|| self.filter.clone());
         let recovered = self.initialize_fit(observation);
         if recovered.score < tracked.score {
             Step { status: Status::Recovered, ..recovered }
         } else {
             (self.facing, self.history) = (facing, kept);
+            if let Some(cloud) = cloud {
+                self.filter = cloud;
+            }
             tracked
         }
     }
@@ -256,6 +263,48 @@ impl Tracker {
         self.fit(predicted, centroid, observation, Status::Tracked)
     }
 
+    /// [`Tracker::fit`] by the particle filter: from the cloud moved as the last frames moved,
+    /// or, without a history, from `predicted` alone.
+    fn fit_particles(
+        &mut self,
+        predicted: Pose,
+        centroid: (f64, f64),
+        observation: &Observation,
+        status: Status,
+    ) -> Step {
+        let mut motion = Pose { x: 0.0, y: 0.0, angles: [0.0; JOINT_COUNT] };
+        match self.history {
+            Some(history) => {
+                (motion.x, motion.y) = (predicted.x - history.pose.x, predicted.y - history.pose.y);
+                for joint in Joint::ALL {
+                    motion.set(joint, predicted.get(joint) - history.pose.get(joint));
+                }
+            }
+            None => self.filter.clear(),
+        }
+        let config = &self.config;
+        let sampling = Sampling {
+            particles: config.particles as usize,
+            layers: config.particle_layers,
+            spread: config.particle_spread,
+        };
+        let pose = self.filter.step(
+            &predicted,
+            &motion,
+            sampling,
+            &self.model,
+            self.facing,
+            observation,
+            (&mut self.projection, &mut self.evaluator),
+        );
+        self.projection.draw(&self.model, &pose, self.facing);
+        self.evaluator.load(&self.projection);
+        let score = self.evaluator.body(observation, &self.projection, (0, 0)).score;
+        let before = self.history.map(|history| history.pose);
+        self.history = Some(History { pose, before, centroid });
+        Step { pose: Some(pose), score: Some(score), status }
+    }
+
     /// Position search, then Algorithm 1 joint by joint, from `predicted`.
     fn fit(
         &mut self,
@@ -265,6 +314,9 @@ impl Tracker {
         status: Status,
     ) -> Step {
         let (model, config, facing) = (&self.model, &self.config, self.facing);
+        if config.particles > 0 {
+            return self.fit_particles(predicted, centroid, observation, status);
+        }
         let mut pose = predicted;
         let far_arm = far_arm(facing);
         let mirrored = self.rhythm.mirror(far_arm, facing).filter(|_| config.mirror_far_arm);

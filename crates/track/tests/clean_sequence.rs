@@ -43,10 +43,10 @@ fn observe(model: &BodyModel, pose: &Pose, camera: &Camera, facing: Facing) -> O
 }
 
 /// Mean absolute errors: pelvis (px), and per joint (degrees).
-fn track(facing: Facing) -> (f64, [f64; 10], usize) {
+fn track(facing: Facing, config: TrackConfig) -> (f64, [f64; 10], usize) {
     let (model, camera) = (BodyModel::new(180.0, 1.0).unwrap(), Camera::new(W, H).unwrap());
     let truth = walk(&model, &camera, facing, 36);
-    let mut tracker = Tracker::new(model.clone(), &camera, TrackConfig::default(), key_poses()).unwrap();
+    let mut tracker = Tracker::new(model.clone(), &camera, config, key_poses()).unwrap();
     let (mut pelvis, mut joints, mut tracked) = (0.0, [0.0; 10], 0);
     for (i, true_pose) in truth.iter().enumerate() {
         let observation = observe(&model, true_pose, &camera, facing);
@@ -69,7 +69,7 @@ fn track(facing: Facing) -> (f64, [f64; 10], usize) {
 /// average (near and far, legs and arms; measured 0.7–4.4°) and the pelvis within 1.2 px.
 #[test]
 fn a_walker_is_followed_over_a_cycle() {
-    let (pelvis, joints, tracked) = track(Facing::Right);
+    let (pelvis, joints, tracked) = track(Facing::Right, TrackConfig::default());
     for joint in Joint::ALL {
         eprintln!("{:12} {:.2}°", joint.name(), joints[joint.index()]);
     }
@@ -79,6 +79,25 @@ fn a_walker_is_followed_over_a_cycle() {
     for joint in Joint::ALL {
         assert!(joints[joint.index()] < 5.0, "{} error {:.2}°", joint.name(), joints[joint.index()]);
     }
+}
+
+/// The particle filter behind the same tracker (CONDENSATION, 300 particles) follows the same
+/// cycle, more loosely: the pelvis within 2 px and every joint within 8° on average (measured
+/// 1.1 px, 1.5–5.3°, the knees worst), and the same seed gives the same run, bit for bit.
+#[test]
+fn a_particle_filter_follows_the_cycle_too() {
+    let config = TrackConfig { particles: 300, ..TrackConfig::default() };
+    let (pelvis, joints, tracked) = track(Facing::Right, config);
+    for joint in Joint::ALL {
+        eprintln!("{:12} {:.2}°", joint.name(), joints[joint.index()]);
+    }
+    eprintln!("pelvis {pelvis:.2} px, tracked {tracked}");
+    assert_eq!(tracked, 36);
+    assert!(pelvis < 2.0, "pelvis error {pelvis:.2} px");
+    for joint in Joint::ALL {
+        assert!(joints[joint.index()] < 8.0, "{} error {:.2}°", joint.name(), joints[joint.index()]);
+    }
+    assert_eq!(track(Facing::Right, config), (pelvis, joints, tracked));
 }
 
 /// Algorithm 1 alone: each near-leg joint of a clean frame, turned 6° off the truth either way,

@@ -4,9 +4,10 @@ same Tracker and PEF, on the same synthetic sequences as benchmarks/track_accura
 silhouettes and the pipeline's edge map, the true body model). For each refiner it prints the
 mean absolute error per joint (near / far side), PEF evaluations per frame and frames per second,
 the particle filter at several particle counts, so that the count where its accuracy matches the
-forces' shows, and the cost ratio there.
+forces' shows, and the cost ratio there; and the mean whole-body S of each refiner's poses beside
+that of the true poses (a refiner can find a lower S than the truth's: the PEF's own limit).
 
-    python benchmarks/refiner_cost.py [--sequences 8] [--frames 40] [--particles 50,100,200,400,800] [--layers 1,3]
+    python benchmarks/refiner_cost.py [--sequences 8] [--frames 40] [--particles 50,100,200,400,800] [--layers 1,3] [--spread 4]
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ def measure(config: gaitrs.TrackConfig, pairs, frames: int) -> dict:
     """Errors per joint (near, far), evaluations per frame and frames per second of ``config``."""
     near = {joint: [] for joint in JOINTS}
     far = {joint: [] for joint in JOINTS}
-    seconds, count, evaluations = 0.0, 0, 0
+    seconds, count, evaluations, scores = 0.0, 0, 0, []
     options = argparse.Namespace(segment=False, fit_model=False)
     for walker, scene in pairs:
         result = run(walker, scene, frames, config, options)
@@ -34,14 +35,17 @@ def measure(config: gaitrs.TrackConfig, pairs, frames: int) -> dict:
         seconds += result["seconds"]
         count += result["frames"]
         evaluations += result["evaluations"]
+        scores.extend(result["scores"])
     return {"near": {j: float(np.mean(v)) for j, v in near.items()}, "far": {j: float(np.mean(v)) for j, v in far.items()},
-            "evaluations": evaluations / count, "fps": count / seconds}
+            "evaluations": evaluations / count, "fps": count / seconds,
+            "score": float(np.mean([s for s, _ in scores])), "true": float(np.mean([t for _, t in scores]))}
 
 
 def line(name: str, m: dict) -> str:
     joints = " ".join(f"{m['near'][j]:5.1f}/{m['far'][j]:<5.1f}" for j in JOINTS)
     mean = np.mean([m["near"][j] for j in JOINTS] + [m["far"][j] for j in JOINTS])
-    return f"{name:26} {joints} {mean:6.2f} {m['evaluations']:9.0f} {m['fps']:8.1f}"
+    legs = np.mean([m[side][j] for side in ("near", "far") for j in ("hip", "knee", "ankle")])
+    return f"{name:26} {joints} {mean:6.2f} {legs:6.2f} {m['score']:7.4f} {m['evaluations']:9.0f} {m['fps']:8.1f}"
 
 
 def main() -> None:
@@ -50,16 +54,19 @@ def main() -> None:
     parser.add_argument("--frames", type=int, default=40)
     parser.add_argument("--particles", default="50,100,200,400,800")
     parser.add_argument("--layers", default="1,3")
+    parser.add_argument("--spread", type=float, default=gaitrs.TrackConfig().particle_spread,
+                        help="the particles' noise per joint, degrees")
     arguments = parser.parse_args()
     pairs = sequences(arguments.sequences)
     print(f"{arguments.sequences} sequences × {arguments.frames} frames; mean absolute error, degrees, near/far")
-    print(f"{'refiner':26} " + " ".join(f"{j:11}" for j in JOINTS) + "   mean  PEF/frame  frames/s")
+    print(f"{'refiner':26} " + " ".join(f"{j:11}" for j in JOINTS) + "   mean   legs       S  PEF/frame  frames/s")
     forces = measure(gaitrs.TrackConfig(), pairs, arguments.frames)
+    print(f"{'(the true poses)':26} {'':66} {forces['true']:7.4f}")
     print(line("forces (Algorithm 1)", forces))
     target = np.mean(list(forces["near"].values()) + list(forces["far"].values()))
     for layers in (int(v) for v in arguments.layers.split(",")):
         for n in (int(v) for v in arguments.particles.split(",")):
-            m = measure(gaitrs.TrackConfig(particles=n, particle_layers=layers), pairs, arguments.frames)
+            m = measure(gaitrs.TrackConfig(particles=n, particle_layers=layers, particle_spread=arguments.spread), pairs, arguments.frames)
             name = f"{'CONDENSATION' if layers == 1 else f'annealed, {layers} layers'} N={n}"
             mean = np.mean(list(m["near"].values()) + list(m["far"].values()))
             verdict = "matches" if mean <= target else f"{mean - target:+.2f}° worse"

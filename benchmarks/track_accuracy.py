@@ -65,7 +65,8 @@ def observe(shots: list[synth.SyntheticFrame], segment: bool) -> list[tuple[np.n
 
 
 def run(walker: synth.Walker, scene: synth.Scene, frames: int, config: gaitrs.TrackConfig, options) -> dict:
-    """Track one sequence; errors per joint name, pelvis errors, statuses and time."""
+    """Track one sequence; errors per joint name, pelvis errors, statuses, time, and the S of each
+    frame's estimate beside the S of its true pose."""
     shots = list(synth.render_sequence(walker, scene, frames=frames))
     observations = observe(shots, options.segment)
     model = None if options.fit_model else gaitrs.BodyModel(walker.stature, walker.width)
@@ -84,10 +85,12 @@ def run(walker: synth.Walker, scene: synth.Scene, frames: int, config: gaitrs.Tr
         pelvis.append(np.hypot(result.pose.x - shot.pose.x, result.pose.y - shot.pose.y))
         for name in gaitrs.JOINT_NAMES:
             errors[name].append(abs(getattr(result.pose, name) - getattr(shot.pose, name)))
+    scores = [(r.score, gaitrs.evaluate(mask, edges, shot.pose, tracker.model, scene.camera(), walker.direction).score)
+              for (mask, edges), shot, r in zip(observations, shots, results) if r.score is not None]
     present = [r for shot, r in zip(shots, results) if shot.status != "outside"]
     tracked = sum(r.pose is not None for r in present) / len(present)
     return {"errors": errors, "pelvis": pelvis, "tracked": tracked, "seconds": elapsed, "frames": len(results),
-            "evaluations": tracker.evaluations,
+            "evaluations": tracker.evaluations, "scores": scores,
             "model": (tracker.model.stature - walker.stature, tracker.model.width - walker.width),
             "near": "r" if walker.direction > 0 else "l",
             "facing": np.mean([f == walker.direction for f, r in zip(facings, results) if r.pose is not None])}

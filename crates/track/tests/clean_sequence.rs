@@ -1,46 +1,12 @@
 //! The tracker on clean renderings of the model walking: started from the true first pose,
 //! it follows the pose frame by frame.
 
-use gaitrs_body::{BodyModel, Camera, Facing, Joint, Pose, Projection, floor};
-use gaitrs_pef::{Observation, PefConfig};
+use gaitrs_body::{BodyModel, Camera, Facing, Joint, Projection};
 use gaitrs_track::{Status, TrackConfig, Tracker};
 
-const W: usize = 384;
-const H: usize = 288;
+mod common;
 
-/// A smooth normal-looking gait: right heel strike at phase 0, the left side half a cycle on.
-fn gait(phase: f64) -> [f64; 10] {
-    let side = |p: f64| {
-        let c = |shift: f64| (std::f64::consts::TAU * (p - shift)).cos();
-        let hip = 10.0 + 20.0 * c(0.0);
-        let knee = 32.0 - 27.0 * c(0.72);
-        let ankle = 2.0 + 8.0 * c(0.45);
-        let shoulder = -2.0 - 14.0 * c(0.0);
-        let elbow = 30.0 - 10.0 * c(0.0);
-        [hip, knee, ankle, shoulder, elbow]
-    };
-    let ([hr, kr, ar, sr, er], [hl, kl, al, sl, el]) = (side(phase), side(phase + 0.5));
-    [hl, kl, al, hr, kr, ar, sl, el, sr, er]
-}
-
-/// The true poses of a walker crossing the image facing `facing`.
-fn walk(model: &BodyModel, camera: &Camera, facing: Facing, frames: usize) -> Vec<Pose> {
-    (0..frames)
-        .map(|i| {
-            let t = i as f64 / 25.0;
-            let x = if facing == Facing::Right { 80.0 + 130.0 * t } else { 300.0 - 130.0 * t };
-            let mut pose = Pose { x, y: 0.0, angles: gait(0.9 * t) };
-            pose.y = floor::pose_y_on_floor(model, &pose, camera, 270.0);
-            pose
-        })
-        .collect()
-}
-
-/// A clean frame: the silhouette and the ideal edge map.
-fn observe(model: &BodyModel, pose: &Pose, camera: &Camera, facing: Facing) -> Observation {
-    let projection = Projection::render(model, pose, camera, facing);
-    Observation::new(&projection.mask(), &projection.edges(), W, H, PefConfig::default().mu).unwrap()
-}
+use common::{H, W, key_poses, observe, walk};
 
 /// Mean absolute errors: pelvis (px), and per joint (degrees).
 fn track(facing: Facing, config: TrackConfig) -> (f64, [f64; 10], usize) {
@@ -122,11 +88,6 @@ fn algorithm_1_brings_a_near_leg_joint_back() {
             assert!(error.abs() < 1.0, "{} started {delta:+}° off ends {error:+.2}° off", joint.name());
         }
     }
-}
-
-/// The mean gait of this test's walker at six phases: stand-ins for the shipped key poses.
-fn key_poses() -> Vec<[f64; 10]> {
-    (0..6).map(|k| gait(k as f64 / 6.0 + 1.0 / 12.0)).collect()
 }
 
 /// From the key poses alone the tracker finds the walker's facing and a pose near the truth.

@@ -17,17 +17,27 @@ import argparse
 import numpy as np
 
 import gaitrs
-from track_accuracy import JOINTS, run, sequences
+from gaitrs import synth
+from track_accuracy import JOINTS, observe, sequences, track
 
 
-def measure(config: gaitrs.TrackConfig, pairs, frames: int) -> dict:
+def render(pairs, frames: int) -> list:
+    """Each sequence rendered once and observed by its true silhouettes: (walker, scene, shots, observations)."""
+    rendered = []
+    for walker, scene in pairs:
+        shots = list(synth.render_sequence(walker, scene, frames=frames))
+        rendered.append((walker, scene, shots, observe(shots, segment=False)))
+    return rendered
+
+
+def measure(config: gaitrs.TrackConfig, rendered: list) -> dict:
     """Errors per joint (near, far), evaluations per frame and frames per second of ``config``."""
     near = {joint: [] for joint in JOINTS}
     far = {joint: [] for joint in JOINTS}
     seconds, count, evaluations, scores = 0.0, 0, 0, []
     options = argparse.Namespace(segment=False, fit_model=False)
-    for walker, scene in pairs:
-        result = run(walker, scene, frames, config, options)
+    for walker, scene, shots, observations in rendered:
+        result = track(walker, scene, shots, observations, config, options)
         other = "l" if result["near"] == "r" else "r"
         for joint in JOINTS:
             near[joint].extend(result["errors"][f"{joint}_{result['near']}"])
@@ -57,16 +67,16 @@ def main() -> None:
     parser.add_argument("--spread", type=float, default=gaitrs.TrackConfig().particle_spread,
                         help="the particles' noise per joint, degrees")
     arguments = parser.parse_args()
-    pairs = sequences(arguments.sequences)
+    rendered = render(sequences(arguments.sequences), arguments.frames)
     print(f"{arguments.sequences} sequences × {arguments.frames} frames; mean absolute error, degrees, near/far")
     print(f"{'refiner':26} " + " ".join(f"{j:11}" for j in JOINTS) + "   mean   legs       S  PEF/frame  frames/s")
-    forces = measure(gaitrs.TrackConfig(), pairs, arguments.frames)
+    forces = measure(gaitrs.TrackConfig(), rendered)
     print(f"{'(the true poses)':26} {'':66} {forces['true']:7.4f}")
     print(line("forces (Algorithm 1)", forces))
     target = np.mean(list(forces["near"].values()) + list(forces["far"].values()))
     for layers in (int(v) for v in arguments.layers.split(",")):
         for n in (int(v) for v in arguments.particles.split(",")):
-            m = measure(gaitrs.TrackConfig(particles=n, particle_layers=layers, particle_spread=arguments.spread), pairs, arguments.frames)
+            m = measure(gaitrs.TrackConfig(particles=n, particle_layers=layers, particle_spread=arguments.spread), rendered)
             name = f"{'CONDENSATION' if layers == 1 else f'annealed, {layers} layers'} N={n}"
             mean = np.mean(list(m["near"].values()) + list(m["far"].values()))
             verdict = "matches" if mean <= target else f"{mean - target:+.2f}° worse"

@@ -65,10 +65,15 @@ def observe(shots: list[synth.SyntheticFrame], segment: bool) -> list[tuple[np.n
 
 
 def run(walker: synth.Walker, scene: synth.Scene, frames: int, config: gaitrs.TrackConfig, options) -> dict:
-    """Track one sequence; errors per joint name, pelvis errors, statuses, time, and the S of each
-    frame's estimate beside the S of its true pose."""
+    """Render and track one sequence (see :func:`track`)."""
     shots = list(synth.render_sequence(walker, scene, frames=frames))
-    observations = observe(shots, options.segment)
+    return track(walker, scene, shots, observe(shots, options.segment), config, options)
+
+
+def track(walker: synth.Walker, scene: synth.Scene, shots: list[synth.SyntheticFrame],
+          observations: list[tuple[np.ndarray, np.ndarray]], config: gaitrs.TrackConfig, options) -> dict:
+    """Track one rendered sequence; errors per joint name, pelvis errors, statuses, time, and the
+    S of each frame's estimate beside the S of its true pose."""
     model = None if options.fit_model else gaitrs.BodyModel(walker.stature, walker.width)
     tracker = gaitrs.Tracker(model=model, camera=scene.camera(), config=config)
     start = time.perf_counter()

@@ -185,6 +185,7 @@ class TrackConfig:
         arm_passes: int | None = None,
         failure_score: float | None = None,
         failure_ratio: float | None = None,
+        arm_rhythm: float | None = None,
         particles: int | None = None,
         particle_layers: int | None = None,
         particle_spread: float | None = None,
@@ -202,6 +203,7 @@ class TrackConfig:
     arm_passes: int
     failure_score: float
     failure_ratio: float
+    arm_rhythm: float
     particles: int
     particle_layers: int
     particle_spread: float

@@ -22,7 +22,7 @@ impl PyTrackConfig {
     #[new]
     #[pyo3(signature = (
         *, search_radius = None, gamma = None, epsilon = None, delta = None, max_iterations = None,
-        polish_step = None, polish_rounds = None, mirror_far_arm = None, passes = None, arm_passes = None, failure_score = None, failure_ratio = None, particles = None, particle_layers = None,
+        polish_step = None, polish_rounds = None, mirror_far_arm = None, passes = None, arm_passes = None, failure_score = None, failure_ratio = None, arm_rhythm = None, particles = None, particle_layers = None,
         particle_spread = None, pef = None
     ))]
     #[allow(clippy::too_many_arguments)]
@@ -39,6 +39,7 @@ impl PyTrackConfig {
         arm_passes: Option<u32>,
         failure_score: Option<f64>,
         failure_ratio: Option<f64>,
+        arm_rhythm: Option<f64>,
         particles: Option<u32>,
         particle_layers: Option<u32>,
         particle_spread: Option<f64>,
@@ -58,6 +59,7 @@ impl PyTrackConfig {
             arm_passes: arm_passes.unwrap_or(d.arm_passes),
             failure_score: failure_score.unwrap_or(d.failure_score),
             failure_ratio: failure_ratio.unwrap_or(d.failure_ratio),
+            arm_rhythm: arm_rhythm.unwrap_or(d.arm_rhythm),
             particles: particles.unwrap_or(d.particles),
             particle_layers: particle_layers.unwrap_or(d.particle_layers),
             particle_spread: particle_spread.unwrap_or(d.particle_spread),
@@ -140,6 +142,12 @@ impl PyTrackConfig {
         self.inner.failure_ratio
     }
 
+    /// How much the near arm is predicted from its last cycle (0: Eq. 9 alone; 1: the cycle alone).
+    #[getter]
+    fn arm_rhythm(&self) -> f64 {
+        self.inner.arm_rhythm
+    }
+
     /// 0: refine by forces (Algorithm 1); N > 0: by a particle filter of N particles instead.
     #[getter]
     fn particles(&self) -> u32 {
@@ -179,6 +187,7 @@ impl PyTrackConfig {
         kwargs.set_item("arm_passes", c.arm_passes)?;
         kwargs.set_item("failure_score", c.failure_score)?;
         kwargs.set_item("failure_ratio", c.failure_ratio)?;
+        kwargs.set_item("arm_rhythm", c.arm_rhythm)?;
         kwargs.set_item("particles", c.particles)?;
         kwargs.set_item("particle_layers", c.particle_layers)?;
         kwargs.set_item("particle_spread", c.particle_spread)?;
@@ -191,7 +200,7 @@ impl PyTrackConfig {
         format!(
             "TrackConfig(search_radius={}, gamma={}, epsilon={}, delta={}, max_iterations={}, polish_step={}, \
              polish_rounds={}, mirror_far_arm={}, passes={}, arm_passes={}, failure_score={}, failure_ratio={}, \
-             particles={}, particle_layers={}, particle_spread={})",
+             arm_rhythm={}, particles={}, particle_layers={}, particle_spread={})",
             c.search_radius,
             c.gamma,
             c.epsilon,
@@ -204,6 +213,7 @@ impl PyTrackConfig {
             c.arm_passes,
             c.failure_score,
             c.failure_ratio,
+            c.arm_rhythm,
             c.particles,
             c.particle_layers,
             c.particle_spread

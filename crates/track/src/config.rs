@@ -69,6 +69,14 @@ pub struct TrackConfig {
     /// by 17 %, while its elbows drifted past 120° and the synthetic near elbow went from 4.3°
     /// to 7.8° (benchmarks/track_accuracy.py). Ours: 0, the absolute threshold alone.
     pub failure_ratio: f64,
+    /// How much the near arm's predicted angles are what they were a gait cycle before
+    /// ([`crate::rhythm::Rhythm::repeated`]), against Eq. (9)'s constant velocity, once a cycle
+    /// is known: 0 is Eq. (9) alone, 1 the last cycle alone. Where the forearm lies over the
+    /// torso the silhouette cannot tell its angle and Algorithm 1 keeps the prediction, so
+    /// Eq. (9) carries a drift on; the arm's own rhythm does not. Ours: 1. On
+    /// benchmarks/track_accuracy.py's 24 walkers 0 / 0.5 / 1 gave the near elbow 4.06 / 3.62 /
+    /// 3.60°, the near shoulder 3.49 / 3.51 / 3.53°, the pelvis 0.65 / 0.60 / 0.55 px.
+    pub arm_rhythm: f64,
     /// The refiner: 0 refines by forces, the hierarchical search with Algorithm 1 (the paper's
     /// method, ours); N > 0 by a particle filter of N particles over the whole pose instead
     /// ([`crate::particle`]), to compare the two. A tracker restored from its state starts
@@ -98,6 +106,7 @@ impl Default for TrackConfig {
             arm_passes: 1,
             failure_score: FAILURE_DEFAULT,
             failure_ratio: 0.0,
+            arm_rhythm: 1.0,
             particles: 0,
             particle_layers: 1,
             particle_spread: 4.0,
@@ -127,6 +136,7 @@ impl TrackConfig {
         check("arm_passes", f64::from(self.arm_passes), 0.0, 20.0)?;
         check("failure_score", self.failure_score, 0.0, 1.0)?;
         check("failure_ratio", self.failure_ratio, 0.0, 100.0)?;
+        check("arm_rhythm", self.arm_rhythm, 0.0, 1.0)?;
         check("particles", f64::from(self.particles), 0.0, 100_000.0)?;
         check("particle_layers", f64::from(self.particle_layers), 1.0, 50.0)?;
         check("particle_spread", self.particle_spread, 0.0, 90.0)?;

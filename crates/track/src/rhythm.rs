@@ -159,13 +159,28 @@ impl Rhythm {
     /// `joint`'s angle in the coming frame as its [`Joint::opposite`] was `half` frames before
     /// (interpolated between frames), `None` when that is not held.
     pub fn mirrored(&self, joint: Joint, half: f64) -> Option<f64> {
+        self.back(joint.opposite(), half)
+    }
+
+    /// `joint`'s angle in the coming frame as it was itself a whole cycle before, two
+    /// [`Rhythm::half_period`]s back in `facing`; `None` until a cycle is known.
+    pub fn repeated(&self, joint: Joint, facing: Facing) -> Option<f64> {
+        if self.facing != Some(facing) {
+            return None;
+        }
+        self.back(joint, 2.0 * self.half_period()?)
+    }
+
+    /// `joint`'s angle `lag` frames before the coming frame (interpolated between frames),
+    /// `None` when that is not held.
+    fn back(&self, joint: Joint, lag: f64) -> Option<f64> {
         let n = self.poses.len() as f64;
-        let at = n - half;
-        if !(half >= 1.0 && at >= 0.0) {
+        let at = n - lag;
+        if !(lag >= 1.0 && at >= 0.0) {
             return None;
         }
         let (i, fraction) = (at.floor() as usize, at.fract());
-        let angle = |i: usize| self.poses.get(i).map(|p| p.get(joint.opposite()));
+        let angle = |i: usize| self.poses.get(i).map(|p| p.get(joint));
         match (angle(i), angle(i + 1)) {
             (Some(a), Some(b)) => Some(a + (b - a) * fraction),
             (Some(a), None) => Some(a),
@@ -230,6 +245,18 @@ mod tests {
             next.get(Joint::ShoulderL)
         );
         assert_eq!(rhythm.mirrored(Joint::ShoulderL, frames as f64 + 1.0), None);
+    }
+
+    #[test]
+    fn a_joint_repeats_itself_a_cycle_before() {
+        let (period, frames) = (27.4, 70);
+        let rhythm = walk(period, frames);
+        let next = *walk(period, frames + 1).frames().last().unwrap().0;
+        let repeated = rhythm.repeated(Joint::ShoulderR, Facing::Right).unwrap();
+        let expected = next.get(Joint::ShoulderR);
+        assert!((repeated - expected).abs() < 0.5, "{repeated} vs {expected}");
+        assert_eq!(rhythm.repeated(Joint::ShoulderR, Facing::Left), None, "another facing");
+        assert_eq!(walk(period, 25).repeated(Joint::ShoulderR, Facing::Right), None, "no cycle yet");
     }
 
     #[test]

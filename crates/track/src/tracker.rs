@@ -71,6 +71,11 @@ fn far_arm(facing: Facing) -> [Joint; 2] {
     }
 }
 
+/// The near arm's shoulder and elbow in `facing`.
+fn near_arm(facing: Facing) -> [Joint; 2] {
+    far_arm(facing).map(Joint::opposite)
+}
+
 /// Tracks one walker through a sequence of observations.
 #[derive(Debug)]
 pub struct Tracker {
@@ -258,6 +263,12 @@ impl Tracker {
                 let (min, max) = joint.motion_range();
                 let rate = history.pose.get(joint) - before.get(joint);
                 predicted.set(joint, (history.pose.get(joint) + rate).clamp(min, max));
+            }
+        }
+        let weight = self.config.arm_rhythm;
+        for joint in near_arm(self.facing) {
+            if let Some(repeated) = self.rhythm.repeated(joint, self.facing).filter(|_| weight > 0.0) {
+                predicted.set(joint, weight * repeated + (1.0 - weight) * predicted.get(joint));
             }
         }
         self.fit(predicted, centroid, observation, Status::Tracked)

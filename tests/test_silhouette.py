@@ -17,6 +17,7 @@ from gaitrs.blobs import fill_holes, select_walker
 from gaitrs.edges import edge_map
 from gaitrs.extraction import EXTRACTION_TABLE, extraction, extraction_image, unchanged_range
 from gaitrs.frames import open_frames
+from gaitrs.halo import HaloTrim
 from gaitrs.shadow import ShadowTest
 from gaitrs.silhouette import SegmentConfig, Segmenter
 
@@ -229,6 +230,65 @@ def test_dark_shoes_on_a_textured_floor_are_not_taken_for_shadow():
         missed += int((foot & (segmenter(shot.image)[0] == 0)).sum())
         total += int(foot.sum())
     assert missed < 0.05 * total, (missed, total)
+
+
+def blurred_bar(width: int, level: int, blur: float = 1.2) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """A vertical bar ``width`` px wide of grey ``level`` on a wall of 215, blurred: (image,
+    background, the bar's true mask, the mask of every pixel changed by more than 8 levels)."""
+    truth = np.zeros((60, 60), np.uint8)
+    truth[10:50, 30 - width // 2 : 30 - width // 2 + width] = 255
+    sharp = np.where(truth[..., None] > 0, level, 215).astype(np.float32).repeat(3, axis=2)
+    image = np.clip(np.rint(cv2.GaussianBlur(sharp, (0, 0), blur)), 0, 255).astype(np.uint8)
+    background = np.full_like(image, 215)
+    changed = np.where(np.abs(image.astype(int) - 215).max(axis=2) > 8, 255, 0).astype(np.uint8)
+    return image, background, truth, changed
+
+
+def test_the_halo_trim_puts_the_boundary_where_the_blend_is_half_walker():
+    """A black bar blurred into a white wall (σ = 1.2 px): the pixels changed by 8 levels spread
+    two pixels beyond each side; one round of the trim leaves one (its core, three pixels in,
+    is itself a blend), a second takes the mask to the bar."""
+    image, background, truth, changed = blurred_bar(12, 35)
+    width = lambda mask: int((mask[30] > 0).sum())  # noqa: E731
+    assert width(changed) == width(truth) + 4
+    once, twice = HaloTrim()(changed, image, background), HaloTrim(rounds=2)(changed, image, background)
+    assert width(once) == width(truth) + 2 and width(twice) == width(truth)
+    assert not (once & ~changed).any() and iou(twice, truth) > 0.95  # only removes
+
+
+def test_the_halo_trim_leaves_a_wide_blend_coloured_region_and_empty_masks_alone():
+    """A grey bar (a blend of black and white by its colour alone, α ≈ 0.2) wider than the band:
+    only its blurred rim is tested, against its own core's colour, and it stays whole."""
+    image, background, truth, changed = blurred_bar(16, 175)
+    trimmed = HaloTrim()(changed, image, background)
+    assert iou(trimmed, truth) > 0.9
+    empty = np.zeros_like(changed)
+    assert not HaloTrim()(empty, image, background).any()
+    with pytest.raises(InvalidInputError):
+        HaloTrim(band=3.0, core=2.0)
+
+
+def test_the_shadow_below_and_between_the_feet_goes_and_stays_out():
+    """Two legs on a floor with a shadow 30 px below the feet (as the real indoor video's glossy
+    floor reflects her) and between them, darkened to 80 %: the first band (20 % of a box
+    stretched by the shadow) misses the shadow between the feet, the second round reaches it,
+    and filling the walker's holes does not put it back."""
+    background = np.full((240, 200, 3), 200, np.uint8)
+    background[150:] = 80  # the floor
+    image = background.copy()
+    truth = np.zeros((240, 200), np.uint8)
+    truth[20:120, 85:115] = 255  # the trunk
+    truth[120:190, 80:92] = 255  # the legs
+    truth[120:190, 108:120] = 255
+    shadow = np.zeros_like(truth)
+    shadow[170:220, 70:130] = 255
+    shadow[truth > 0] = 0
+    image[shadow > 0] = np.rint(0.8 * background[shadow > 0]).astype(np.uint8)
+    image[truth > 0] = (40, 60, 120)
+    config = SegmentConfig(halo=None, faint_shadow=None, shadow_band=0.2)
+    mask, _ = Segmenter(background, 0.005, config)(image)
+    assert ((mask > 0) & (shadow > 0)).sum() < 0.02 * (shadow > 0).sum()
+    assert iou(mask, truth) > 0.97
 
 
 def test_another_moving_thing_is_left_out_and_a_larger_one_does_not_capture_the_walker():

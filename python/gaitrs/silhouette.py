@@ -9,8 +9,9 @@ frame it returns ``(mask, edges)``, uint8 ``H × W`` each, 255 on the walker and
 2. :meth:`Segmenter.clean`: morphological opening (outliers) then closing (small gaps);
 3. :meth:`Segmenter.select`: the walker's blob (:mod:`gaitrs.blobs`);
 4. :meth:`Segmenter.suppress_shadows`: shadow pixels (:mod:`gaitrs.shadow`) removed near its feet;
-5. :meth:`Segmenter.fill`: its small holes filled;
-6. :func:`gaitrs.edges.edge_map`: Sobel edges of the masked frame.
+5. :meth:`Segmenter.fill`: its small holes filled (not the shadow removed);
+6. :meth:`Segmenter.trim_halo`: the boundary's blend pixels removed (:mod:`gaitrs.halo`);
+7. :func:`gaitrs.edges.edge_map`: Sobel edges of the masked frame.
 
 Any step can be replaced: call the others yourself, or pass your own mask to ``edge_map``.
 The segmenter remembers where the walker was (for step 3); :meth:`Segmenter.reset` forgets.
@@ -38,6 +39,7 @@ from gaitrs.edges import EDGE_THRESHOLD, edge_map
 from gaitrs.errors import InvalidInputError
 from gaitrs.extraction import unchanged_range
 from gaitrs.frames import FrameSource
+from gaitrs.halo import HaloTrim
 from gaitrs.shadow import ShadowTest
 from gaitrs.threshold import NOISE_MULTIPLE, automatic_threshold
 
@@ -54,8 +56,13 @@ class SegmentConfig:
         max_hole: the largest hole filled, as a fraction of the walker's area.
         shadow: the shadow test near the feet, ``None`` to keep shadows there.
         shadow_band: that test applies to the lowest this fraction of the walker's height.
+            **Decision:** 0.3, below the knee (0.28 of the stature): on the real indoor video
+            the shadow between her feet reaches up the black skirting board, 0.22 of her height
+            above her soles; on benchmarks/track_accuracy.py's 12 walkers the segmented masks
+            differ from 0.2's in 103 of 459 000 pixels.
         faint_shadow: the test for faint shadows, anywhere on the walker (a soft shadow on
             the wall behind, as in the real indoor video), ``None`` to keep them.
+        halo: the test of the boundary's blend pixels, ``None`` to keep them.
         edge_threshold: the Sobel gradient counted as edge.
     """
 
@@ -64,13 +71,18 @@ class SegmentConfig:
     close_size: int = 3
     max_hole: float = 0.02
     shadow: ShadowTest | None = field(default_factory=ShadowTest)
-    shadow_band: float = 0.2
+    shadow_band: float = 0.3
     faint_shadow: ShadowTest | None = field(default_factory=lambda: ShadowTest(0.85, 1.0, 0.01))
+    halo: HaloTrim | None = field(default_factory=HaloTrim)
     edge_threshold: float = EDGE_THRESHOLD
 
     def __post_init__(self) -> None:
         if self.open_size < 0 or self.close_size < 0 or not (0 <= self.max_hole <= 1 and 0 <= self.shadow_band <= 1):
             raise InvalidInputError(f"bad segmenter settings: {self}")
+
+
+SHADOW_ROUNDS = 3
+"""At most this many rounds of the shadow test (:meth:`Segmenter.suppress_shadows`)."""
 
 
 def _kernel(size: int) -> np.ndarray | None:
@@ -149,7 +161,18 @@ class Segmenter:
     def suppress_shadows(self, frame: np.ndarray, blob: Blob) -> Blob | None:
         """Step 4: the blob without its shadow pixels (the ``shadow`` test in the lowest
         ``shadow_band`` of its height, the ``faint_shadow`` test anywhere), opened again and
-        selected anew; ``None`` if nothing is left."""
+        selected anew; ``None`` if nothing is left. Repeated while the blob's box shrinks, up
+        to :data:`SHADOW_ROUNDS` times: a shadow or floor reflection below the feet makes the
+        first box too tall, and its band too low to reach the shadow between the feet."""
+        for _ in range(SHADOW_ROUNDS):
+            suppressed = self._suppress_once(frame, blob)
+            if suppressed is None or suppressed.box == blob.box:
+                return suppressed
+            blob = suppressed
+        return blob
+
+    def _suppress_once(self, frame: np.ndarray, blob: Blob) -> Blob | None:
+        """One round of :meth:`suppress_shadows`."""
         x, y, w, h = blob.box
         cols = slice(x, x + w)
         found = []
@@ -171,12 +194,27 @@ class Segmenter:
         """Step 5: the blob's mask with its holes up to ``max_hole`` of its area filled."""
         return fill_holes(blob.mask, self.config.max_hole * float(np.count_nonzero(blob.mask)))
 
+    def trim_halo(self, frame: np.ndarray, mask: np.ndarray) -> np.ndarray:
+        """Step 6: ``mask`` without the boundary's blend pixels (``halo``), the walker's blob
+        selected again (all 0 if nothing is left)."""
+        if self.config.halo is None:
+            return mask
+        blob = select_walker(self.config.halo(mask, frame, self.background), self._previous)
+        return blob.mask if blob is not None else np.zeros_like(mask)
+
     def silhouette(self, frame: np.ndarray) -> np.ndarray:
-        """Steps 1–5: the walker's mask, uint8 ``H × W``, 255 on the walker (all 0 if none)."""
+        """Steps 1–6: the walker's mask, uint8 ``H × W``, 255 on the walker (all 0 if none).
+        The hole filling does not put back what the shadow test removed (the floor between
+        the feet, enclosed by the legs and the shadow's rest, is such a hole)."""
         blob = self.select(self.clean(self.changed(frame)))
-        if blob is not None:
-            blob = self.suppress_shadows(frame, blob)
-        return self.fill(blob) if blob is not None else np.zeros(frame.shape[:2], np.uint8)
+        if blob is None:
+            return np.zeros(frame.shape[:2], np.uint8)
+        suppressed = self.suppress_shadows(frame, blob)
+        if suppressed is None:
+            return np.zeros(frame.shape[:2], np.uint8)
+        mask = self.fill(suppressed)
+        mask[(blob.mask > 0) & (suppressed.mask == 0)] = 0
+        return self.trim_halo(frame, mask)
 
     def __call__(self, frame: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """``(mask, edges)`` of one BGR uint8 frame."""

@@ -186,6 +186,7 @@ class TrackConfig:
         failure_score: float | None = None,
         failure_ratio: float | None = None,
         arm_rhythm: float | None = None,
+        coverage_weight: float | None = None,
         particles: int | None = None,
         particle_layers: int | None = None,
         particle_spread: float | None = None,
@@ -204,6 +205,7 @@ class TrackConfig:
     failure_score: float
     failure_ratio: float
     arm_rhythm: float
+    coverage_weight: float
     particles: int
     particle_layers: int
     particle_spread: float

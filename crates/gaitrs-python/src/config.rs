@@ -22,7 +22,7 @@ impl PyTrackConfig {
     #[new]
     #[pyo3(signature = (
         *, search_radius = None, gamma = None, epsilon = None, delta = None, max_iterations = None,
-        polish_step = None, polish_rounds = None, mirror_far_arm = None, passes = None, arm_passes = None, failure_score = None, failure_ratio = None, arm_rhythm = None, particles = None, particle_layers = None,
+        polish_step = None, polish_rounds = None, mirror_far_arm = None, passes = None, arm_passes = None, failure_score = None, failure_ratio = None, arm_rhythm = None, coverage_weight = None, particles = None, particle_layers = None,
         particle_spread = None, pef = None
     ))]
     #[allow(clippy::too_many_arguments)]
@@ -40,6 +40,7 @@ impl PyTrackConfig {
         failure_score: Option<f64>,
         failure_ratio: Option<f64>,
         arm_rhythm: Option<f64>,
+        coverage_weight: Option<f64>,
         particles: Option<u32>,
         particle_layers: Option<u32>,
         particle_spread: Option<f64>,
@@ -60,6 +61,7 @@ impl PyTrackConfig {
             failure_score: failure_score.unwrap_or(d.failure_score),
             failure_ratio: failure_ratio.unwrap_or(d.failure_ratio),
             arm_rhythm: arm_rhythm.unwrap_or(d.arm_rhythm),
+            coverage_weight: coverage_weight.unwrap_or(d.coverage_weight),
             particles: particles.unwrap_or(d.particles),
             particle_layers: particle_layers.unwrap_or(d.particle_layers),
             particle_spread: particle_spread.unwrap_or(d.particle_spread),
@@ -148,6 +150,13 @@ impl PyTrackConfig {
         self.inner.arm_rhythm
     }
 
+    /// Where whole poses are compared (key poses, recovery): S plus this times the silhouette's
+    /// uncovered fraction (0: S alone).
+    #[getter]
+    fn coverage_weight(&self) -> f64 {
+        self.inner.coverage_weight
+    }
+
     /// 0: refine by forces (Algorithm 1); N > 0: by a particle filter of N particles instead.
     #[getter]
     fn particles(&self) -> u32 {
@@ -188,6 +197,7 @@ impl PyTrackConfig {
         kwargs.set_item("failure_score", c.failure_score)?;
         kwargs.set_item("failure_ratio", c.failure_ratio)?;
         kwargs.set_item("arm_rhythm", c.arm_rhythm)?;
+        kwargs.set_item("coverage_weight", c.coverage_weight)?;
         kwargs.set_item("particles", c.particles)?;
         kwargs.set_item("particle_layers", c.particle_layers)?;
         kwargs.set_item("particle_spread", c.particle_spread)?;
@@ -200,7 +210,7 @@ impl PyTrackConfig {
         format!(
             "TrackConfig(search_radius={}, gamma={}, epsilon={}, delta={}, max_iterations={}, polish_step={}, \
              polish_rounds={}, mirror_far_arm={}, passes={}, arm_passes={}, failure_score={}, failure_ratio={}, \
-             arm_rhythm={}, particles={}, particle_layers={}, particle_spread={})",
+             arm_rhythm={}, coverage_weight={}, particles={}, particle_layers={}, particle_spread={})",
             c.search_radius,
             c.gamma,
             c.epsilon,
@@ -214,6 +224,7 @@ impl PyTrackConfig {
             c.failure_score,
             c.failure_ratio,
             c.arm_rhythm,
+            c.coverage_weight,
             c.particles,
             c.particle_layers,
             c.particle_spread

@@ -69,6 +69,20 @@ pub struct TrackConfig {
     /// by 17 %, while its elbows drifted past 120° and the synthetic near elbow went from 4.3°
     /// to 7.8° (benchmarks/track_accuracy.py). Ours: 0, the absolute threshold alone.
     pub failure_ratio: f64,
+    /// The weight of the silhouette's uncovered fraction beside S where whole poses are compared
+    /// ([`crate::Tracker`]'s choice of key pose and whether a recovery is kept): S does not count
+    /// silhouette the model leaves unexplained, so on a real walker that the model fits loosely
+    /// (S 0.09–0.2, every frame past the failure threshold and initialized again) a key pose
+    /// with both legs drawn over one leg won as often as the right one, and a backward-reaching
+    /// swing leg was lost. 0 compares by S alone, as the paper does. Ours: 0.3. Measured on the
+    /// real indoor video (processed 600, 640 and 680 px wide, legs judged against the
+    /// silhouette's own stride, README): the wrong foot ahead in 26 of 154 frames with 0, 17
+    /// with 0.3 (0.5 and 1.0 did no better in an earlier setting). On
+    /// benchmarks/track_accuracy.py's 24 walkers (true silhouettes) 0 / 0.3 gave the shoulders
+    /// 3.53 / 2.80° near and 4.85 / 4.38° far, the elbows 3.60 / 3.25° and 5.14 / 4.75°, but the
+    /// far hip 1.60 / 1.83°, the far knee 1.95 / 2.10°, the near ankle 2.85 / 3.01°: the
+    /// trade-off of a different key pose now and then, a few sequences apart.
+    pub coverage_weight: f64,
     /// How much the near arm's predicted angles are what they were a gait cycle before
     /// ([`crate::rhythm::Rhythm::repeated`]), against Eq. (9)'s constant velocity, once a cycle
     /// is known: 0 is Eq. (9) alone, 1 the last cycle alone. Where the forearm lies over the
@@ -107,6 +121,7 @@ impl Default for TrackConfig {
             failure_score: FAILURE_DEFAULT,
             failure_ratio: 0.0,
             arm_rhythm: 1.0,
+            coverage_weight: 0.3,
             particles: 0,
             particle_layers: 1,
             particle_spread: 4.0,
@@ -137,6 +152,7 @@ impl TrackConfig {
         check("failure_score", self.failure_score, 0.0, 1.0)?;
         check("failure_ratio", self.failure_ratio, 0.0, 100.0)?;
         check("arm_rhythm", self.arm_rhythm, 0.0, 1.0)?;
+        check("coverage_weight", self.coverage_weight, 0.0, 10.0)?;
         check("particles", f64::from(self.particles), 0.0, 100_000.0)?;
         check("particle_layers", f64::from(self.particle_layers), 1.0, 50.0)?;
         check("particle_spread", self.particle_spread, 0.0, 90.0)?;

@@ -2,7 +2,7 @@
 //! joint along each chain from the root (Sec. 5).
 
 use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Joint, LimbClass, Pose, Projection, floor};
-use gaitrs_pef::{Evaluator, Observation};
+use gaitrs_pef::{Evaluator, Observation, Score};
 
 use crate::config::{ConfigError, TrackConfig};
 use crate::particle::{ParticleFilter, Sampling};
@@ -90,6 +90,8 @@ pub struct Tracker {
     filter: ParticleFilter,
     /// Each joint's mean angle over the key poses, both sides.
     arm_means: [f64; JOINT_COUNT],
+    /// The whole-body PEF of the last pose fitted.
+    last_body: Option<Score>,
 }
 
 impl Tracker {
@@ -119,6 +121,7 @@ impl Tracker {
             rhythm: Rhythm::default(),
             filter: ParticleFilter::new(0),
             arm_means,
+            last_body: None,
         })
     }
 
@@ -161,7 +164,7 @@ impl Tracker {
     /// standing on its lowest row, in both facings; the one with the least whole-body S is
     /// refined by the hierarchical search and becomes the first tracked frame.
     pub fn initialize(&mut self, observation: &Observation) -> Step {
-        let step = self.initialize_fit(observation);
+        let step = self.initialize_fit(observation, &Facing::BOTH);
         self.remember(step)
     }
 
@@ -173,8 +176,8 @@ impl Tracker {
         self.remember(step)
     }
 
-    /// [`Tracker::initialize`] but for the rhythm.
-    fn initialize_fit(&mut self, observation: &Observation) -> Step {
+    /// [`Tracker::initialize`] but for the rhythm, trying the key poses in `facings`.
+    fn initialize_fit(&mut self, observation: &Observation, facings: &[Facing]) -> Step {
         let (Some(centroid), Some((_, bottom))) =
             (observation.foreground_centroid(), observation.foreground_rows())
         else {
@@ -182,14 +185,16 @@ impl Tracker {
             return Step { pose: None, score: None, status: Status::NoPerson };
         };
         let camera = *self.projection.camera();
+        let weight = coverage_weight(&self.config, observation);
         let mut best: Option<(f64, Pose, Facing)> = None;
-        for facing in Facing::BOTH {
+        for &facing in facings {
             for angles in &self.key_poses {
                 let mut pose = Pose { x: centroid.0, y: 0.0, angles: *angles };
                 pose.y = floor::pose_y_on_floor(&self.model, &pose, &camera, bottom as f64);
                 self.projection.draw(&self.model, &pose, facing);
                 self.evaluator.load(&self.projection);
-                let score = self.evaluator.body(observation, &self.projection, (0, 0)).score;
+                let body = self.evaluator.body(observation, &self.projection, (0, 0));
+                let score = explained(&body, observation, weight);
                 if best.is_none_or(|(s, _, _)| score < s) {
                     best = Some((score, pose, facing));
                 }
@@ -210,19 +215,28 @@ impl Tracker {
             return Step { pose: None, score: None, status: Status::NoPerson };
         };
         let Some(history) = self.history else {
-            return self.initialize_fit(observation);
+            return self.initialize_fit(observation, &Facing::BOTH);
         };
         let tracked = self.track(history, centroid, observation);
         if !self.failed(tracked.score) {
             return tracked;
         }
+        let weight = coverage_weight(&self.config, observation);
+        let tracked_body = self.last_body;
+        let tracked_explained =
+            tracked_body.map_or(f64::INFINITY, |body| explained(&body, observation, weight));
         let (facing, kept) = (self.facing, self.history);
         let cloud = (self.config.particles > 0).then(|| self.filter.clone());
-        let recovered = self.initialize_fit(observation);
-        if recovered.score < tracked.score {
+        // A walker cut by the image's side shows too little to tell her facing: a recovery there
+        // keeps the facing tracked so far.
+        let facings: &[Facing] = if touches_side(observation) { &[facing] } else { &Facing::BOTH };
+        let recovered = self.initialize_fit(observation, facings);
+        let recovered_explained =
+            self.last_body.map_or(f64::INFINITY, |body| explained(&body, observation, weight));
+        if recovered.pose.is_some() && recovered_explained < tracked_explained {
             Step { status: Status::Recovered, ..recovered }
         } else {
-            (self.facing, self.history) = (facing, kept);
+            (self.facing, self.history, self.last_body) = (facing, kept, tracked_body);
             if let Some(cloud) = cloud {
                 self.filter = cloud;
             }
@@ -252,10 +266,9 @@ impl Tracker {
     /// One frame tracked from `history`.
     fn track(&mut self, history: History, centroid: (f64, f64), observation: &Observation) -> Step {
         let mut predicted = history.pose;
+        let cut = touches_side(observation);
         (predicted.x, predicted.y) = match history.before {
-            Some(before) if touches_side(observation) => {
-                (2.0 * history.pose.x - before.x, 2.0 * history.pose.y - before.y)
-            }
+            Some(before) if cut => (2.0 * history.pose.x - before.x, 2.0 * history.pose.y - before.y),
             _ => predict_position((history.pose.x, history.pose.y), history.centroid, centroid),
         };
         if let Some(before) = history.before {
@@ -310,10 +323,11 @@ impl Tracker {
         );
         self.projection.draw(&self.model, &pose, self.facing);
         self.evaluator.load(&self.projection);
-        let score = self.evaluator.body(observation, &self.projection, (0, 0)).score;
+        let body = self.evaluator.body(observation, &self.projection, (0, 0));
+        self.last_body = Some(body);
         let before = self.history.map(|history| history.pose);
         self.history = Some(History { pose, before, centroid });
-        Step { pose: Some(pose), score: Some(score), status }
+        Step { pose: Some(pose), score: Some(body.score), status }
     }
 
     /// Position search, then Algorithm 1 joint by joint, from `predicted`.
@@ -402,11 +416,35 @@ impl Tracker {
         }
         self.projection.draw(model, &pose, facing);
         self.evaluator.load(&self.projection);
-        let score = self.evaluator.body(observation, &self.projection, (0, 0)).score;
+        let body = self.evaluator.body(observation, &self.projection, (0, 0));
+        self.last_body = Some(body);
         let before = self.history.map(|history| history.pose);
         self.history = Some(History { pose, before, centroid });
-        Step { pose: Some(pose), score: Some(score), status }
+        Step { pose: Some(pose), score: Some(body.score), status }
     }
+}
+
+/// The weight of the silhouette's uncovered fraction for `observation`:
+/// [`TrackConfig::coverage_weight`], but 0 where the walker is cut by the image's side (the
+/// model drawn past the border covers nothing there, and a cut silhouette is no measure of
+/// what it should cover; this keeps the comparison defined, no gain was measured from it).
+fn coverage_weight(config: &TrackConfig, observation: &Observation) -> f64 {
+    if touches_side(observation) { 0.0 } else { config.coverage_weight }
+}
+
+/// How well a whole-body `score` explains `observation`, for the choices between whole poses
+/// (which key pose to start from, whether a recovery is kept): S plus `weight`
+/// ([`TrackConfig::coverage_weight`]) times the fraction of the silhouette the model leaves
+/// uncovered. S alone does not count silhouette left unexplained (its region error is the
+/// model's share outside the silhouette), so a pose with both legs drawn over one leg scores
+/// as well as one that also covers the other.
+fn explained(score: &Score, observation: &Observation, weight: f64) -> f64 {
+    let foreground = observation.foreground_area() as f64;
+    if weight <= 0.0 || foreground <= 0.0 {
+        return score.score;
+    }
+    let covered = score.area as f64 * (1.0 - score.region_error);
+    score.score + weight * ((foreground - covered) / foreground).max(0.0)
 }
 
 /// True when the foreground reaches the image's left or right edge: the walker is entering or
@@ -418,4 +456,41 @@ fn touches_side(observation: &Observation) -> bool {
     (top..=bottom).any(|y| {
         observation.foreground_in_run(y, 0, 0).0 > 0 || observation.foreground_in_run(y, last, last).0 > 0
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::Vector2;
+
+    use super::*;
+
+    /// A whole-body score of `area` model pixels, `outside` of them off the silhouette.
+    fn score(area: u64, outside: u64) -> Score {
+        let region_error = outside as f64 / area as f64;
+        Score {
+            score: 0.8 * region_error,
+            boundary_error: 0.0,
+            region_error,
+            force: Vector2::zeros(),
+            boundary_force: Vector2::zeros(),
+            region_force: Vector2::zeros(),
+            boundary_pixels: 0,
+            matched_pixels: 0,
+            area,
+        }
+    }
+
+    #[test]
+    fn the_silhouette_left_uncovered_counts_beside_s() {
+        let (width, height) = (20, 10);
+        let mask = vec![255u8; width * height]; // 200 silhouette pixels
+        let observation = Observation::new(&mask, &vec![0; width * height], width, height, 10.0).unwrap();
+        // Both legs over one: half the silhouette explained, none of the model outside it.
+        let one_leg = score(100, 0);
+        // Both legs where they are, a few model pixels off the silhouette.
+        let both_legs = score(200, 10);
+        assert!(explained(&one_leg, &observation, 0.0) < explained(&both_legs, &observation, 0.0));
+        assert_eq!(explained(&one_leg, &observation, 0.3), 0.3 * 0.5);
+        assert!(explained(&both_legs, &observation, 0.3) < explained(&one_leg, &observation, 0.3));
+    }
 }

@@ -80,7 +80,7 @@ def track(walker: synth.Walker, scene: synth.Scene, shots: list[synth.SyntheticF
     results, facings = [], []
     for result in tracker.track(observations):
         results.append(result)
-        facings.append(tracker.direction)
+        facings.append(result.direction)
     elapsed = time.perf_counter() - start
     errors: dict[str, list[float]] = {name: [] for name in gaitrs.JOINT_NAMES}
     pelvis = []

@@ -117,6 +117,31 @@ def test_track_fits_the_build_of_a_lean_and_a_broad_walker(width, stature, direc
     assert tracker.model.width == pytest.approx(width, abs=0.04)
 
 
+def test_a_stature_given_is_kept_and_only_the_build_fitted():
+    walker = synth.Walker(stature=150, width=1.2, gait="schwartz2008_free")
+    tracker = Tracker(stature=160.0)
+    list(tracker.track(observation for _, observation in clean_frames(walker, 26)))
+    assert tracker.model.stature == 160.0 and tracker.model.width != 1.0
+
+
+def test_a_walker_entering_cut_by_the_side_is_tracked_back_from_where_she_is_whole():
+    """The first frames show a walker cut by the image's left side; they are tracked backward
+    from the frames read ahead, in her facing, and all come out in frame order, the pose near
+    the truth."""
+    walker = synth.Walker(stature=150, direction=1, x0=30.0)
+    shots = list(clean_frames(walker, 40))
+    cut = [i for i, (_, (mask, _)) in enumerate(shots) if mask[:, 0].any()]
+    assert cut[:1] == [0] and len(cut) >= 2
+    tracker = Tracker(model=gaitrs.BodyModel(150))
+    results = list(tracker.track(observation for _, observation in shots))
+    assert [r.index for r in results] == list(range(40))
+    assert all(r.status in ("tracked", "recovered") for r in results[: cut[-1] + 2])  # backward, none initialized
+    assert [r.status for r in results].count("initialized") == 0
+    assert all(r.direction == 1 for r in results)
+    errors = [abs(r.pose.x - shot.pose.x) for r, (shot, _) in zip(results, shots) if r.pose is not None]
+    assert np.median(errors) < 2.0, errors
+
+
 def test_a_model_given_overrides_the_estimate():
     walker = synth.Walker(stature=150, width=1.2)
     tracker = Tracker(model=gaitrs.BodyModel(140, 0.9))

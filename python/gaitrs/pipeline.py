@@ -4,11 +4,11 @@
 
 1. open the input (:func:`gaitrs.frames.open_frames`);
 2. *background*: one pass samples frames for the LMedS background and the threshold, and the
-   sampled frames' silhouettes measure the person (:mod:`gaitrs.observe`): too small to fit
-   is an error, and a frame's silhouette under half that tall is no person (``too small``);
+   sampled frames' silhouettes measure the person's stature (:mod:`gaitrs.observe`): too small
+   to fit is an error, and a frame's silhouette under half that tall is no person (``too small``);
 3. per frame, *decode* and *segmentation* (downscale, silhouette, edges) run in a thread ahead
-   of *tracking* (:meth:`gaitrs.Tracker.track`, which fits the body model's stature and build
-   to the first frames) and *writing* (the overlay frame, drawn and encoded in a thread behind);
+   of *tracking* (:meth:`gaitrs.Tracker.track`, which sizes the body model to that stature and
+   fits its build to the first frames) and *writing* (the overlay frame, drawn and encoded in a thread behind);
 4. the files, all in the output folder:
 
    ``pose.csv``
@@ -189,10 +189,12 @@ class _Gate:
 
 def _track(observer: Observer, stature: float | None, model: BodyModel | None, overlay: OverlayWriter,
            options: TrackOptions, timings: dict[str, float]) -> tuple[list[FrameRecord], BodyModel | None]:
-    """Track every frame with ``model`` (``None``: fitted by :meth:`Tracker.track` to the first
-    frames), drawing each into ``overlay`` in a thread behind; the records and the model used."""
+    """Track every frame with ``model`` (``None``: the build fitted by :meth:`Tracker.track` to
+    the first frames, to ``stature`` measured on the frames sampled over the whole input, or
+    failing it to theirs), drawing each into ``overlay`` in a thread behind; the records and the
+    model used."""
     camera = Camera(*observer.size)
-    tracker = Tracker(model, camera, options.config)
+    tracker = Tracker(model, camera, options.config, stature)
     gate = _Gate(observer, stature)
     records: list[FrameRecord] = []
     clock = time.perf_counter
@@ -217,8 +219,7 @@ def _track(observer: Observer, stature: float | None, model: BodyModel | None, o
             seen, status = gate.pending.popleft()
             pose = result.pose
             record = FrameRecord(seen.index, seen.time_s, _in_input_pixels(pose, observer.scale), result.score,
-                                 status or result.status, tracker.direction if pose is not None else None,
-                                 _touches_border(seen.mask))
+                                 status or result.status, result.direction, _touches_border(seen.mask))
             drawing.put((seen.image, record, pose, tracker.model, camera))
             records.append(record)
             bar.update()
@@ -252,7 +253,7 @@ def _summary(source: FrameSource, observer: Observer, options: TrackOptions, mod
         "body_model": None if model is None else {
             "stature": round(model.stature / observer.scale, 2),
             "width": model.width,
-            "from": "--stature" if options.stature is not None else "fitted to the first frames",
+            "from": "--stature" if options.stature is not None else "stature measured on frames sampled over the input, build fitted to the first frames",
         },
         "statuses": dict(Counter(record.status for record in records)),
         "passes": [walk.to_json() for walk in passes],

@@ -10,7 +10,7 @@ A tracker pickles, so a long job can be split. Its measured accuracy is in the R
 from __future__ import annotations
 
 import itertools
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -18,12 +18,27 @@ import numpy as np
 from gaitrs import key_poses
 from gaitrs._native import BodyModel, Camera, Observation, Pose, TrackConfig, _Tracker, fit_width
 
-__all__ = ["STATURE_FRAMES", "TrackedFrame", "Tracker", "fit_build", "silhouette_height"]
+__all__ = ["BUILD_ROUNDS", "ENTRY_BACKWARD", "LOOKAHEAD_FRAMES", "STATURE_FRAMES", "TrackedFrame", "Tracker", "fit_build", "silhouette_height"]
 
 STATURE_FRAMES = 25
-"""How many first frames :meth:`Tracker.track` reads to estimate the stature and build: about
-one gait cycle at 25 frames/s, over which a walker's silhouette height varies by about ±2 %."""
+"""How many frames showing the whole walker :meth:`Tracker.track` reads to estimate the stature
+and build: about one gait cycle at 25 frames/s, over which a walker's silhouette height varies
+by about ±2 %."""
 
+LOOKAHEAD_FRAMES = 3 * STATURE_FRAMES
+"""The most frames :meth:`Tracker.track` reads ahead for them: a walker entering the view is cut
+by the image's side for a second or more (the first 45 frames of the real indoor video), and a
+cut silhouette says little about the build (the model fits a cut walker poorly in any width)."""
+
+ENTRY_BACKWARD = True
+"""Whether :meth:`Tracker.track` tracks the frames before the first whole-walker frame backward,
+from the last frame it read ahead. A walker entering cut by the image's side shows too little
+to tell her facing, and an initialization there picks one by chance: on the real indoor video
+all 48 entry frames were fitted facing right, the way she does not face. Tracked back from a
+whole-walker stretch, where a recovery tries both facings, the facing found there carries into
+the entry (cut by the side, a recovery keeps the facing), and all 48 face left. The first
+whole frame, where the forward tracker is initialized, is reported as the backward tracker
+found it."""
 
 BUILD_ROUNDS = 2
 """Rounds of :func:`fit_build`: track the first frames with the model so far, fit the width to
@@ -43,13 +58,15 @@ def silhouette_height(mask: np.ndarray) -> int | None:
 @dataclass(frozen=True)
 class TrackedFrame:
     """One frame's result: its index, the pose (``None`` when no person is seen), how the frame
-    went (``tracked``, ``initialized``, ``recovered`` or ``no person``) and the whole-body PEF
-    ``S``."""
+    went (``tracked``, ``initialized``, ``recovered`` or ``no person``), the whole-body PEF
+    ``S`` and the facing the pose was fitted in (+1 image right, -1 left; ``None`` without a
+    pose)."""
 
     index: int
     pose: Pose | None
     status: str
     score: float | None
+    direction: int | None = None
 
 
 class Tracker:
@@ -62,13 +79,19 @@ class Tracker:
             frame's silhouette height as the stature and the generic build.
         camera: the camera; ``None`` makes a default one for the frames' size.
         config: the tracker's constants (:class:`gaitrs.TrackConfig`); ``None`` for ours.
+        stature: without a model, the walker's stature in pixels measured elsewhere, for
+            :meth:`track` to fit only the build (``gaitrs track`` measures it on frames sampled
+            over the whole video: one who does not walk quite parallel to the image changes
+            size as she goes, by ±2 % in the real indoor video, and the first frames alone
+            would size the model for where she enters).
     """
 
     def __init__(
-        self, model: BodyModel | None = None, camera: Camera | None = None, config: TrackConfig | None = None
+        self, model: BodyModel | None = None, camera: Camera | None = None, config: TrackConfig | None = None,
+        stature: float | None = None,
     ) -> None:
         self._key_poses = np.asarray(key_poses.as_array(), dtype=float).tolist()
-        self._camera, self._config = camera, config
+        self._camera, self._config, self._stature = camera, config, stature
         self._native = _Tracker(self._key_poses, model, camera, config)
 
     def step(self, mask: np.ndarray, edges: np.ndarray) -> Pose | None:
@@ -101,53 +124,106 @@ class Tracker:
         return self._native.model
 
     def track(self, frames: Iterable[tuple[np.ndarray, np.ndarray]]) -> Iterator[TrackedFrame]:
-        """Track every (mask, edges) of ``frames``, yielding a :class:`TrackedFrame` each.
+        """Track every (mask, edges) of ``frames``, yielding a :class:`TrackedFrame` each, in
+        order.
 
-        Without a model given, the first :data:`STATURE_FRAMES` frames are read ahead: the
-        stature is their median silhouette height, the build (width factor) the one whose
-        projections at the poses tracked there overlap the silhouettes best
-        (:func:`fit_build`); then every frame is tracked with that model from the first.
+        Frames are read ahead until :data:`STATURE_FRAMES` show the whole walker (at most
+        :data:`LOOKAHEAD_FRAMES`). Without a model given, the build (and the stature, unless
+        given) is fitted to those from the first such frame on (:func:`fit_build`). The walker
+        is initialized on that first whole frame and tracked forward from it; the frames up to
+        it, where the walker enters cut by the image's side (or is too small), are tracked
+        backward, from the last frame read ahead (:data:`ENTRY_BACKWARD`).
         """
         frames = iter(frames)
-        first: list[tuple[np.ndarray, np.ndarray]] = []
+        first = _read_ahead(frames, STATURE_FRAMES)
+        start = next((i for i, (mask, _) in enumerate(first) if _whole(mask)), 0)
         if self._native.model is None:
-            first = list(itertools.islice(frames, STATURE_FRAMES))
-            model = fit_build(first, self._camera, self._config)
+            model = fit_build(first[start : start + STATURE_FRAMES], self._camera, self._config, self._stature)
             if model is not None:
                 self._native = _Tracker(self._key_poses, model, self._camera, self._config)
-        for index, (mask, edges) in enumerate(itertools.chain(first, frames)):
+        if not ENTRY_BACKWARD:
+            start = 0
+        entry = self._entry(first, start)
+        yield from entry
+        for index, (mask, edges) in enumerate(itertools.chain(first[start:], frames), start):
             pose = self.step(mask, edges)
-            yield TrackedFrame(index, pose, self.status, self.score)
+            if index >= len(entry):
+                yield TrackedFrame(index, pose, self.status, self.score, self.direction if pose is not None else None)
+
+    def _entry(self, frames: list[tuple[np.ndarray, np.ndarray]], start: int) -> list[TrackedFrame]:
+        """``frames[: start + 1]`` tracked backward by a tracker of their own with this one's
+        model, from the last of ``frames`` (the whole-walker frames after ``start`` let it
+        settle, as a forward tracker does, before it reaches the entry); none when ``start`` is
+        0. The forward tracker, initialized on frame ``start``, has not yet settled there."""
+        if start == 0:
+            return []
+        back = _Tracker(self._key_poses, self._native.model, self._camera, self._config)
+        tracked = []
+        for index in range(len(frames) - 1, -1, -1):
+            pose = back.step(*frames[index])
+            if index <= start:
+                tracked.append(TrackedFrame(index, pose, back.status, back.score, back.direction if pose is not None else None))
+        return tracked[::-1]
+
+
+def _whole(mask: np.ndarray) -> bool:
+    """Whether the silhouette is seen whole: not empty, touching none of the image's borders."""
+    mask = np.asarray(mask)
+    if not mask.any():
+        return False
+    return not (mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any())
+
+
+def _read_ahead(frames: Iterator[tuple[np.ndarray, np.ndarray]], wanted: int) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Frames read until ``wanted`` of them show the whole walker, or :data:`LOOKAHEAD_FRAMES`
+    have been read."""
+    first, whole = [], 0
+    for frame in itertools.islice(frames, LOOKAHEAD_FRAMES):
+        first.append(frame)
+        whole += _whole(frame[0])
+        if whole == wanted:
+            break
+    return first
 
 
 def fit_build(
-    frames: list[tuple[np.ndarray, np.ndarray]], camera: Camera | None = None, config: TrackConfig | None = None
+    frames: list[tuple[np.ndarray, np.ndarray]], camera: Camera | None = None, config: TrackConfig | None = None,
+    stature: float | None = None,
 ) -> BodyModel | None:
-    """The walker's body model from a few frames of (mask, edges): the stature is the median
-    silhouette height over the frames that show the whole person; the width factor is fitted
-    (:func:`gaitrs.fit_width`) to the poses a tracker with the generic build finds in them.
-    ``None`` when no frame shows the whole person."""
+    """The walker's body model from a few consecutive frames of (mask, edges): the stature is
+    ``stature`` if given, else the median silhouette height over the frames not cut by the
+    image's top or bottom; the width factor is fitted (:func:`gaitrs.fit_width`) to the poses a
+    tracker with the generic build finds in them, on the frames that show the whole walker (cut
+    by no border; failing any, those with a height), :data:`BUILD_ROUNDS` times. ``None`` when
+    no frame shows the whole person."""
     heights = [h for mask, _ in frames if (h := silhouette_height(mask)) is not None]
     if not heights:
         return None
-    model = BodyModel(float(np.median(heights)))
+    model = BodyModel(float(np.median(heights)) if stature is None else float(stature))
+    wanted = _whole if any(_whole(mask) for mask, _ in frames) else (lambda mask: silhouette_height(mask) is not None)
     for _ in range(BUILD_ROUNDS):
-        model = _refit_width(model, frames, camera, config)
+        observations, poses, directions = _track_build(model, frames, wanted, camera, config)
+        width = fit_width(observations, poses, directions, model.stature, camera)
+        model = BodyModel(model.stature, width if width is not None else model.width)
     return model
 
 
-def _refit_width(
-    model: BodyModel, frames: list[tuple[np.ndarray, np.ndarray]], camera: Camera | None, config: TrackConfig | None
-) -> BodyModel:
-    """``model`` with the width fitted to the poses a tracker with ``model`` finds in ``frames``."""
+def _track_build(
+    model: BodyModel,
+    frames: list[tuple[np.ndarray, np.ndarray]],
+    wanted: Callable[[np.ndarray], bool],
+    camera: Camera | None,
+    config: TrackConfig | None,
+) -> tuple[list[Observation], list[Pose], list[int]]:
+    """``frames`` tracked with ``model``: the observations, poses and facings of the frames
+    whose mask is ``wanted``."""
     tracker = _Tracker(np.asarray(key_poses.as_array(), dtype=float).tolist(), model, camera, config)
     observations, poses, directions = [], [], []
     pef = config.pef if config is not None else None
     for mask, edges in frames:
         pose = tracker.step(mask, edges)
-        if pose is not None and silhouette_height(mask) is not None:
+        if pose is not None and wanted(mask):
             observations.append(Observation(mask, edges, pef))
             poses.append(pose)
             directions.append(tracker.direction)
-    width = fit_width(observations, poses, directions, model.stature, camera)
-    return BodyModel(model.stature, width if width is not None else model.width)
+    return observations, poses, directions

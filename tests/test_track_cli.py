@@ -251,24 +251,56 @@ def test_ctrl_c_leaves_nothing_behind(walk, tmp_path):
 # --- the real indoor video -------------------------------------------------------------------
 
 
+# Where her feet are furthest apart in each half gait cycle (the segmented silhouette's foot
+# spread above the middle of its range between two of its minima, where the legs cross; found
+# by looking at the video, README's real-video paragraph), one leg is ahead, the same one
+# through a window and the other in the next. In the first window her left (near) leg is ahead:
+# her left arm, with the watch, swings back at frame 58.
+STRIDE_WINDOWS = {
+    "forward": [(55, 62), (70, 78), (86, 94), (101, 109), (117, 125), (133, 142), (150, 157)],
+    "backward": [(188, 200), (208, 220), (225, 234), (240, 250), (258, 265), (274, 280), (287, 296),
+                 (302, 312), (320, 328)],
+}
+
+
+def wrong_leg_ahead(rows: dict[int, dict], windows: list[tuple[int, int]], first: int | None) -> int:
+    """Frames of ``windows`` where ``hip_l − hip_r`` has the wrong sign: +``first`` in the
+    first window, alternating after; ``first=None`` takes the sign most frames agree with."""
+    signs = [(np.sign(float(rows[i]["hip_l"]) - float(rows[i]["hip_r"])), (-1) ** k)
+             for k, (a, b) in enumerate(windows) for i in range(a, b + 1) if rows[i]["x"] != ""]
+    agree = sum(sign == expected for sign, expected in signs)
+    if first is None:
+        return min(agree, len(signs) - agree)
+    return len(signs) - agree if first > 0 else agree
+
+
 def test_the_real_indoor_video_gives_two_passes_facing_left(tmp_path):
-    """She walks right→left, stops, walks backward left→right, facing left all the while. The
-    ranges' bounds are normal walking's (hip −15…+35°, knee 0…70°) widened by about 20°: the
-    tracker still swaps legs now and then on this video."""
+    """She walks right→left, stops, walks backward left→right, facing left all the while.
+    Measured at the default 640 px (README): the legs the wrong way round in 4 of the forward
+    pass's 62 window frames and 12 of the backward pass's 92 (before the silhouette's halo and
+    floor shadow were removed and whole poses compared by how much silhouette they explain, 12
+    and 22); facing left in 99 % and 100 % of the passes' frames (71 % and 100 % before: her
+    entry, cut by the image's side, was fitted facing right); hip 5th–95th percentiles within
+    −26…+31°, knee −7…+71° (normal walking: about −15…+35° and 0…70°; before, knee to +88°)."""
     video = shared_data() / "video" / "sidewalk_indoor.mp4"
     if not video.exists():
         pytest.skip(f"real video not found at {video} (set GAITRS_SHARED_DATA)")
     result = gaitrs("track", video, "-o", "out", "--quiet", cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
-    assert summary["frames"] == 401 and summary["body_model"]["stature"] == pytest.approx(380, rel=0.05)
+    assert summary["frames"] == 401 and summary["body_model"]["stature"] == pytest.approx(385, rel=0.03)
     passes = [p for p in summary["passes"] if p["frames"][1] - p["frames"][0] >= 30]
     assert [(p["motion"], p["facing"]) for p in passes] == [(-1, -1), (1, -1)]
     forward, backward = passes
     assert forward["frames"][0] <= 30 and 160 <= forward["frames"][1] < backward["frames"][0] <= 195
     assert 320 <= backward["frames"][1] <= 360
+    assert forward["facing_share"] >= 0.95 and backward["facing_share"] >= 0.95
     for walk_pass in passes:
         for side in ("l", "r"):
             hip, knee = walk_pass["angle_ranges"][f"hip_{side}"], walk_pass["angle_ranges"][f"knee_{side}"]
-            assert -35 <= hip[0] and hip[1] <= 55 and hip[1] - hip[0] >= 25, (walk_pass["frames"], side, hip)
-            assert -20 <= knee[0] and knee[1] <= 90 and knee[1] - knee[0] >= 40, (walk_pass["frames"], side, knee)
+            assert -30 <= hip[0] and hip[1] <= 40 and hip[1] - hip[0] >= 25, (walk_pass["frames"], side, hip)
+            assert -12 <= knee[0] and knee[1] <= 80 and knee[1] - knee[0] >= 40, (walk_pass["frames"], side, knee)
+    with open(tmp_path / "out" / "pose.csv", newline="") as table:
+        rows = {int(row["frame"]): row for row in csv.DictReader(table)}
+    assert wrong_leg_ahead(rows, STRIDE_WINDOWS["forward"], +1) <= 10
+    assert wrong_leg_ahead(rows, STRIDE_WINDOWS["backward"], None) <= 20

@@ -10,6 +10,8 @@
 
 use nalgebra::{Point2, Vector2};
 
+use crate::direction::Direction;
+
 /// The image of one part: the convex hull of disc `(a, ra)` and disc `(b, rb)`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ProjectedCone {
@@ -51,10 +53,12 @@ impl Edge {
     }
 }
 
-/// One of the two outer tangent lines: its outward normal `m` and its contact points.
+/// One of the two outer tangent lines: its outward normal `m`, the grid direction nearest it,
+/// and its contact points.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Tangent {
     m: Vector2<f64>,
+    direction: Direction,
     on_a: Point2<f64>,
     on_b: Point2<f64>,
     /// Unit direction from `on_a` to `on_b`.
@@ -77,7 +81,7 @@ impl ProjectedCone {
             let tangent = |side: f64| {
                 let m = u * sin + n * (side * cos);
                 let (on_a, on_b) = (a + m * ra, b + m * rb);
-                Tangent { m, on_a, on_b, along: (on_b - on_a).normalize() }
+                Tangent { m, direction: Direction::nearest(m), on_a, on_b, along: (on_b - on_a).normalize() }
             };
             let (upper, lower) = (tangent(1.0), tangent(-1.0));
             let quad = [upper.on_a, upper.on_b, lower.on_b, lower.on_a];
@@ -148,27 +152,43 @@ impl ProjectedCone {
         self.signed_distance(p) <= 0.0
     }
 
+    /// The piece of the outline nearest `p`: an arc, or a straight side.
+    #[inline]
+    fn nearest_piece(&self, p: &Point2<f64>) -> Piece<'_> {
+        match &self.shape {
+            Shape::Disc { centre, .. } => Piece::Arc { centre: *centre, fallback: Vector2::new(0.0, -1.0) },
+            Shape::Hull { normal, upper, lower, .. } => {
+                let t = self.tangent_for(normal, upper, lower, p);
+                if (p - t.on_a).dot(&t.along) < 0.0 {
+                    Piece::Arc { centre: self.a, fallback: t.m }
+                } else if (p - t.on_b).dot(&t.along) > 0.0 {
+                    Piece::Arc { centre: self.b, fallback: t.m }
+                } else {
+                    Piece::Side(t)
+                }
+            }
+        }
+    }
+
     /// A vector along the outward normal of the outline nearest `p`, not of unit length: from
     /// the disc's centre to `p` on the arcs, the tangent's unit normal along the sides. Its
     /// direction is all a search along the normal needs, and it costs no square root.
     #[inline]
     pub fn outward(&self, p: &Point2<f64>) -> Vector2<f64> {
-        let radial = |centre: &Point2<f64>, fallback: Vector2<f64>| {
-            let d = p - centre;
-            if d.norm_squared() > 1e-24 { d } else { fallback }
-        };
-        match &self.shape {
-            Shape::Disc { centre, .. } => radial(centre, Vector2::new(0.0, -1.0)),
-            Shape::Hull { normal, upper, lower, .. } => {
-                let t = self.tangent_for(normal, upper, lower, p);
-                if (p - t.on_a).dot(&t.along) < 0.0 {
-                    radial(&self.a, t.m)
-                } else if (p - t.on_b).dot(&t.along) > 0.0 {
-                    radial(&self.b, t.m)
-                } else {
-                    t.m
-                }
-            }
+        match self.nearest_piece(p) {
+            Piece::Arc { centre, fallback } => radial(&centre, p, fallback),
+            Piece::Side(t) => t.m,
+        }
+    }
+
+    /// The grid direction nearest the outward normal of the outline nearest `p`,
+    /// `Direction::nearest(self.outward(p))`: along a straight side the normal is the same at
+    /// every pixel, so its direction is found once, with the cone.
+    #[inline]
+    pub fn outward_direction(&self, p: &Point2<f64>) -> Direction {
+        match self.nearest_piece(p) {
+            Piece::Arc { centre, fallback } => Direction::nearest(radial(&centre, p, fallback)),
+            Piece::Side(t) => t.direction,
         }
     }
 
@@ -214,6 +234,21 @@ impl ProjectedCone {
             (self.a.y + self.ra).max(self.b.y + self.rb),
         )
     }
+}
+
+/// A piece of a cone's outline.
+enum Piece<'a> {
+    /// An arc of the disc about `centre`; its normal at the centre itself is `fallback`.
+    Arc { centre: Point2<f64>, fallback: Vector2<f64> },
+    /// A straight side.
+    Side(&'a Tangent),
+}
+
+/// The vector from `centre` to `p`, or `fallback` where `p` is (all but) the centre.
+#[inline]
+fn radial(centre: &Point2<f64>, p: &Point2<f64>, fallback: Vector2<f64>) -> Vector2<f64> {
+    let d = p - centre;
+    if d.norm_squared() > 1e-24 { d } else { fallback }
 }
 
 /// Where the line at height `y` crosses a disc.
@@ -272,6 +307,15 @@ mod tests {
             prop_assume!(cone.signed_distance(&p).abs() > 1e-7);
             let in_span = cone.row_span(y).is_some_and(|(l, r)| l <= x && x <= r);
             prop_assert_eq!(in_span, cone.contains(&p));
+        }
+
+        #[test]
+        fn the_outward_direction_is_that_nearest_the_outward_normal(
+            a in point(), b in point(), ra in 0.0..15.0f64, rb in 0.0..15.0f64, p in point()
+        ) {
+            let cone = ProjectedCone::new(a, b, ra, rb);
+            prop_assert_eq!(cone.outward_direction(&p), Direction::nearest(cone.outward(&p)));
+            prop_assert_eq!(cone.outward_direction(&a), Direction::nearest(cone.outward(&a)));
         }
 
         #[test]

@@ -22,6 +22,7 @@
 
 pub mod camera;
 pub mod cone;
+pub mod direction;
 mod edges;
 mod error;
 pub mod floor;
@@ -38,6 +39,7 @@ pub mod raster;
 
 pub use camera::Camera;
 pub use cone::ProjectedCone;
+pub use direction::Direction;
 pub use error::BodyError;
 pub use joint::{JOINT_COUNT, Joint};
 pub use kinematics::Skeleton;

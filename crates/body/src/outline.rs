@@ -3,67 +3,46 @@
 //! parts are one piece of body, and neither's outline is an edge of it; elsewhere an arm's
 //! outline over the torso is a true occluding edge and counts).
 //!
-//! Two ways to the same pixels. [`Projection::visible_outline`] tests one part's outline
-//! against the runs of the parts that may cover it, so it stays right after a partial redraw;
-//! [`Outlines::extract`] does every part at once from a label image of the drawn pose, which is
-//! cheaper when all of them are wanted. A test holds the two equal.
+//! A part's outline is tested against the runs of the nearer parts that may cover it and of
+//! the parts it is jointed to, row by row, so it stays right after a partial redraw.
 
 use nalgebra::Point2;
 
 use crate::part::{PART_COUNT, Part};
-use crate::projection::{BACKGROUND, BoundaryPixel, PAINTER_ORDERS, Projection};
+use crate::projection::{BoundaryPixel, Projection};
 
 impl Projection {
     /// Writes `part`'s visible outline into `out` (cleared first): the pixels of its region
     /// with a 4-neighbour outside it, less those hidden by a nearer part and those in the
     /// overlap with a jointed part around their joint (see [`JointZones`]), each with the
-    /// outward normal of the outline.
+    /// grid direction nearest the outward normal of the outline.
     pub fn visible_outline(&self, part: Part, out: &mut Vec<BoundaryPixel>) {
         out.clear();
         let (width, height) = (self.camera().width(), self.camera().height());
-        let projection = self.part(part);
-        let Some(((top, bottom), (left, right))) = projection.region().bounds() else {
+        let image = self.part(part);
+        let region = image.region();
+        let Some(bounds) = region.bounds() else {
             return;
         };
-        // The nearer parts that may cover some of this one: those overlapping its box.
-        let mut candidates = [(Part::Head, (0, -1)); PART_COUNT];
-        let mut count = 0;
-        for &other in self.nearer(part) {
-            if let Some(((t, b), (l, r))) = self.part(other).region().bounds()
-                && t <= bottom
-                && b >= top
-                && l <= right
-                && r >= left
-            {
-                candidates[count] = (other, (t, b));
-                count += 1;
+        let hiders = Hiders::of(self, part, bounds);
+        let mut row = RowHiders::new();
+        let cone = image.cone();
+        for i in region.image_rows(height) {
+            let pieces = region.outline_pieces(i, width);
+            if pieces.iter().all(|(x0, x1)| x0 > x1) {
+                continue;
             }
-        }
-        let candidates = &candidates[..count];
-        let zones = JointZones::of(self, part);
-        let cone = projection.cone();
-        projection.region().for_each_outline_row(width, height, |y, runs| {
-            let mut covered = [(0i64, -1i64); PART_COUNT];
-            let mut n = 0;
-            for &(other, (t, b)) in candidates {
-                if t <= y && y <= b {
-                    covered[n] = self.part(other).region().run(y);
-                    n += 1;
+            let y = region.row_at(i);
+            hiders.fill_row(self, y, &mut row);
+            for (x0, x1) in pieces {
+                for x in x0..=x1 {
+                    if !row.hides(x) {
+                        let direction = cone.outward_direction(&Point2::new(x as f64, y as f64));
+                        out.push(BoundaryPixel { x: x as u32, y: y as u32, direction });
+                    }
                 }
             }
-            let covered = &mut covered[..n];
-            covered.sort_unstable_by_key(|run| run.0);
-            for &(x0, x1) in runs {
-                for_each_uncovered(x0, x1, covered, |from, to| {
-                    for x in from..=to {
-                        if !zones.covers(self, x, y) {
-                            let outward = cone.outward(&Point2::new(x as f64, y as f64));
-                            out.push(BoundaryPixel { x: x as u32, y: y as u32, outward });
-                        }
-                    }
-                });
-            }
-        });
+        }
     }
 
     /// `part`'s visible outline in a new buffer (see [`Projection::visible_outline`]).
@@ -74,11 +53,9 @@ impl Projection {
     }
 }
 
-/// Every part's visible outline, extracted at once.
+/// Every part's visible outline.
 #[derive(Debug, Clone, Default)]
 pub struct Outlines {
-    /// Label image of the drawn body's bounding box.
-    labels: Vec<u8>,
     parts: [Vec<BoundaryPixel>; PART_COUNT],
 }
 
@@ -93,51 +70,115 @@ impl Outlines {
         &self.parts[part.index()]
     }
 
-    /// Extracts every part's visible outline of `projection`, the same pixels as
-    /// [`Projection::visible_outline`] gives part by part.
+    /// Extracts every part's visible outline of `projection` (see
+    /// [`Projection::visible_outline`]).
     pub fn extract(&mut self, projection: &Projection) {
-        for outline in &mut self.parts {
-            outline.clear();
+        self.update(projection, &Part::ALL);
+    }
+
+    /// Takes the visible outlines of `parts` of `projection` anew: after those parts alone
+    /// were redrawn.
+    pub fn update(&mut self, projection: &Projection, parts: &[Part]) {
+        for &part in parts {
+            projection.visible_outline(part, &mut self.parts[part.index()]);
         }
-        let (width, height) = (projection.camera().width(), projection.camera().height());
-        let Some(((top, bottom), (left, right))) = body_bounds(projection, width, height) else {
-            return;
+    }
+}
+
+/// What may hide pixels of a part's outline: the nearer parts whose boxes overlap its box,
+/// and its joint zones.
+struct Hiders {
+    /// `(part, (first row, last row))`.
+    nearer: [(Part, (i64, i64)); PART_COUNT],
+    count: usize,
+    zones: JointZones,
+}
+
+/// What hides pixels of one row of an outline.
+struct RowHiders {
+    hiders: [Hider; PART_COUNT + 4],
+    count: usize,
+}
+
+/// A run of a row, within a disc about a joint (of infinite radius for a nearer part): pixel
+/// `x` is hidden when `x0 ≤ x ≤ x1` and `(x − centre)² + dy² ≤ radius²`.
+#[derive(Debug, Clone, Copy)]
+struct Hider {
+    run: (i64, i64),
+    centre: f64,
+    dy_squared: f64,
+    radius_squared: f64,
+}
+
+impl Hiders {
+    /// What may hide pixels of `part`, whose region has bounds `bounds`.
+    fn of(
+        projection: &Projection,
+        part: Part,
+        ((top, bottom), (left, right)): ((i64, i64), (i64, i64)),
+    ) -> Hiders {
+        let mut hiders = Hiders {
+            nearer: [(part, (0, -1)); PART_COUNT],
+            count: 0,
+            zones: JointZones::of(projection, part),
         };
-        let stride = (right - left + 1) as usize;
-        self.labels.clear();
-        self.labels.resize(stride * (bottom - top + 1) as usize, BACKGROUND);
-        let order = &PAINTER_ORDERS[projection.facing() as usize];
-        for &part in order {
-            let label = part.index() as u8 + 1;
-            for (y, x0, x1) in projection.part(part).region().clipped(width, height) {
-                let row = (y as i64 - top) as usize * stride;
-                let (a, b) = ((x0 as i64 - left) as usize, (x1 as i64 - left) as usize);
-                self.labels[row + a..=row + b].fill(label);
+        for &other in projection.nearer(part) {
+            if let Some(((t, b), (l, r))) = projection.part(other).region().bounds()
+                && t <= bottom
+                && b >= top
+                && l <= right
+                && r >= left
+            {
+                hiders.nearer[hiders.count] = (other, (t, b));
+                hiders.count += 1;
             }
         }
-        for &part in order {
-            let zones = JointZones::of(projection, part);
-            let label = part.index() as u8 + 1;
-            let (labels, out) = (&self.labels, &mut self.parts[part.index()]);
-            let image = projection.part(part);
-            let region = image.region();
-            for i in region.image_rows(height) {
-                let pieces = region.outline_pieces(i, width);
-                if pieces.iter().all(|(x0, x1)| x0 > x1) {
-                    continue;
-                }
-                let y = region.row_at(i);
-                let row = &labels[(y - top) as usize * stride..];
-                for (x0, x1) in pieces {
-                    for x in x0..=x1 {
-                        if row[(x - left) as usize] == label && !zones.covers(projection, x, y) {
-                            let outward = image.cone().outward(&Point2::new(x as f64, y as f64));
-                            out.push(BoundaryPixel { x: x as u32, y: y as u32, outward });
-                        }
-                    }
-                }
+        hiders
+    }
+
+    /// Those that reach row `y`, with their runs there, into `row`.
+    #[inline]
+    fn fill_row(&self, projection: &Projection, y: i64, row: &mut RowHiders) {
+        row.count = 0;
+        let mut add = |hider: Hider| {
+            if hider.run.0 <= hider.run.1 {
+                row.hiders[row.count] = hider;
+                row.count += 1;
+            }
+        };
+        for &(other, (t, b)) in &self.nearer[..self.count] {
+            if t <= y && y <= b {
+                let run = projection.part(other).region().run(y);
+                add(Hider { run, centre: 0.0, dy_squared: 0.0, radius_squared: f64::INFINITY });
             }
         }
+        let zones = &self.zones;
+        for &(other, joint, radius_squared) in &zones.zones[..zones.count] {
+            let dy = y as f64 - joint.y;
+            // `dx² + dy² ≥ dy²` in floating point too: no pixel of the row is in the disc.
+            if dy * dy <= radius_squared {
+                let run = projection.part(other).region().run(y);
+                add(Hider { run, centre: joint.x, dy_squared: dy * dy, radius_squared });
+            }
+        }
+    }
+}
+
+impl RowHiders {
+    /// Room for a row's hiders, none yet.
+    fn new() -> RowHiders {
+        let none = Hider { run: (0, -1), centre: 0.0, dy_squared: 0.0, radius_squared: 0.0 };
+        RowHiders { hiders: [none; PART_COUNT + 4], count: 0 }
+    }
+
+    /// True when pixel `x` of the row is hidden: by a nearer part, or in a joint zone (as
+    /// [`JointZones::covers`] says).
+    #[inline]
+    fn hides(&self, x: i64) -> bool {
+        self.hiders[..self.count].iter().any(|hider| {
+            let dx = x as f64 - hider.centre;
+            hider.run.0 <= x && x <= hider.run.1 && dx * dx + hider.dy_squared <= hider.radius_squared
+        })
     }
 }
 
@@ -176,7 +217,6 @@ impl JointZones {
     }
 
     /// True when pixel `(x, y)` lies in one of the zones.
-    #[inline]
     pub fn covers(&self, projection: &Projection, x: i64, y: i64) -> bool {
         self.zones[..self.count].iter().any(|(other, joint, reach_squared)| {
             let (dx, dy) = (x as f64 - joint.x, y as f64 - joint.y);
@@ -185,55 +225,37 @@ impl JointZones {
     }
 }
 
-/// The rows and columns the drawn body covers inside the image.
-fn body_bounds(projection: &Projection, width: usize, height: usize) -> Option<((i64, i64), (i64, i64))> {
-    let (w, h) = (width as i64, height as i64);
-    Part::ALL
-        .iter()
-        .filter_map(|&part| projection.part(part).region().bounds())
-        .map(|((t, b), (l, r))| ((t.max(0), b.min(h - 1)), (l.max(0), r.min(w - 1))))
-        .filter(|((t, b), (l, r))| t <= b && l <= r)
-        .reduce(|((t0, b0), (l0, r0)), ((t1, b1), (l1, r1))| {
-            ((t0.min(t1), b0.max(b1)), (l0.min(l1), r0.max(r1)))
-        })
-}
-
-/// Calls `visit(from, to)` for each maximal run of `x0 ..= x1` outside every run of `covered`
-/// (inclusive runs sorted by start; empty runs have start > end).
-fn for_each_uncovered(x0: i64, x1: i64, covered: &[(i64, i64)], mut visit: impl FnMut(i64, i64)) {
-    let mut next = x0;
-    for &(c0, c1) in covered.iter().filter(|(c0, c1)| c0 <= c1) {
-        if c0 > x1 {
-            break;
-        }
-        if c0 > next {
-            visit(next, c0 - 1);
-        }
-        next = next.max(c1 + 1);
-    }
-    if next <= x1 {
-        visit(next, x1);
-    }
-}
-
 #[cfg(test)]
 mod tests {
-    use super::for_each_uncovered;
+    use super::*;
+    use crate::{BodyModel, Camera, Facing, Joint, Pose};
     use proptest::prelude::*;
 
     proptest! {
         #[test]
-        fn uncovered_runs_are_the_pixels_no_run_covers(
-            x0 in -5i64..30, len in 0i64..30, covered in proptest::collection::vec((-10i64..40, -3i64..12), 0..6)
+        fn a_rows_hiders_hide_what_nearer_parts_and_joint_zones_cover(
+            x in 40.0..340.0f64, angles in proptest::collection::vec(-40.0..90.0f64, 10), left in any::<bool>(),
         ) {
-            let mut runs: Vec<(i64, i64)> = covered.into_iter().map(|(start, extent)| (start, start + extent)).collect();
-            runs.sort_unstable_by_key(|run| run.0);
-            let x1 = x0 + len;
-            let mut got = Vec::new();
-            for_each_uncovered(x0, x1, &runs, |from, to| got.extend(from..=to));
-            let expected: Vec<i64> =
-                (x0..=x1).filter(|x| runs.iter().all(|&(c0, c1)| *x < c0 || *x > c1)).collect();
-            prop_assert_eq!(got, expected);
+            let (camera, model) = (Camera::new(384, 288).unwrap(), BodyModel::new(200.0, 1.0).unwrap());
+            let mut pose = Pose::standing(x, 150.0);
+            for (joint, angle) in Joint::ALL.iter().zip(angles) {
+                pose.set(*joint, angle);
+            }
+            let facing = if left { Facing::Left } else { Facing::Right };
+            let projection = Projection::render(&model, &pose, &camera, facing);
+            for part in Part::ALL {
+                let Some(bounds) = projection.part(part).region().bounds() else { continue };
+                let (hiders, zones) = (Hiders::of(&projection, part, bounds), JointZones::of(&projection, part));
+                let ((top, bottom), (l, r)) = bounds;
+                let mut row = RowHiders::new();
+                for y in top..=bottom {
+                    hiders.fill_row(&projection, y, &mut row);
+                    for x in l..=r {
+                        let hidden = projection.is_hidden(part, x, y) || zones.covers(&projection, x, y);
+                        prop_assert_eq!(row.hides(x), hidden, "{:?} ({}, {})", part, x, y);
+                    }
+                }
+            }
         }
     }
 }

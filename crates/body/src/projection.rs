@@ -10,6 +10,7 @@ use nalgebra::{Point2, Vector2};
 
 use crate::camera::Camera;
 use crate::cone::ProjectedCone;
+use crate::direction::Direction;
 use crate::kinematics::Skeleton;
 use crate::landmarks::Landmarks;
 use crate::model::BodyModel;
@@ -20,23 +21,16 @@ use crate::raster::Spans;
 /// Label of background pixels in a label image; part `p` is labelled `p.index() + 1`.
 pub const BACKGROUND: u8 = 0;
 
-/// A pixel on a part's visible outline and the outward normal of the outline there.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// A pixel on a part's visible outline and the grid direction nearest the outward normal of
+/// the outline there (see [`ProjectedCone::outward_direction`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct BoundaryPixel {
     /// Column.
     pub x: u32,
     /// Row.
     pub y: u32,
-    /// A vector along the outward normal of the part's outline nearest the pixel centre,
-    /// image axes, not of unit length (see [`ProjectedCone::outward`]).
-    pub outward: Vector2<f64>,
-}
-
-impl BoundaryPixel {
-    /// The outward unit normal.
-    pub fn normal(&self) -> Vector2<f64> {
-        self.outward.normalize()
-    }
+    /// The grid direction nearest the outward normal.
+    pub direction: Direction,
 }
 
 /// One part's image.

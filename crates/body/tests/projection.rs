@@ -2,8 +2,8 @@
 //! mirroring and stature.
 
 use gaitrs_body::{
-    BACKGROUND, BodyModel, Camera, Facing, Joint, JointZones, Part, PartGeometry, Pose, Projection, Skeleton,
-    painter_order,
+    BACKGROUND, BodyModel, Camera, Direction, Facing, Joint, JointZones, Part, PartGeometry, Pose,
+    Projection, Skeleton, painter_order,
 };
 use nalgebra::{Point2, Point3, Vector3};
 
@@ -185,8 +185,10 @@ fn outlines_are_visible_and_normals_point_outward() {
         for pixel in &projection.boundary(part) {
             let (x, y) = (pixel.x as usize, pixel.y as usize);
             assert_eq!(projection.label(x, y), Some(part), "{} outline pixel hidden", part.name());
-            let outside = Point2::new(x as f64, y as f64) + pixel.normal() * 1.5;
+            let centre = Point2::new(x as f64, y as f64);
+            let outside = centre + image.cone().outward_normal(&centre) * 1.5;
             assert!(!image.cone().contains(&outside), "{} normal points inward", part.name());
+            assert_eq!(pixel.direction, Direction::nearest(image.cone().outward(&centre)));
             let zones = JointZones::of(&projection, part);
             assert!(!zones.covers(&projection, x as i64, y as i64), "{} outline inside a joint", part.name());
         }
@@ -244,15 +246,16 @@ fn a_body_partly_outside_the_image_renders_what_is_inside() {
 }
 
 mod outlines {
-    use gaitrs_body::{BodyModel, Camera, Facing, Joint, Outlines, Part, Pose, Projection};
+    use gaitrs_body::{BodyModel, Camera, Direction, Facing, Joint, JointZones, Part, Pose, Projection};
+    use nalgebra::Point2;
     use proptest::prelude::*;
 
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(64))]
 
-        /// All outlines at once from a label image equal each part's from its covering runs.
+        /// A visible outline is, pixel by pixel, what its definition says.
         #[test]
-        fn outlines_at_once_equal_outlines_part_by_part(
+        fn visible_outlines_are_the_pixels_the_definition_names(
             x in -60.0..440.0f64, y in 40.0..250.0f64, stature in 60.0..260.0f64,
             angles in proptest::collection::vec(-25.0..60.0f64, 10), left in any::<bool>(),
         ) {
@@ -264,11 +267,22 @@ mod outlines {
             }
             let facing = if left { Facing::Left } else { Facing::Right };
             let projection = Projection::render(&model, &pose, &camera, facing);
-            let mut outlines = Outlines::new();
-            outlines.extract(&projection);
             for part in Part::ALL {
-                let expected = projection.boundary(part);
-                prop_assert_eq!(outlines.part(part), expected.as_slice(), "{}", part.name());
+                let (image, zones) = (projection.part(part), JointZones::of(&projection, part));
+                let inside = |u: i64, v: i64| image.region().contains(u, v);
+                let mut expected = Vec::new();
+                for v in 0..288i64 {
+                    for u in 0..384i64 {
+                        let on_outline =
+                            inside(u, v) && [(u - 1, v), (u + 1, v), (u, v - 1), (u, v + 1)].iter().any(|&(a, b)| !inside(a, b));
+                        if on_outline && !projection.is_hidden(part, u, v) && !zones.covers(&projection, u, v) {
+                            let direction = Direction::nearest(image.cone().outward(&Point2::new(u as f64, v as f64)));
+                            expected.push((u as u32, v as u32, direction));
+                        }
+                    }
+                }
+                let got: Vec<_> = projection.boundary(part).iter().map(|p| (p.x, p.y, p.direction)).collect();
+                prop_assert_eq!(got, expected, "{}", part.name());
             }
         }
     }

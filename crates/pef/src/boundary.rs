@@ -5,43 +5,23 @@ use gaitrs_body::BoundaryPixel;
 use nalgebra::Vector2;
 
 use crate::config::PefConfig;
-use crate::direction::Direction;
 use crate::observation::Observation;
 
-/// A boundary pixel as the search sees it: where it is and the grid direction nearest its
-/// outward normal, found once however often the pixel is matched.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Probe {
-    /// Column.
-    pub x: i64,
-    /// Row.
-    pub y: i64,
-    /// The grid direction nearest the outward normal.
-    pub direction: Direction,
-}
-
-impl Probe {
-    /// The probe of a boundary pixel of the model's projection.
-    pub fn new(pixel: &BoundaryPixel) -> Probe {
-        Probe { x: i64::from(pixel.x), y: i64::from(pixel.y), direction: Direction::nearest(pixel.outward) }
-    }
-}
-
-/// The spring `F_i = q_i − p_i` from `probe` moved by `shift` to the nearest edge pixel `q_i`
+/// The spring `F_i = q_i − p_i` from boundary pixel `pixel` moved by `shift` to the nearest edge pixel `q_i`
 /// on the line through it along its normal (searched both ways, outward winning a tie; an edge
 /// beside a diagonal step is taken at the half step), with its length; `None` where no edge
 /// lies within μ or the pixel is outside the image.
 #[inline]
 pub fn spring(
     observation: &Observation,
-    probe: &Probe,
+    pixel: &BoundaryPixel,
     shift: (i64, i64),
     mu: f64,
 ) -> Option<(Vector2<f64>, f64)> {
     // Pixels off the image map to offsets past it, outside the searched window.
     let at = |v: i64| usize::try_from(v).unwrap_or(usize::MAX);
-    let (x, y) = (at(probe.x + shift.0), at(probe.y + shift.1));
-    let out = probe.direction;
+    let (x, y) = (at(i64::from(pixel.x) + shift.0), at(i64::from(pixel.y) + shift.1));
+    let out = pixel.direction;
     let (half_steps, ahead) = observation.half_steps_along(x, y, out)?;
     let sign = if ahead { 1.0 } else { -1.0 };
     let steps = f64::from(half_steps) / 2.0;
@@ -67,25 +47,30 @@ pub struct BoundaryMatch {
 }
 
 impl BoundaryMatch {
-    /// Matches `probes`, each moved by `shift`, against the observation's edges.
-    pub fn of(observation: &Observation, probes: &[Probe], shift: (i64, i64), config: &PefConfig) -> Self {
+    /// Matches boundary pixels `pixels`, each moved by `shift`, against the observation's edges.
+    pub fn of(
+        observation: &Observation,
+        pixels: &[BoundaryPixel],
+        shift: (i64, i64),
+        config: &PefConfig,
+    ) -> Self {
         let mut sums = BoundaryMatch::default();
-        sums.add(observation, probes, shift, config);
+        sums.add(observation, pixels, shift, config);
         sums
     }
 
-    /// Adds `probes`, each moved by `shift`, to the sums.
+    /// Adds boundary pixels `pixels`, each moved by `shift`, to the sums.
     pub fn add(
         &mut self,
         observation: &Observation,
-        probes: &[Probe],
+        pixels: &[BoundaryPixel],
         shift: (i64, i64),
         config: &PefConfig,
     ) {
-        // Sums in locals: stores to `self` on every probe would cost as much as the search.
+        // Sums in locals: stores to `self` on every pixel would cost as much as the search.
         let (mut error_sum, mut force_sum, mut matched) = (self.error_sum, self.force_sum, self.matched);
-        for probe in probes {
-            match spring(observation, probe, shift, config.mu) {
+        for pixel in pixels {
+            match spring(observation, pixel, shift, config.mu) {
                 Some((f, length)) => {
                     error_sum += length;
                     force_sum += if length > config.rho { f * (config.rho / length) } else { f };
@@ -95,7 +80,7 @@ impl BoundaryMatch {
             }
         }
         (self.error_sum, self.force_sum, self.matched) = (error_sum, force_sum, matched);
-        self.pixels += probes.len();
+        self.pixels += pixels.len();
     }
 
     /// `E_b`, Eq. (2): the mean error in pixels; μ when there is no boundary pixel at all.
@@ -112,6 +97,7 @@ impl BoundaryMatch {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use gaitrs_body::Direction;
     use proptest::prelude::*;
 
     /// The nearest edge along the grid line, found by stepping outward and inward in turn,
@@ -162,12 +148,14 @@ mod tests {
         #[test]
         fn the_fast_search_finds_what_stepping_finds(
             edges in proptest::collection::vec(proptest::bool::weighted(0.05).prop_map(u8::from), 40 * 30),
-            x in -2i64..42, y in -2i64..32, angle in 0.0..std::f64::consts::TAU, mu in 1.0..15.0f64,
+            x in 0u32..42, y in 0u32..32, shift in (-2i64..=0, -2i64..=0),
+            angle in 0.0..std::f64::consts::TAU, mu in 1.0..15.0f64,
         ) {
             let observation = Observation::new(&vec![0; 40 * 30], &edges, 40, 30, mu).unwrap();
             let outward = Vector2::new(angle.cos(), angle.sin()) * 3.0;
-            let probe = Probe { x, y, direction: Direction::nearest(outward) };
-            let found = spring(&observation, &probe, (0, 0), mu);
+            let pixel = BoundaryPixel { x, y, direction: Direction::nearest(outward) };
+            let found = spring(&observation, &pixel, shift, mu);
+            let (x, y) = (i64::from(x) + shift.0, i64::from(y) + shift.1);
             let expected = brute_force(&edges, 40, 30, x, y, outward, mu);
             prop_assert_eq!(found.map(|(f, _)| f), expected);
             if let Some((f, length)) = found {
@@ -183,19 +171,18 @@ mod tests {
         edges[15] = 1;
         let config = PefConfig { mu: 10.0, rho: 4.0, ..PefConfig::default() };
         let observation = Observation::new(&[0; 20], &edges, w, h, config.mu).unwrap();
-        let east = Vector2::new(1.0, 0.0);
+        let east = Direction::East;
         let pixels = [
-            BoundaryPixel { x: 9, y: 0, outward: east }, // edge 6 px east: clipped pull of 4
-            BoundaryPixel { x: 14, y: 0, outward: east }, // 1 px east
-            BoundaryPixel { x: 2, y: 0, outward: east }, // 13 px away: unmatched
+            BoundaryPixel { x: 9, y: 0, direction: east }, // edge 6 px east: clipped pull of 4
+            BoundaryPixel { x: 14, y: 0, direction: east }, // 1 px east
+            BoundaryPixel { x: 2, y: 0, direction: east }, // 13 px away: unmatched
         ];
-        let probes: Vec<Probe> = pixels.iter().map(Probe::new).collect();
-        let sums = BoundaryMatch::of(&observation, &probes, (0, 0), &config);
+        let sums = BoundaryMatch::of(&observation, &pixels, (0, 0), &config);
         assert_eq!((sums.pixels, sums.matched), (3, 2));
         assert!((sums.error(&config) - (6.0 + 1.0 + 10.0) / 3.0).abs() < 1e-12);
         assert!((sums.force() - Vector2::new((4.0 + 1.0) / 3.0, 0.0)).norm() < 1e-12);
         // Shifted two pixels right, the first pixel is 4 px from the edge, the third 11.
-        let shifted = BoundaryMatch::of(&observation, &probes, (2, 0), &config);
+        let shifted = BoundaryMatch::of(&observation, &pixels, (2, 0), &config);
         assert!((shifted.error(&config) - (4.0 + 1.0 + 10.0) / 3.0).abs() < 1e-12);
     }
 }

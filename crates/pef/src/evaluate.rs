@@ -3,10 +3,10 @@
 
 use std::sync::atomic::{AtomicU64, Ordering};
 
-use gaitrs_body::{BoundaryPixel, Outlines, PART_COUNT, Part, Projection};
+use gaitrs_body::{Outlines, PART_COUNT, Part, Projection};
 use nalgebra::Vector2;
 
-use crate::boundary::{BoundaryMatch, Probe};
+use crate::boundary::BoundaryMatch;
 use crate::config::PefConfig;
 use crate::error::PefError;
 use crate::observation::Observation;
@@ -69,12 +69,8 @@ pub struct Evaluation {
 #[derive(Debug)]
 pub struct Evaluator {
     config: PefConfig,
-    /// Scratch for the visible outlines.
+    /// Each part's visible outline.
     outlines: Outlines,
-    /// Scratch for one part's visible outline.
-    outline: Vec<BoundaryPixel>,
-    /// Each part's visible outline as probes.
-    probes: [Vec<Probe>; PART_COUNT],
     /// The union of the parts' regions as runs, and whether it is that of the loaded parts.
     union: Vec<(i64, i64, i64)>,
     union_fresh: bool,
@@ -89,8 +85,6 @@ impl Evaluator {
         Ok(Evaluator {
             config,
             outlines: Outlines::new(),
-            outline: Vec::new(),
-            probes: Default::default(),
             union: Vec::new(),
             union_fresh: false,
             evaluations: AtomicU64::new(0),
@@ -110,22 +104,12 @@ impl Evaluator {
     /// Takes the visible outlines of every part of `projection`.
     pub fn load(&mut self, projection: &Projection) {
         self.outlines.extract(projection);
-        for part in Part::ALL {
-            let probes = &mut self.probes[part.index()];
-            probes.clear();
-            probes.extend(self.outlines.part(part).iter().map(Probe::new));
-        }
         self.union_fresh = false;
     }
 
     /// Takes the visible outlines of `parts` of `projection` anew, after those were redrawn.
     pub fn load_parts(&mut self, projection: &Projection, parts: &[Part]) {
-        for &part in parts {
-            projection.visible_outline(part, &mut self.outline);
-            let probes = &mut self.probes[part.index()];
-            probes.clear();
-            probes.extend(self.outline.iter().map(Probe::new));
-        }
+        self.outlines.update(projection, parts);
         self.union_fresh = false;
     }
 
@@ -138,7 +122,7 @@ impl Evaluator {
         shift: (i64, i64),
     ) -> Score {
         self.evaluations.fetch_add(1, Ordering::Relaxed);
-        let boundary = BoundaryMatch::of(observation, &self.probes[part.index()], shift, &self.config);
+        let boundary = BoundaryMatch::of(observation, self.outlines.part(part), shift, &self.config);
         let region = RegionMatch::of(observation, projection.part(part).region(), shift);
         Score::combine(&boundary, &region, self.config.alpha(part.limb_class()), &self.config)
     }
@@ -149,8 +133,8 @@ impl Evaluator {
     pub fn body(&mut self, observation: &Observation, projection: &Projection, shift: (i64, i64)) -> Score {
         self.evaluations.fetch_add(1, Ordering::Relaxed);
         let mut boundary = BoundaryMatch::default();
-        for probes in &self.probes {
-            boundary.add(observation, probes, shift, &self.config);
+        for part in Part::ALL {
+            boundary.add(observation, self.outlines.part(part), shift, &self.config);
         }
         if !self.union_fresh {
             let regions = Part::ALL.map(|part| projection.part(part).region());

@@ -23,14 +23,13 @@
 
 pub mod boundary;
 mod config;
-pub mod direction;
 mod error;
 mod evaluate;
 mod observation;
 pub mod region;
 
 pub use config::{MAX_MU, PefConfig};
-pub use direction::Direction;
 pub use error::PefError;
 pub use evaluate::{Evaluation, Evaluator, Score};
+pub use gaitrs_body::Direction;
 pub use observation::{MAX_SIDE, Observation};

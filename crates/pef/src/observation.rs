@@ -14,7 +14,8 @@
 //! Both are kept only where they can be nonzero: the sums over the foreground's bounding box,
 //! the step maps over the edges' bounding box grown by the search range.
 
-use crate::direction::Direction;
+use gaitrs_body::Direction;
+
 use crate::error::PefError;
 
 /// The half-step count stored where no edge lies within the search range.

@@ -1,8 +1,9 @@
-//! The eight directions a boundary pixel's normal is searched along.
+//! The eight pixel-grid directions an outline pixel's normal is rounded to.
 //!
-//! A normal is searched along the nearest of the eight pixel-grid directions (the four axes
-//! and the four diagonals), so that the nearest edge along every direction can be tabulated
-//! once per frame. The direction differs from the exact normal by at most 22.5°.
+//! The PEF searches along a boundary pixel's normal for the nearest edge, along the nearest of
+//! the eight pixel-grid directions (the four axes and the four diagonals), so that the nearest
+//! edge along every direction can be tabulated once per frame. The direction differs from the
+//! exact normal by at most 22.5°.
 
 use nalgebra::Vector2;
 

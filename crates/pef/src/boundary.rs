@@ -1,36 +1,61 @@
 //! Boundary matching, Eq. (2)–(4): each boundary pixel of the model's projection is tied by a
 //! spring to the nearest edge pixel along its normal.
 
-use gaitrs_body::BoundaryPixel;
+use gaitrs_body::{BoundaryPixel, Direction};
 use nalgebra::Vector2;
 
 use crate::config::PefConfig;
-use crate::observation::Observation;
+use crate::observation::{NONE, Observation};
 
-/// The spring `F_i = q_i − p_i` from boundary pixel `pixel` moved by `shift` to the nearest edge pixel `q_i`
-/// on the line through it along its normal (searched both ways, outward winning a tie; an edge
-/// beside a diagonal step is taken at the half step), with its length; `None` where no edge
-/// lies within μ or the pixel is outside the image.
-#[inline]
-pub fn spring(
-    observation: &Observation,
-    pixel: &BoundaryPixel,
-    shift: (i64, i64),
-    mu: f64,
-) -> Option<(Vector2<f64>, f64)> {
-    // Pixels off the image map to offsets past it, outside the searched window.
-    let at = |v: i64| usize::try_from(v).unwrap_or(usize::MAX);
-    let (x, y) = (at(i64::from(pixel.x) + shift.0), at(i64::from(pixel.y) + shift.1));
-    let out = pixel.direction;
-    let (half_steps, ahead) = observation.half_steps_along(x, y, out)?;
-    let sign = if ahead { 1.0 } else { -1.0 };
-    let steps = f64::from(half_steps) / 2.0;
-    let length = steps * out.step_length();
-    if length > mu {
-        return None;
+/// What a boundary pixel adds to the sums when its nearest edge lies a given number of half
+/// steps away along its grid direction.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Spring {
+    /// `min(‖F_i‖, μ)`: the spring's length, μ when no edge lies within μ.
+    error: f64,
+    /// The clipped spring `f(F_i, ρ F_i/‖F_i‖)` in grid steps, for an edge ahead and one
+    /// behind: it is `pull[0]` times the direction's step `(dx, dy)`, or `pull[1] = −pull[0]`
+    /// times it; 0 when unmatched. Picking one by index, not by a branch, spares a mispredicted
+    /// jump for every other pixel.
+    pull: [f64; 2],
+    /// Whether an edge lies within μ.
+    matched: bool,
+}
+
+/// Every spring a boundary pixel can have, by whether its direction is a diagonal and by the
+/// half steps to its edge (all 256 counts; [`NONE`] never matches): Eq. (2)–(4) worked out
+/// once per configuration, so that matching a pixel takes a look-up in the observation and
+/// one here.
+#[derive(Debug, Clone)]
+pub struct Springs {
+    table: Box<[[Spring; 256]; 2]>,
+}
+
+impl Springs {
+    /// The springs of `config`'s μ and ρ.
+    pub fn new(config: &PefConfig) -> Springs {
+        let unmatched = Spring { error: config.mu, pull: [0.0, 0.0], matched: false };
+        let mut table = Box::new([[unmatched; 256]; 2]);
+        for (diagonal, step_length) in [(0, 1.0), (1, std::f64::consts::SQRT_2)] {
+            for half_steps in 0..NONE {
+                let steps = f64::from(half_steps) / 2.0;
+                let length = steps * step_length;
+                if length <= config.mu {
+                    let pull = if length > config.rho { steps * (config.rho / length) } else { steps };
+                    let spring = Spring { error: length, pull: [pull, -pull], matched: true };
+                    table[diagonal][usize::from(half_steps)] = spring;
+                }
+            }
+        }
+        Springs { table }
     }
-    let (dx, dy) = out.step();
-    Some((Vector2::new(dx as f64, dy as f64) * (sign * steps), length))
+
+    /// The spring of a pixel whose edge lies `half_steps` away in `direction`.
+    #[inline]
+    fn get(&self, direction: Direction, half_steps: u8) -> &Spring {
+        // Directions alternate axis, diagonal, axis, ...
+        &self.table[direction as usize % 2][usize::from(half_steps)]
+    }
 }
 
 /// Sums over a set of boundary pixels: errors and clipped springs.
@@ -52,34 +77,43 @@ impl BoundaryMatch {
         observation: &Observation,
         pixels: &[BoundaryPixel],
         shift: (i64, i64),
-        config: &PefConfig,
+        springs: &Springs,
     ) -> Self {
         let mut sums = BoundaryMatch::default();
-        sums.add(observation, pixels, shift, config);
+        sums.add(observation, pixels, shift, springs);
         sums
     }
 
-    /// Adds boundary pixels `pixels`, each moved by `shift`, to the sums.
+    /// Adds boundary pixels `pixels`, each moved by `shift`, to the sums: each pixel's spring
+    /// `F_i = q_i − p_i` runs to the nearest edge pixel `q_i` on the line through it along its
+    /// normal (searched both ways, outward winning a tie; an edge beside a diagonal step is
+    /// taken at the half step), none where no edge lies within μ or the pixel is outside the
+    /// image.
     pub fn add(
         &mut self,
         observation: &Observation,
         pixels: &[BoundaryPixel],
         shift: (i64, i64),
-        config: &PefConfig,
+        springs: &Springs,
     ) {
         // Sums in locals: stores to `self` on every pixel would cost as much as the search.
-        let (mut error_sum, mut force_sum, mut matched) = (self.error_sum, self.force_sum, self.matched);
+        let (mut error_sum, mut fx, mut fy, mut matched) =
+            (self.error_sum, self.force_sum.x, self.force_sum.y, self.matched);
         for pixel in pixels {
-            match spring(observation, pixel, shift, config.mu) {
-                Some((f, length)) => {
-                    error_sum += length;
-                    force_sum += if length > config.rho { f * (config.rho / length) } else { f };
-                    matched += 1;
-                }
-                None => error_sum += config.mu,
-            }
+            let out = pixel.direction;
+            let steps = observation.half_steps_at(i64::from(pixel.x) + shift.0, i64::from(pixel.y) + shift.1);
+            let (ahead, behind) = (steps[out as usize], steps[out.opposite() as usize]);
+            let behind_nearer = behind < ahead;
+            let spring = springs.get(out, ahead.min(behind));
+            let pull = spring.pull[usize::from(behind_nearer)];
+            let (dx, dy) = out.step();
+            // Adding the unmatched springs' zero leaves the sums as they are.
+            error_sum += spring.error;
+            fx += dx as f64 * pull;
+            fy += dy as f64 * pull;
+            matched += usize::from(spring.matched);
         }
-        (self.error_sum, self.force_sum, self.matched) = (error_sum, force_sum, matched);
+        (self.error_sum, self.force_sum, self.matched) = (error_sum, Vector2::new(fx, fy), matched);
         self.pixels += pixels.len();
     }
 
@@ -97,8 +131,56 @@ impl BoundaryMatch {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use gaitrs_body::Direction;
     use proptest::prelude::*;
+
+    /// The spring of one pixel moved by `shift`, straight from Eq. (2)–(4): the nearer of the
+    /// edges ahead and behind (ahead on a tie), `None` beyond μ; with its length.
+    fn spring(
+        observation: &Observation,
+        pixel: &BoundaryPixel,
+        shift: (i64, i64),
+        mu: f64,
+    ) -> Option<(Vector2<f64>, f64)> {
+        let (x, y) = (i64::from(pixel.x) + shift.0, i64::from(pixel.y) + shift.1);
+        let (x, y) = (usize::try_from(x).ok()?, usize::try_from(y).ok()?);
+        let out = pixel.direction;
+        let ahead = observation.half_steps_to_edge(x, y, out);
+        let behind = observation.half_steps_to_edge(x, y, out.opposite());
+        let (half_steps, sign) = match (ahead, behind) {
+            (Some(a), Some(b)) if b < a => (b, -1.0),
+            (Some(a), _) => (a, 1.0),
+            (None, Some(b)) => (b, -1.0),
+            (None, None) => return None,
+        };
+        let steps = f64::from(half_steps) / 2.0;
+        let length = steps * out.step_length();
+        if length > mu {
+            return None;
+        }
+        let (dx, dy) = out.step();
+        Some((Vector2::new(dx as f64, dy as f64) * (sign * steps), length))
+    }
+
+    /// The sums of Eq. (2) and (4) over `pixels`, one spring at a time.
+    fn reference_sums(
+        observation: &Observation,
+        pixels: &[BoundaryPixel],
+        shift: (i64, i64),
+        config: &PefConfig,
+    ) -> BoundaryMatch {
+        let mut sums = BoundaryMatch { pixels: pixels.len(), ..BoundaryMatch::default() };
+        for pixel in pixels {
+            match spring(observation, pixel, shift, config.mu) {
+                Some((f, length)) => {
+                    sums.error_sum += length;
+                    sums.force_sum += if length > config.rho { f * (config.rho / length) } else { f };
+                    sums.matched += 1;
+                }
+                None => sums.error_sum += config.mu,
+            }
+        }
+        sums
+    }
 
     /// The nearest edge along the grid line, found by stepping outward and inward in turn,
     /// half a step at a time: whole steps land on the line, half steps beside a diagonal.
@@ -144,9 +226,17 @@ mod tests {
         None
     }
 
+    fn pixel() -> impl Strategy<Value = BoundaryPixel> {
+        (0u32..44, 0u32..34, 0usize..8).prop_map(|(x, y, d)| BoundaryPixel {
+            x,
+            y,
+            direction: Direction::ALL[d],
+        })
+    }
+
     proptest! {
         #[test]
-        fn the_fast_search_finds_what_stepping_finds(
+        fn the_search_finds_what_stepping_finds(
             edges in proptest::collection::vec(proptest::bool::weighted(0.05).prop_map(u8::from), 40 * 30),
             x in 0u32..42, y in 0u32..32, shift in (-2i64..=0, -2i64..=0),
             angle in 0.0..std::f64::consts::TAU, mu in 1.0..15.0f64,
@@ -161,6 +251,18 @@ mod tests {
             if let Some((f, length)) = found {
                 prop_assert!((f.norm() - length).abs() < 1e-12);
             }
+        }
+
+        #[test]
+        fn the_tabulated_springs_sum_to_the_springs_one_by_one_bit_for_bit(
+            edges in proptest::collection::vec(proptest::bool::weighted(0.05).prop_map(u8::from), 40 * 30),
+            pixels in proptest::collection::vec(pixel(), 0..60), shift in (-3i64..=3, -3i64..=3),
+            range in 1.0..15.0f64, mu in 1.0..15.0f64, rho in 0.0..8.0f64,
+        ) {
+            let observation = Observation::new(&vec![0; 40 * 30], &edges, 40, 30, range).unwrap();
+            let config = PefConfig { mu, rho, ..PefConfig::default() };
+            let fast = BoundaryMatch::of(&observation, &pixels, shift, &Springs::new(&config));
+            prop_assert_eq!(fast, reference_sums(&observation, &pixels, shift, &config));
         }
     }
 
@@ -177,12 +279,13 @@ mod tests {
             BoundaryPixel { x: 14, y: 0, direction: east }, // 1 px east
             BoundaryPixel { x: 2, y: 0, direction: east }, // 13 px away: unmatched
         ];
-        let sums = BoundaryMatch::of(&observation, &pixels, (0, 0), &config);
+        let springs = Springs::new(&config);
+        let sums = BoundaryMatch::of(&observation, &pixels, (0, 0), &springs);
         assert_eq!((sums.pixels, sums.matched), (3, 2));
         assert!((sums.error(&config) - (6.0 + 1.0 + 10.0) / 3.0).abs() < 1e-12);
         assert!((sums.force() - Vector2::new((4.0 + 1.0) / 3.0, 0.0)).norm() < 1e-12);
         // Shifted two pixels right, the first pixel is 4 px from the edge, the third 11.
-        let shifted = BoundaryMatch::of(&observation, &pixels, (2, 0), &config);
+        let shifted = BoundaryMatch::of(&observation, &pixels, (2, 0), &springs);
         assert!((shifted.error(&config) - (4.0 + 1.0 + 10.0) / 3.0).abs() < 1e-12);
     }
 }

@@ -6,7 +6,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use gaitrs_body::{Outlines, PART_COUNT, Part, Projection};
 use nalgebra::Vector2;
 
-use crate::boundary::BoundaryMatch;
+use crate::boundary::{BoundaryMatch, Springs};
 use crate::config::PefConfig;
 use crate::error::PefError;
 use crate::observation::Observation;
@@ -69,6 +69,8 @@ pub struct Evaluation {
 #[derive(Debug)]
 pub struct Evaluator {
     config: PefConfig,
+    /// The springs of `config`.
+    springs: Springs,
     /// Each part's visible outline.
     outlines: Outlines,
     /// The union of the parts' regions as runs, and whether it is that of the loaded parts.
@@ -84,6 +86,7 @@ impl Evaluator {
         config.validate()?;
         Ok(Evaluator {
             config,
+            springs: Springs::new(&config),
             outlines: Outlines::new(),
             union: Vec::new(),
             union_fresh: false,
@@ -122,7 +125,7 @@ impl Evaluator {
         shift: (i64, i64),
     ) -> Score {
         self.evaluations.fetch_add(1, Ordering::Relaxed);
-        let boundary = BoundaryMatch::of(observation, self.outlines.part(part), shift, &self.config);
+        let boundary = BoundaryMatch::of(observation, self.outlines.part(part), shift, &self.springs);
         let region = RegionMatch::of(observation, projection.part(part).region(), shift);
         Score::combine(&boundary, &region, self.config.alpha(part.limb_class()), &self.config)
     }
@@ -134,7 +137,7 @@ impl Evaluator {
         self.evaluations.fetch_add(1, Ordering::Relaxed);
         let mut boundary = BoundaryMatch::default();
         for part in Part::ALL {
-            boundary.add(observation, self.outlines.part(part), shift, &self.config);
+            boundary.add(observation, self.outlines.part(part), shift, &self.springs);
         }
         if !self.union_fresh {
             let regions = Part::ALL.map(|part| projection.part(part).region());

@@ -19,7 +19,7 @@ use gaitrs_body::Direction;
 use crate::error::PefError;
 
 /// The half-step count stored where no edge lies within the search range.
-const NONE: u8 = u8::MAX;
+pub(crate) const NONE: u8 = u8::MAX;
 
 /// Largest image side accepted, in pixels.
 pub const MAX_SIDE: usize = 16_384;
@@ -164,16 +164,13 @@ impl Observation {
         (steps != NONE).then_some(steps)
     }
 
-    /// Half steps from pixel `(x, y)` to the nearest edge pixel on the line through it in
-    /// `direction`, and whether it lies that way (`true`, also on a tie) or the other; `None`
-    /// when neither way has one within the search range and the image.
+    /// The half steps from pixel `(x, y)` to the nearest edge pixel in each direction (by
+    /// `Direction as usize`), [`NONE`] beyond the search range: all [`NONE`] outside the
+    /// searched window and the image.
     #[inline]
-    pub fn half_steps_along(&self, x: usize, y: usize, direction: Direction) -> Option<(u8, bool)> {
-        let steps = &self.half_steps[self.searched_index(x, y)?];
-        let (ahead, behind) = (steps[direction as usize], steps[direction.opposite() as usize]);
-        // NONE is larger than any count.
-        let half_steps = ahead.min(behind);
-        (half_steps != NONE).then_some((half_steps, ahead <= behind))
+    pub(crate) fn half_steps_at(&self, x: i64, y: i64) -> &[u8; 8] {
+        // Outside, the window's border: its first pixel is a corner, all NONE.
+        &self.half_steps[self.searched_index(x as usize, y as usize).unwrap_or(0)]
     }
 
     /// Where pixel `(x, y)` is in the step maps; `None` outside the searched window (within

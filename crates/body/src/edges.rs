@@ -1,7 +1,7 @@
 //! The ideal edge map of a projection: where a picture of the model with a colour of its own
 //! for each part would show an edge.
 
-use crate::outline::JointZones;
+use crate::joint_zones::JointZones;
 use crate::part::Part;
 use crate::projection::{BACKGROUND, Projection};
 

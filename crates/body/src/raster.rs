@@ -108,27 +108,6 @@ impl Spans {
         self.runs.iter().enumerate().map(|(i, run)| (self.y0 + i as i64, *run))
     }
 
-    /// The shape's outline pixels inside the image: pixels of the shape with a 4-neighbour
-    /// outside it, as runs. Calls `visit(y, runs)` for each row `y` holding outline pixels,
-    /// top to bottom, with its one or two runs of consecutive outline pixels, left to right.
-    pub fn for_each_outline_row(
-        &self,
-        width: usize,
-        height: usize,
-        mut visit: impl FnMut(i64, &[(i64, i64)]),
-    ) {
-        for i in self.image_rows(height) {
-            let [left, right] = self.outline_pieces(i, width);
-            let y = self.row_at(i);
-            match (left.0 <= left.1, right.0 <= right.1) {
-                (true, true) => visit(y, &[left, right]),
-                (true, false) => visit(y, &[left]),
-                (false, true) => visit(y, &[right]),
-                (false, false) => {}
-            }
-        }
-    }
-
     /// The outline pixels of `runs[i]` within columns `0 .. width`, as two runs, left to right,
     /// either or both possibly empty.
     #[inline(always)]
@@ -183,11 +162,11 @@ mod tests {
             let (w, h) = (40usize, 30usize);
             let spans = Spans::of(&ProjectedCone::new(Point2::new(ax, ay), Point2::new(bx, by), ra, rb), h);
             let mut outline = Vec::new();
-            spans.for_each_outline_row(w, h, |y, runs| {
-                for &(x0, x1) in runs {
-                    outline.extend((x0..=x1).map(|x| (x as usize, y as usize)));
+            for i in spans.image_rows(h) {
+                for (x0, x1) in spans.outline_pieces(i, w) {
+                    outline.extend((x0..=x1).map(|x| (x as usize, spans.row_at(i) as usize)));
                 }
-            });
+            }
             let mut expected = Vec::new();
             for y in 0..h as i64 {
                 for x in 0..w as i64 {

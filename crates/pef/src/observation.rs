@@ -60,10 +60,9 @@ pub struct Observation {
     height: usize,
     /// The foreground's bounding box.
     foreground: Window,
-    /// Per row of it, `foreground.width + 1` prefix counts of foreground pixels.
-    count: Vec<u32>,
-    /// The same layout: prefix sums of their image x coordinates.
-    sum_x: Vec<u32>,
+    /// Per row of it, `foreground.width + 1` prefix sums: of the foreground pixels' count and
+    /// of their image x coordinates, side by side, so that a run's ends are two reads.
+    prefix: Vec<[u32; 2]>,
     /// The edges' bounding box grown by the search range.
     searched: Window,
     /// Per pixel of `searched` with a one-pixel border, per direction (by `Direction as
@@ -96,7 +95,7 @@ impl Observation {
         let max_steps = max_distance.ceil().clamp(1.0, f64::from(NONE / 2 - 1));
         let max_half_steps = 2 * max_steps as u8;
         let foreground = Window::around(mask, width, 0);
-        let (count, sum_x) = prefix_sums(mask, width, foreground);
+        let prefix = prefix_sums(mask, width, foreground);
         let searched = Window::around(edges, width, max_steps as usize + 1);
         let padded = padded_edges(edges, width, searched);
         let mut half_steps = vec![[NONE; 8]; padded.len()];
@@ -106,11 +105,11 @@ impl Observation {
         let (mut area, mut sum) = (0u64, (0.0, 0.0));
         let stride = foreground.width + 1;
         for row in 0..foreground.height {
-            let (n, sx) = (count[row * stride + foreground.width], sum_x[row * stride + foreground.width]);
+            let [n, sx] = prefix[row * stride + foreground.width];
             area += u64::from(n);
             sum = (sum.0 + f64::from(sx), sum.1 + f64::from(n) * (foreground.y0 + row) as f64);
         }
-        Ok(Observation { width, height, foreground, count, sum_x, searched, half_steps, area, sum })
+        Ok(Observation { width, height, foreground, prefix, searched, half_steps, area, sum })
     }
 
     /// Image width in pixels.
@@ -141,7 +140,7 @@ impl Observation {
 
     /// The number of foreground pixels in row `y`, columns `x0 ..= x1` (clipped to the
     /// image), and the sum of their x coordinates.
-    #[inline]
+    #[inline(always)]
     pub fn foreground_in_run(&self, y: usize, x0: usize, x1: usize) -> (u64, u64) {
         let f = self.foreground;
         if y < f.y0 || y >= f.y0 + f.height {
@@ -153,7 +152,8 @@ impl Observation {
         }
         let row = (y - f.y0) * (f.width + 1);
         let (a, b) = (row + a - f.x0, row + b - f.x0);
-        (u64::from(self.count[b] - self.count[a]), u64::from(self.sum_x[b] - self.sum_x[a]))
+        let ([n_a, x_a], [n_b, x_b]) = (self.prefix[a], self.prefix[b]);
+        (u64::from(n_b - n_a), u64::from(x_b - x_a))
     }
 
     /// Half steps from pixel `(x, y)` to the nearest edge pixel in `direction` (0 when the
@@ -184,21 +184,20 @@ impl Observation {
     }
 }
 
-/// Per row of `window`, prefix counts and prefix sums of x of the foreground.
-fn prefix_sums(mask: &[u8], width: usize, window: Window) -> (Vec<u32>, Vec<u32>) {
+/// Per row of `window`, prefix counts and prefix sums of x of the foreground, side by side.
+fn prefix_sums(mask: &[u8], width: usize, window: Window) -> Vec<[u32; 2]> {
     let stride = window.width + 1;
-    let (mut count, mut sum_x) = (vec![0u32; window.height * stride], vec![0u32; window.height * stride]);
+    let mut prefix = vec![[0u32; 2]; window.height * stride];
     for row in 0..window.height {
         let start = (window.y0 + row) * width + window.x0;
-        let (c, s) =
-            (&mut count[row * stride..(row + 1) * stride], &mut sum_x[row * stride..(row + 1) * stride]);
+        let sums = &mut prefix[row * stride..(row + 1) * stride];
         for (i, &m) in mask[start..start + window.width].iter().enumerate() {
             let on = u32::from(m != 0);
-            c[i + 1] = c[i] + on;
-            s[i + 1] = s[i] + on * (window.x0 + i) as u32;
+            let [n, x] = sums[i];
+            sums[i + 1] = [n + on, x + on * (window.x0 + i) as u32];
         }
     }
-    (count, sum_x)
+    prefix
 }
 
 /// The edge pixels of `window` as 0/1 with a border of one zero pixel all round.

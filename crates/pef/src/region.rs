@@ -100,7 +100,7 @@ struct RunSums {
 
 impl RunSums {
     /// Adds the run `x0 ..= x1` of row `y` (any integers: clipped to the image here).
-    #[inline]
+    #[inline(always)]
     fn add_run(&mut self, observation: &Observation, y: i64, x0: i64, x1: i64) {
         let (w, h) = (observation.width() as i64, observation.height() as i64);
         let (x0, x1) = (x0.max(0), x1.min(w - 1));

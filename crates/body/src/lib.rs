@@ -22,10 +22,13 @@
 
 pub mod camera;
 pub mod cone;
+pub mod direction;
 mod edges;
 mod error;
 pub mod floor;
+mod hiders;
 mod joint;
+mod joint_zones;
 pub mod kinematics;
 mod landmarks;
 pub mod model;
@@ -38,12 +41,14 @@ pub mod raster;
 
 pub use camera::Camera;
 pub use cone::ProjectedCone;
+pub use direction::Direction;
 pub use error::BodyError;
 pub use joint::{JOINT_COUNT, Joint};
+pub use joint_zones::JointZones;
 pub use kinematics::Skeleton;
 pub use landmarks::{Landmarks, SideLandmarks, segment_phi};
 pub use model::{BodyModel, PartGeometry};
-pub use outline::{JointZones, Outlines};
+pub use outline::Outlines;
 pub use part::{LimbClass, PART_COUNT, Part, Side};
 pub use pose::{Facing, MAX_POSITION, Pose};
 pub use projection::{BACKGROUND, BoundaryPixel, PartProjection, Projection, painter_order};

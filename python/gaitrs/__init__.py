@@ -35,7 +35,7 @@ from gaitrs._native import (
     render,
 )
 from gaitrs.edges import edge_map
-from gaitrs.errors import GaitrsError, InvalidInputError
+from gaitrs.errors import GaitrsError, InternalError, InvalidInputError
 from gaitrs.frames import FrameSource, Truncation, open_frames
 from gaitrs.pipeline import TrackOptions, TrackResult, track_video
 from gaitrs.silhouette import SegmentConfig, Segmenter
@@ -49,6 +49,7 @@ __all__ = [
     "Evaluation",
     "FrameSource",
     "GaitrsError",
+    "InternalError",
     "InvalidInputError",
     "Observation",
     "PartScore",

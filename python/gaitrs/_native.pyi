@@ -1,4 +1,11 @@
-"""Type stubs of the native module ``gaitrs._native`` (Rust, PyO3)."""
+"""Type stubs of the native module ``gaitrs._native`` (Rust, PyO3).
+
+Every function and constructor raises ``gaitrs.InvalidInputError`` (a ``ValueError``) for a
+value it cannot use (NaN, infinity, out of its range, an array of the wrong dtype or shape, an
+integer beyond 64 bits), ``TypeError`` for an argument of the wrong type, and
+``gaitrs.InternalError`` (a ``RuntimeError``) for a panic in the Rust code, a bug; never
+pyo3's ``PanicException``. Arrays may have any layout (non-contiguous, negative strides).
+"""
 
 
 import numpy as np
@@ -10,6 +17,8 @@ JOINT_NAMES: tuple[str, ...]
 ankle_r, shoulder_l, elbow_l, shoulder_r, elbow_r."""
 PART_NAMES: tuple[str, ...]
 """The 14 parts; part ``PART_NAMES[i]`` has label ``i + 1`` in a label image."""
+STATURE_RANGE: tuple[float, float]
+"""The smallest and largest stature of a BodyModel, pixels: (8, 20000)."""
 
 class BodyModel:
     """Generic proportions scaled to ``stature`` pixels at the walking plane; radii and lateral
@@ -223,3 +232,7 @@ class _Tracker:
     model: BodyModel | None
     direction: int | None
     evaluations: int
+
+def _panic_for_test(message: str, detached: bool = False) -> None:
+    """Panics in Rust with ``message`` (with the GIL released if ``detached``): raises
+    ``gaitrs.InternalError``. For the test that no panic crosses into Python."""

@@ -28,6 +28,8 @@ DEFAULT_SAMPLES = 41
 a walker who stays on a pixel for less than half of it does not enter its background; 41
 frames at 384×288 hold 14 MB and take at most about 0.4 s (measured on random frames)."""
 
+_FLOAT32_MAX = float(np.finfo(np.float32).max)
+
 _CHUNK = 1 << 18
 """Pixel-channels sorted at once: bounds the working memory of :func:`lmeds` (about 60 MB at
 41 samples) whatever the frame size."""
@@ -46,13 +48,17 @@ def _lmeds_rows(samples: np.ndarray) -> np.ndarray:
 
 def lmeds(samples: np.ndarray) -> np.ndarray:
     """The exact LMedS location along axis 0: ``samples`` is ``n × …`` (n ≥ 1 samples of every
-    pixel, or pixel and channel), finite; the result is float32 of shape ``…``. Of equally
-    short windows the lowest is taken."""
+    pixel, or pixel and channel), integers or finite floats within float32's range (else
+    :class:`gaitrs.InvalidInputError`); the result is float32 of shape ``…``. Of equally short
+    windows the lowest is taken."""
     samples = np.asarray(samples)
     if samples.ndim < 1 or samples.shape[0] < 1:
         raise InvalidInputError("lmeds needs at least one sample")
-    if not np.issubdtype(samples.dtype, np.integer) and not np.all(np.isfinite(samples)):
-        raise InvalidInputError("lmeds samples must be finite")
+    exact = samples.dtype == np.bool_ or np.issubdtype(samples.dtype, np.integer)
+    if not (exact or np.issubdtype(samples.dtype, np.floating)):
+        raise InvalidInputError(f"lmeds samples must be integers or floats; got {samples.dtype}")
+    if not exact and not np.all(np.abs(samples) <= _FLOAT32_MAX):
+        raise InvalidInputError("lmeds samples must be finite numbers within float32's range")
     rows = samples.reshape(samples.shape[0], -1).T
     out = np.empty(rows.shape[0], np.float32)
     for begin in range(0, rows.shape[0], _CHUNK):
@@ -87,6 +93,7 @@ def background_from_frames(images: Sequence[np.ndarray]) -> np.ndarray:
     ``H × W × C``): float32 of that shape."""
     if len(images) == 0:
         raise InvalidInputError("the background needs at least one frame")
-    if any(image.shape != images[0].shape or image.dtype != np.uint8 for image in images):
-        raise InvalidInputError("background frames must all be uint8 and of one shape")
+    if any(not isinstance(image, np.ndarray) or image.shape != images[0].shape or image.dtype != np.uint8
+           for image in images) or images[0].ndim < 2 or images[0].size == 0:
+        raise InvalidInputError("background frames must all be non-empty uint8 numpy arrays of one shape")
     return lmeds(np.stack(images))

@@ -16,6 +16,8 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from gaitrs.errors import InvalidInputError
+
 __all__ = ["Blob", "fill_holes", "select_walker"]
 
 MIN_PIECE = 0.02
@@ -39,8 +41,19 @@ class Blob:
     centroid: tuple[float, float]
 
 
+def _check_mask(mask: np.ndarray) -> None:
+    if not isinstance(mask, np.ndarray) or mask.ndim != 2 or mask.dtype != np.uint8:
+        raise InvalidInputError(f"the mask must be a uint8 H×W numpy array; got {_describe(mask)}")
+
+
+def _describe(value: object) -> str:
+    return f"{value.dtype} {value.shape}" if isinstance(value, np.ndarray) else type(value).__name__
+
+
 def select_walker(mask: np.ndarray, previous: tuple[float, float] | None = None) -> Blob | None:
-    """The walker's blob in a binary mask (uint8, nonzero = changed); ``None`` when empty."""
+    """The walker's blob in a binary mask (uint8 ``H × W``, nonzero = changed); ``None`` when
+    empty. Raises :class:`gaitrs.InvalidInputError` for any other array."""
+    _check_mask(mask)
     left, top, width, height = cv2.boundingRect(mask)
     if width == 0:
         return None
@@ -61,16 +74,17 @@ def select_walker(mask: np.ndarray, previous: tuple[float, float] | None = None)
     keep[main] = True
     chosen = np.flatnonzero(keep)
     walker = np.zeros(mask.shape, np.uint8)
-    for label in chosen:
-        walker[top : top + height, left : left + width] |= cv2.compare(labels, int(label) + 1, cv2.CMP_EQ)
+    walker[top : top + height, left : left + width][np.isin(labels, chosen + 1)] = 255
     weights = areas[chosen]
     centroid = tuple(float(c) for c in (centroids[chosen] * weights[:, None]).sum(axis=0) / weights.sum())
     return Blob(walker, cv2.boundingRect(walker), centroid)
 
 
 def fill_holes(mask: np.ndarray, max_area: float) -> np.ndarray:
-    """``mask`` (uint8, 255 on the blob) with every enclosed background region of at most
-    ``max_area`` pixels filled (8-connected blob, so 4-connected holes)."""
+    """``mask`` (uint8 ``H × W``, 255 on the blob) with every enclosed background region of at
+    most ``max_area`` pixels filled (8-connected blob, so 4-connected holes). Raises
+    :class:`gaitrs.InvalidInputError` for any other array."""
+    _check_mask(mask)
     x, y, w, h = cv2.boundingRect(mask)
     if w == 0:
         return mask

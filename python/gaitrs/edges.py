@@ -23,6 +23,10 @@ kernel's gain is 4), three times what σ = 3 sensor noise gives on average."""
 _CROSS = cv2.getStructuringElement(cv2.MORPH_CROSS, (3, 3))
 
 
+def _describe(value: object) -> str:
+    return f"{value.dtype} {value.shape}" if isinstance(value, np.ndarray) else type(value).__name__
+
+
 def edge_map(mask: np.ndarray, image: np.ndarray | None = None, threshold: float = EDGE_THRESHOLD) -> np.ndarray:
     """The edges of the walker: uint8 ``H × W``, 255 on an edge pixel.
 
@@ -30,12 +34,21 @@ def edge_map(mask: np.ndarray, image: np.ndarray | None = None, threshold: float
         mask: the silhouette, uint8 ``H × W``, nonzero on the walker.
         image: the frame (uint8 ``H × W`` grey or ``H × W × 3`` BGR); ``None`` (ready-made
             silhouettes) gives the silhouette's boundary alone.
-        threshold: the Sobel gradient that counts as edge.
+        threshold: the Sobel gradient that counts as edge, a number ≥ 0.
+
+    Raises:
+        InvalidInputError: a mask or image of another type, dtype, shape or channel count, or
+            a threshold that is NaN or negative.
     """
-    if mask.ndim != 2 or mask.dtype != np.uint8:
-        raise InvalidInputError(f"mask must be uint8 H×W; got {mask.dtype} {mask.shape}")
-    if image is not None and (image.dtype != np.uint8 or image.shape[:2] != mask.shape):
-        raise InvalidInputError(f"image must be uint8 of the mask's size {mask.shape}; got {image.dtype} {image.shape}")
+    if not isinstance(mask, np.ndarray) or mask.ndim != 2 or mask.dtype != np.uint8:
+        raise InvalidInputError(f"mask must be a uint8 H×W numpy array; got {_describe(mask)}")
+    if image is not None and not (
+        isinstance(image, np.ndarray) and image.dtype == np.uint8 and image.shape[:2] == mask.shape
+        and (image.ndim == 2 or (image.ndim == 3 and image.shape[2] in (3, 4)))
+    ):
+        raise InvalidInputError(f"image must be uint8 grey or BGR(A) of the mask's size {mask.shape}; got {_describe(image)}")
+    if not threshold >= 0:  # also refuses NaN
+        raise InvalidInputError(f"the edge threshold must be a number >= 0; got {threshold}")
     edges = np.zeros_like(mask)
     x, y, w, h = cv2.boundingRect(mask)
     if w == 0:

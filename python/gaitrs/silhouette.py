@@ -26,6 +26,7 @@ True
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -39,9 +40,12 @@ from gaitrs.errors import InvalidInputError
 from gaitrs.extraction import unchanged_range
 from gaitrs.frames import FrameSource
 from gaitrs.shadow import ShadowTest
-from gaitrs.threshold import NOISE_MULTIPLE, automatic_threshold
+from gaitrs.threshold import MAX_NOISE_MULTIPLE, NOISE_MULTIPLE, automatic_threshold
 
-__all__ = ["SegmentConfig", "Segmenter"]
+__all__ = ["MAX_KERNEL", "SegmentConfig", "Segmenter"]
+
+MAX_KERNEL = 255
+"""The largest opening or closing kernel, pixels: wider than any walker's limb by far."""
 
 
 @dataclass(frozen=True)
@@ -57,6 +61,8 @@ class SegmentConfig:
         faint_shadow: the test for faint shadows, anywhere on the walker (a soft shadow on
             the wall behind, as in the real indoor video), ``None`` to keep them.
         edge_threshold: the Sobel gradient counted as edge.
+
+    Raises :class:`gaitrs.InvalidInputError` for a setting out of its range (NaN included).
     """
 
     noise_multiple: float = NOISE_MULTIPLE
@@ -69,8 +75,15 @@ class SegmentConfig:
     edge_threshold: float = EDGE_THRESHOLD
 
     def __post_init__(self) -> None:
-        if self.open_size < 0 or self.close_size < 0 or not (0 <= self.max_hole <= 1 and 0 <= self.shadow_band <= 1):
-            raise InvalidInputError(f"bad segmenter settings: {self}")
+        sizes = (self.open_size, self.close_size)
+        if not all(isinstance(size, (int, np.integer)) and 0 <= size <= MAX_KERNEL for size in sizes):
+            raise InvalidInputError(f"open_size and close_size must be whole numbers of pixels, 0 to {MAX_KERNEL}; got {sizes}")
+        if not (0 <= self.max_hole <= 1 and 0 <= self.shadow_band <= 1):
+            raise InvalidInputError(f"max_hole and shadow_band must lie in [0, 1]; got {self.max_hole}, {self.shadow_band}")
+        if not (0 < self.noise_multiple <= MAX_NOISE_MULTIPLE):
+            raise InvalidInputError(f"noise_multiple must lie in (0, {MAX_NOISE_MULTIPLE:g}]; got {self.noise_multiple}")
+        if not (0 <= self.edge_threshold < math.inf):
+            raise InvalidInputError(f"edge_threshold must be a finite number >= 0; got {self.edge_threshold}")
 
 
 def _kernel(size: int) -> np.ndarray | None:
@@ -81,15 +94,24 @@ class Segmenter:
     """Silhouette and edges of a walker against a fixed background.
 
     Args:
-        background: the background, uint8 or float ``H × W × 3`` BGR (rounded to grey levels).
-        threshold: ``T`` on the extraction function ``f``.
+        background: the background, uint8 or float ``H × W × 3`` BGR (rounded to grey levels,
+            clipped to 0 … 255), at least 1 × 1.
+        threshold: ``T`` on the extraction function ``f``, a number ≥ 0.
         config: the other settings.
+
+    Raises :class:`gaitrs.InvalidInputError` for a background of another shape, dtype (not a
+    real number) or with NaN or infinity, and for a NaN or negative threshold; calling it on a
+    frame other than uint8 of the background's shape raises it too.
     """
 
     def __init__(self, background: np.ndarray, threshold: float, config: SegmentConfig = SegmentConfig()) -> None:
         background = np.asarray(background)
-        if background.ndim != 3 or background.shape[2] != 3 or not np.all(np.isfinite(background)):
-            raise InvalidInputError(f"the background must be a finite H×W×3 BGR image; got {background.shape}")
+        real = np.issubdtype(background.dtype, np.integer) or np.issubdtype(background.dtype, np.floating)
+        if not (real and background.ndim == 3 and background.shape[2] == 3 and background.size
+                and np.all(np.isfinite(background))):
+            raise InvalidInputError(
+                f"the background must be a finite, non-empty H×W×3 BGR image; got {background.dtype} {background.shape}"
+            )
         self.background = np.clip(np.rint(background), 0, 255).astype(np.uint8)
         self.threshold, self.config = float(threshold), config
         low, high = unchanged_range(threshold)
@@ -117,8 +139,9 @@ class Segmenter:
 
     def changed(self, frame: np.ndarray) -> np.ndarray:
         """Step 1: uint8 ``H × W``, 255 where ``f(a, b) > T`` in some channel."""
-        if frame.shape != self.background.shape or frame.dtype != np.uint8:
-            raise InvalidInputError(f"frame must be uint8 {self.background.shape}; got {frame.dtype} {frame.shape}")
+        if not isinstance(frame, np.ndarray) or frame.shape != self.background.shape or frame.dtype != np.uint8:
+            got = f"{frame.dtype} {frame.shape}" if isinstance(frame, np.ndarray) else type(frame).__name__
+            raise InvalidInputError(f"frame must be a uint8 numpy array {self.background.shape}; got {got}")
         return cv2.bitwise_not(cv2.inRange(frame, self._low, self._high))
 
     def clean(self, changed: np.ndarray) -> np.ndarray:

@@ -26,10 +26,13 @@ import numpy as np
 from gaitrs.errors import InvalidInputError
 from gaitrs.extraction import extraction, extraction_image
 
-__all__ = ["MIN_THRESHOLD", "NOISE_MULTIPLE", "automatic_threshold", "noise_level"]
+__all__ = ["MAX_NOISE_MULTIPLE", "MIN_THRESHOLD", "NOISE_MULTIPLE", "automatic_threshold", "noise_level"]
 
 NOISE_MULTIPLE = 3.0
 """How many typical noise deviations a change must exceed to count (see the module doc)."""
+
+MAX_NOISE_MULTIPLE = 1000.0
+"""The largest multiple accepted: far past it ``T`` exceeds every value ``f`` takes (``f < 1``)."""
 
 MIN_THRESHOLD = float(extraction(131, 128))
 """The threshold never goes below a change of 3 grey levels at mid-grey, so a noiseless video
@@ -53,6 +56,6 @@ def noise_level(images: Sequence[np.ndarray], background: np.ndarray) -> float:
 
 def automatic_threshold(images: Sequence[np.ndarray], background: np.ndarray, multiple: float = NOISE_MULTIPLE) -> float:
     """``T = max(MIN_THRESHOLD, multiple² · noise_level(images, background))``."""
-    if not (np.isfinite(multiple) and multiple > 0):
-        raise InvalidInputError(f"the noise multiple must be positive; got {multiple}")
+    if not (0 < multiple <= MAX_NOISE_MULTIPLE):
+        raise InvalidInputError(f"the noise multiple must lie in (0, {MAX_NOISE_MULTIPLE:g}]; got {multiple}")
     return max(MIN_THRESHOLD, multiple**2 * noise_level(images, background))

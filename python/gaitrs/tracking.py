@@ -16,7 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from gaitrs import key_poses
-from gaitrs._native import BodyModel, Camera, Observation, Pose, TrackConfig, _Tracker, fit_width
+from gaitrs._native import STATURE_RANGE, BodyModel, Camera, Observation, Pose, TrackConfig, _Tracker, fit_width
+from gaitrs.errors import InvalidInputError
 
 __all__ = ["STATURE_FRAMES", "TrackedFrame", "Tracker", "fit_build", "silhouette_height"]
 
@@ -33,11 +34,29 @@ frames): within 0.046 of the true width after one round, within 0.021 after two.
 
 def silhouette_height(mask: np.ndarray) -> int | None:
     """Rows from the silhouette's top to its bottom, ``None`` when it is empty or touches the
-    image's top or bottom edge (a person partly out of view)."""
-    rows = np.flatnonzero(np.asarray(mask).any(axis=1))
+    image's top or bottom edge (a person partly out of view). ``mask`` is 2-D."""
+    mask = np.asarray(mask)
+    if mask.ndim != 2:
+        raise InvalidInputError(f"a mask is 2-D (height, width); got shape {mask.shape}")
+    rows = np.flatnonzero(mask.any(axis=1))
     if rows.size == 0 or rows[0] == 0 or rows[-1] == mask.shape[0] - 1:
         return None
     return int(rows[-1] - rows[0] + 1)
+
+
+def _frame(item: object) -> tuple[np.ndarray, np.ndarray]:
+    """``item`` as a (mask, edges) pair of uint8 ``H × W`` numpy arrays of one shape, or
+    :class:`gaitrs.InvalidInputError` saying what it is instead."""
+    pair = tuple(item) if isinstance(item, (tuple, list, np.ndarray)) else None
+    if pair is None or len(pair) != 2:
+        raise InvalidInputError(f"a frame is a (mask, edges) pair of uint8 H×W arrays; got {type(item).__name__}")
+    for name, image in zip(("mask", "edges"), pair):
+        if not isinstance(image, np.ndarray) or image.ndim != 2 or image.dtype != np.uint8:
+            got = f"{image.dtype} {image.shape}" if isinstance(image, np.ndarray) else type(image).__name__
+            raise InvalidInputError(f"{name} must be a 2-D uint8 numpy array (height, width); got {got}")
+    if pair[0].shape != pair[1].shape:
+        raise InvalidInputError(f"mask is {pair[0].shape} (height, width) but edges is {pair[1].shape}")
+    return pair
 
 
 @dataclass(frozen=True)
@@ -72,7 +91,16 @@ class Tracker:
         self._native = _Tracker(self._key_poses, model, camera, config)
 
     def step(self, mask: np.ndarray, edges: np.ndarray) -> Pose | None:
-        """Track one frame; the pose, or ``None`` when no person is seen."""
+        """Track one frame; the pose, or ``None`` when no person is seen (or, with no model
+        given, while the silhouette is under ``STATURE_RANGE[0]`` = 8 rows, too short for a
+        body model).
+
+        Any layout is taken (non-contiguous, negative strides). Raises
+        :class:`gaitrs.InvalidInputError` when ``mask`` or ``edges`` is not a 2-D uint8 numpy
+        array, when they differ in shape, or when the frame's size is not the camera's (the
+        first frame's, without a camera given); :class:`gaitrs.InternalError` for a bug, after
+        which the tracker starts afresh on the next frame. A pose holds only finite numbers.
+        """
         return self._native.step(mask, edges)
 
     @property
@@ -107,8 +135,11 @@ class Tracker:
         stature is their median silhouette height, the build (width factor) the one whose
         projections at the poses tracked there overlap the silhouettes best
         (:func:`fit_build`); then every frame is tracked with that model from the first.
+
+        Raises :class:`gaitrs.InvalidInputError` at an item that is not a (mask, edges) pair of
+        uint8 ``H × W`` arrays of the first frame's size.
         """
-        frames = iter(frames)
+        frames = map(_frame, frames)
         first: list[tuple[np.ndarray, np.ndarray]] = []
         if self._native.model is None:
             first = list(itertools.islice(frames, STATURE_FRAMES))
@@ -126,8 +157,11 @@ def fit_build(
     """The walker's body model from a few frames of (mask, edges): the stature is the median
     silhouette height over the frames that show the whole person; the width factor is fitted
     (:func:`gaitrs.fit_width`) to the poses a tracker with the generic build finds in them.
-    ``None`` when no frame shows the whole person."""
-    heights = [h for mask, _ in frames if (h := silhouette_height(mask)) is not None]
+    ``None`` when no frame shows the whole person at least ``STATURE_RANGE[0]`` pixels tall.
+    Raises :class:`gaitrs.InvalidInputError` for a frame that is not a (mask, edges) pair of
+    uint8 ``H × W`` arrays."""
+    frames = [_frame(frame) for frame in frames]
+    heights = [h for mask, _ in frames if (h := silhouette_height(mask)) is not None and h >= STATURE_RANGE[0]]
     if not heights:
         return None
     model = BodyModel(float(np.median(heights)))

@@ -35,7 +35,8 @@ impl Camera {
     /// A camera with a "normal" lens (focal length equal to the image diagonal, a 53° diagonal
     /// field of view) and the principal point at the image centre.
     pub fn new(width: usize, height: usize) -> Result<Camera, BodyError> {
-        let diagonal = ((width * width + height * height) as f64).sqrt();
+        let (w, h) = (width as f64, height as f64);
+        let diagonal = (w * w + h * h).sqrt(); // in f64: no overflow for any usize
         let (cx, cy) = ((width as f64 - 1.0) / 2.0, (height as f64 - 1.0) / 2.0);
         Camera::with_intrinsics(width, height, diagonal, cx, cy)
     }

@@ -36,13 +36,13 @@ mod projection;
 pub mod proportions;
 pub mod raster;
 
-pub use camera::Camera;
+pub use camera::{Camera, MAX_IMAGE_SIDE};
 pub use cone::ProjectedCone;
 pub use error::BodyError;
 pub use joint::{JOINT_COUNT, Joint};
 pub use kinematics::Skeleton;
 pub use landmarks::{Landmarks, SideLandmarks, segment_phi};
-pub use model::{BodyModel, PartGeometry};
+pub use model::{BodyModel, PartGeometry, STATURE_RANGE, WIDTH_RANGE};
 pub use outline::{JointZones, Outlines};
 pub use part::{LimbClass, PART_COUNT, Part, Side};
 pub use pose::{Facing, MAX_POSITION, Pose};

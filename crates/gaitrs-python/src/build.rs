@@ -4,8 +4,9 @@ use gaitrs_body::{Camera, Facing};
 use gaitrs_track::build::fit_width as fit;
 use pyo3::prelude::*;
 
-use crate::errors::{body_error, invalid};
+use crate::errors::{body_error, detach, invalid};
 use crate::evaluate::PyObservation;
+use crate::int::Int;
 use crate::model::PyCamera;
 use crate::pose::PyPose;
 
@@ -18,7 +19,7 @@ pub fn fit_width(
     py: Python<'_>,
     observations: Vec<PyRef<'_, PyObservation>>,
     poses: Vec<PyRef<'_, PyPose>>,
-    directions: Vec<i64>,
+    directions: Vec<Int>,
     stature: f64,
     camera: Option<&PyCamera>,
 ) -> PyResult<Option<f64>> {
@@ -46,10 +47,10 @@ pub fn fit_width(
         Some(camera) => camera.inner,
         None => Camera::new(size.0, size.1).map_err(body_error)?,
     };
-    let facings = directions.iter().map(|&d| Facing::from_direction(d)).collect::<Result<Vec<_>, _>>();
+    let facings = directions.iter().map(|&Int(d)| Facing::from_direction(d)).collect::<Result<Vec<_>, _>>();
     let facings = facings.map_err(body_error)?;
     let frames: Vec<_> =
         observations.iter().zip(&poses).zip(facings).map(|((o, p), f)| (&o.inner, p.inner, f)).collect();
     let config = first.config;
-    py.detach(|| fit(stature, &camera, &frames, config)).map_err(body_error)
+    detach(py, || fit(stature, &camera, &frames, config))?.map_err(body_error)
 }

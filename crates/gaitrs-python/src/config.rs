@@ -6,6 +6,12 @@ use pyo3::types::{PyDict, PyTuple};
 
 use crate::errors::invalid;
 use crate::evaluate::{PyPefConfig, keyword_constructor};
+use crate::int::Int;
+
+/// A whole-number field: `default` when not given, else `value` checked against its range.
+fn count(name: &'static str, value: Option<Int>, default: u32) -> PyResult<u32> {
+    value.map_or(Ok(default), |Int(v)| TrackConfig::count(name, v).map_err(|e| invalid(e.to_string())))
+}
 
 /// The tracker's constants: the search radius r (px), Algorithm 1's γ, ε (degrees), δ and K,
 /// the joints' polish (first step in degrees, rounds), whether the far arm follows the
@@ -27,39 +33,39 @@ impl PyTrackConfig {
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
-        search_radius: Option<u32>,
+        search_radius: Option<Int>,
         gamma: Option<f64>,
         epsilon: Option<f64>,
         delta: Option<f64>,
-        max_iterations: Option<u32>,
+        max_iterations: Option<Int>,
         polish_step: Option<f64>,
-        polish_rounds: Option<u32>,
+        polish_rounds: Option<Int>,
         mirror_far_arm: Option<bool>,
-        passes: Option<u32>,
-        arm_passes: Option<u32>,
+        passes: Option<Int>,
+        arm_passes: Option<Int>,
         failure_score: Option<f64>,
         failure_ratio: Option<f64>,
-        particles: Option<u32>,
-        particle_layers: Option<u32>,
+        particles: Option<Int>,
+        particle_layers: Option<Int>,
         particle_spread: Option<f64>,
         pef: Option<&PyPefConfig>,
     ) -> PyResult<Self> {
         let d = TrackConfig::default();
         let inner = TrackConfig {
-            search_radius: search_radius.unwrap_or(d.search_radius),
+            search_radius: count("search_radius", search_radius, d.search_radius)?,
             gamma: gamma.unwrap_or(d.gamma),
             epsilon: epsilon.unwrap_or(d.epsilon),
             delta: delta.unwrap_or(d.delta),
-            max_iterations: max_iterations.unwrap_or(d.max_iterations),
+            max_iterations: count("max_iterations", max_iterations, d.max_iterations)?,
             polish_step: polish_step.unwrap_or(d.polish_step),
-            polish_rounds: polish_rounds.unwrap_or(d.polish_rounds),
+            polish_rounds: count("polish_rounds", polish_rounds, d.polish_rounds)?,
             mirror_far_arm: mirror_far_arm.unwrap_or(d.mirror_far_arm),
-            passes: passes.unwrap_or(d.passes),
-            arm_passes: arm_passes.unwrap_or(d.arm_passes),
+            passes: count("passes", passes, d.passes)?,
+            arm_passes: count("arm_passes", arm_passes, d.arm_passes)?,
             failure_score: failure_score.unwrap_or(d.failure_score),
             failure_ratio: failure_ratio.unwrap_or(d.failure_ratio),
-            particles: particles.unwrap_or(d.particles),
-            particle_layers: particle_layers.unwrap_or(d.particle_layers),
+            particles: count("particles", particles, d.particles)?,
+            particle_layers: count("particle_layers", particle_layers, d.particle_layers)?,
             particle_spread: particle_spread.unwrap_or(d.particle_spread),
             pef: pef.map_or(d.pef, |p| p.inner),
         };

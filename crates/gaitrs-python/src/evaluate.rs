@@ -5,8 +5,9 @@ use gaitrs_pef::{Evaluator, Observation, PefConfig, Score};
 use pyo3::prelude::*;
 use pyo3::types::{IntoPyDict, PyDict, PyTuple};
 
-use crate::errors::{body_error, invalid, pef_error};
+use crate::errors::{body_error, detach, guard, invalid, pef_error};
 use crate::image::Image;
+use crate::int::Int;
 use crate::model::{PyBodyModel, PyCamera};
 use crate::pose::PyPose;
 
@@ -247,8 +248,8 @@ impl PyObservation {
             return Err(invalid(format!("mask is {shape:?} (height, width) but edges is {other:?}")));
         }
         let (height, width) = shape;
-        let inner =
-            Observation::new(&mask.pixels(), &edges.pixels(), width, height, config.mu).map_err(pef_error)?;
+        let (mask, edges) = (mask.pixels(), edges.pixels());
+        let inner = guard(|| Observation::new(&mask, &edges, width, height, config.mu).map_err(pef_error))?;
         Ok(PyObservation { inner, config })
     }
 
@@ -265,16 +266,16 @@ impl PyObservation {
     }
 
     /// The PEF of `model` at `pose`, facing `direction`, seen by `camera`.
-    #[pyo3(signature = (pose, model, camera, direction = 1))]
+    #[pyo3(signature = (pose, model, camera, direction = Int(1)))]
     fn evaluate(
         &self,
         py: Python<'_>,
         pose: &PyPose,
         model: &PyBodyModel,
         camera: &PyCamera,
-        direction: i64,
+        direction: Int,
     ) -> PyResult<PyEvaluation> {
-        let facing = Facing::from_direction(direction).map_err(body_error)?;
+        let facing = Facing::from_direction(direction.0).map_err(body_error)?;
         let camera = camera.inner;
         let frame = (self.inner.width(), self.inner.height());
         if frame != (camera.width(), camera.height()) {
@@ -284,10 +285,10 @@ impl PyObservation {
             )));
         }
         let (pose, model) = (pose.inner, &model.inner);
-        let evaluation = py.detach(|| {
+        let evaluation = detach(py, || {
             let projection = Projection::render(model, &pose, &camera, facing);
             Evaluator::new(self.config).map(|mut evaluator| evaluator.evaluate(&self.inner, &projection))
-        });
+        })?;
         let evaluation = evaluation.map_err(pef_error)?;
         let parts = PyDict::new(py);
         for part in Part::ALL {
@@ -299,7 +300,7 @@ impl PyObservation {
 
 /// The PEF of `model` at `pose` against one frame's `mask` and `edges` (uint8 `H × W`).
 #[pyfunction]
-#[pyo3(signature = (mask, edges, pose, model, camera, direction = 1, config = None))]
+#[pyo3(signature = (mask, edges, pose, model, camera, direction = Int(1), config = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn evaluate(
     py: Python<'_>,
@@ -308,7 +309,7 @@ pub fn evaluate(
     pose: &PyPose,
     model: &PyBodyModel,
     camera: &PyCamera,
-    direction: i64,
+    direction: Int,
     config: Option<&PyPefConfig>,
 ) -> PyResult<PyEvaluation> {
     PyObservation::new(mask, edges, config)?.evaluate(py, pose, model, camera, direction)

@@ -8,6 +8,7 @@ mod config;
 mod errors;
 mod evaluate;
 mod image;
+mod int;
 mod model;
 mod pose;
 mod render;
@@ -16,9 +17,11 @@ mod track;
 /// The private native module under the `gaitrs` package.
 #[pymodule]
 fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
+    errors::install_panic_hook();
     module.add("__version__", env!("CARGO_PKG_VERSION"))?;
     module.add("JOINT_NAMES", gaitrs_body::Joint::ALL.map(|joint| joint.name()))?;
     module.add("PART_NAMES", gaitrs_body::Part::ALL.map(|part| part.name()))?;
+    module.add("STATURE_RANGE", gaitrs_body::STATURE_RANGE)?;
     module.add_class::<model::PyBodyModel>()?;
     module.add_class::<model::PyCamera>()?;
     module.add_class::<pose::PyPose>()?;
@@ -33,5 +36,6 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(render::render, module)?)?;
     module.add_function(wrap_pyfunction!(render::landmarks, module)?)?;
     module.add_function(wrap_pyfunction!(render::place_on_floor, module)?)?;
+    module.add_function(wrap_pyfunction!(errors::_panic_for_test, module)?)?;
     Ok(())
 }

@@ -1,10 +1,11 @@
 //! `BodyModel` and `Camera`.
 
-use gaitrs_body::{BodyModel, Camera};
+use gaitrs_body::{BodyError, BodyModel, Camera, MAX_IMAGE_SIDE};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::errors::body_error;
+use crate::errors::{body_error, guard};
+use crate::int::Int;
 
 /// A person-specific body model: generic proportions scaled to `stature` pixels (top of head
 /// to sole, standing, at the walking plane) with radii and lateral offsets times `width`.
@@ -19,7 +20,7 @@ impl PyBodyModel {
     #[new]
     #[pyo3(signature = (stature, width = 1.0))]
     fn new(stature: f64, width: f64) -> PyResult<Self> {
-        Ok(PyBodyModel { inner: BodyModel::new(stature, width).map_err(body_error)? })
+        guard(|| Ok(PyBodyModel { inner: BodyModel::new(stature, width).map_err(body_error)? }))
     }
 
     /// Stature in pixels at the walking plane.
@@ -44,6 +45,13 @@ impl PyBodyModel {
     }
 }
 
+/// An image side, 1 to `MAX_IMAGE_SIDE` pixels, or the error naming the value given.
+fn side(name: &'static str, Int(value): Int) -> PyResult<usize> {
+    usize::try_from(value).ok().filter(|v| (1..=MAX_IMAGE_SIDE).contains(v)).ok_or_else(|| {
+        body_error(BodyError::OutOfRange { name, value: value as f64, min: 1.0, max: MAX_IMAGE_SIDE as f64 })
+    })
+}
+
 /// A pinhole camera: image size in pixels, focal length in pixels (default: the image
 /// diagonal, a normal lens) and principal point (default: the image centre).
 #[pyclass(name = "Camera", module = "gaitrs", frozen, eq)]
@@ -56,19 +64,15 @@ pub struct PyCamera {
 impl PyCamera {
     #[new]
     #[pyo3(signature = (width, height, focal = None, cx = None, cy = None))]
-    fn new(width: i64, height: i64, focal: Option<f64>, cx: Option<f64>, cy: Option<f64>) -> PyResult<Self> {
-        let side = |value: i64| usize::try_from(value).unwrap_or(0);
-        let default = Camera::new(side(width), side(height)).map_err(body_error)?;
-        let (dx, dy) = default.principal_point();
-        let inner = Camera::with_intrinsics(
-            default.width(),
-            default.height(),
-            focal.unwrap_or(default.focal()),
-            cx.unwrap_or(dx),
-            cy.unwrap_or(dy),
-        )
-        .map_err(body_error)?;
-        Ok(PyCamera { inner })
+    fn new(width: Int, height: Int, focal: Option<f64>, cx: Option<f64>, cy: Option<f64>) -> PyResult<Self> {
+        let (width, height) = (side("width", width)?, side("height", height)?);
+        guard(|| {
+            let default = Camera::new(width, height).map_err(body_error)?;
+            let (dx, dy) = default.principal_point();
+            let (focal, cx, cy) = (focal.unwrap_or(default.focal()), cx.unwrap_or(dx), cy.unwrap_or(dy));
+            let inner = Camera::with_intrinsics(width, height, focal, cx, cy).map_err(body_error)?;
+            Ok(PyCamera { inner })
+        })
     }
 
     /// Image width in pixels.

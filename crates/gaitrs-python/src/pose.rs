@@ -4,7 +4,7 @@ use gaitrs_body::{JOINT_COUNT, Joint, Pose};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 
-use crate::errors::body_error;
+use crate::errors::{body_error, guard};
 
 /// A pose in the contract of method.md §7: the pelvis centre `(x, y)` in image pixels and
 /// ten sagittal joint angles in degrees (hip, knee, ankle, shoulder, elbow; `_l`/`_r` the
@@ -18,7 +18,7 @@ pub struct PyPose {
 impl PyPose {
     /// A validated pose.
     pub fn checked(inner: Pose) -> PyResult<PyPose> {
-        inner.validate().map_err(body_error)?;
+        guard(|| inner.validate().map_err(body_error))?;
         Ok(PyPose { inner })
     }
 }

@@ -5,7 +5,8 @@ use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::errors::body_error;
+use crate::errors::{body_error, detach, guard};
+use crate::int::Int;
 use crate::model::{PyBodyModel, PyCamera};
 use crate::pose::PyPose;
 
@@ -16,21 +17,21 @@ type Image<'py> = Bound<'py, PyArray2<u8>>;
 /// left). Returns `(mask, labels)`, both uint8 `height × width`: mask 255 on the body, labels
 /// 0 for background and `i + 1` for part `PART_NAMES[i]`, far limbs hidden behind nearer parts.
 #[pyfunction]
-#[pyo3(signature = (model, pose, camera, direction = 1))]
+#[pyo3(signature = (model, pose, camera, direction = Int(1)))]
 pub fn render<'py>(
     py: Python<'py>,
     model: &PyBodyModel,
     pose: &PyPose,
     camera: &PyCamera,
-    direction: i64,
+    direction: Int,
 ) -> PyResult<(Image<'py>, Image<'py>)> {
-    let facing = Facing::from_direction(direction).map_err(body_error)?;
+    let facing = Facing::from_direction(direction.0).map_err(body_error)?;
     let (model, pose, camera) = (&model.inner, &pose.inner, &camera.inner);
-    let (mask, labels) = py.detach(|| {
+    let (mask, labels) = detach(py, || {
         let labels = Projection::render(model, pose, camera, facing).labels();
         let mask = labels.iter().map(|&label| if label == BACKGROUND { 0 } else { 255 }).collect();
         (mask, labels)
-    });
+    })?;
     let shape = [camera.height(), camera.width()];
     let image = |data: Vec<u8>| PyArray1::from_vec(py, data).reshape(shape);
     Ok((image(mask)?, image(labels)?))
@@ -40,16 +41,16 @@ pub fn render<'py>(
 /// `hip_l`, `knee_l`, `ankle_l`, `heel_l`, `toe_l`, `shoulder_l`, `elbow_l`, `wrist_l` and the
 /// same with `_r`.
 #[pyfunction]
-#[pyo3(signature = (model, pose, camera, direction = 1))]
+#[pyo3(signature = (model, pose, camera, direction = Int(1)))]
 pub fn landmarks<'py>(
     py: Python<'py>,
     model: &PyBodyModel,
     pose: &PyPose,
     camera: &PyCamera,
-    direction: i64,
+    direction: Int,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let facing = Facing::from_direction(direction).map_err(body_error)?;
-    let points = Landmarks::of_pose(&model.inner, &pose.inner, &camera.inner, facing);
+    let facing = Facing::from_direction(direction.0).map_err(body_error)?;
+    let points = guard(|| Ok(Landmarks::of_pose(&model.inner, &pose.inner, &camera.inner, facing)))?;
     let dict = PyDict::new(py);
     for (suffix, side) in [("l", &points.left), ("r", &points.right)] {
         for (name, point) in named(side) {
@@ -84,6 +85,6 @@ pub fn place_on_floor(
     floor_row: f64,
 ) -> PyResult<PyPose> {
     let mut placed = pose.inner;
-    placed.y = floor::pose_y_on_floor(&model.inner, &pose.inner, &camera.inner, floor_row);
+    placed.y = guard(|| Ok(floor::pose_y_on_floor(&model.inner, &pose.inner, &camera.inner, floor_row)))?;
     PyPose::checked(placed)
 }

@@ -1,13 +1,13 @@
 //! `Tracker`: the hierarchical search frame by frame, from Python.
 
-use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Pose};
+use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Pose, STATURE_RANGE};
 use gaitrs_pef::Observation;
 use gaitrs_track::{History, Rhythm, Status, TrackConfig, Tracker};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 use crate::config::PyTrackConfig;
-use crate::errors::{body_error, invalid, pef_error};
+use crate::errors::{body_error, detach, guard, invalid, pef_error};
 use crate::image::Image;
 use crate::model::{PyBodyModel, PyCamera};
 use crate::pose::PyPose;
@@ -82,7 +82,10 @@ impl PyTracker {
         })
     }
 
-    /// Tracks one frame; returns its `Pose`, or `None` when no person is seen.
+    /// Tracks one frame; returns its `Pose`, or `None` when no person is seen (before the first
+    /// pose without a model given, also while the silhouette is too short for any body model,
+    /// under `STATURE_RANGE[0]` rows). An `InternalError` (a bug) leaves the tracker to start
+    /// afresh on the next frame.
     fn step(
         &mut self,
         py: Python<'_>,
@@ -110,13 +113,17 @@ impl PyTracker {
         self.camera = Some(camera);
         let (tracker, key_poses, model, config) =
             (&mut self.tracker, &self.key_poses, &mut self.model, self.config);
-        let result = py.detach(move || -> Result<_, String> {
+        let result = detach(py, move || -> Result<_, String> {
             let observation = Observation::new(&mask, &edges, width, height, config.pef.mu)
                 .map_err(|e| pef_error(e).to_string())?;
             if tracker.is_none() {
                 let Some((top, bottom)) = observation.foreground_rows() else { return Ok(None) };
+                let height = (bottom - top + 1) as f64;
+                if model.is_none() && height < STATURE_RANGE.0 {
+                    return Ok(None); // too short for any body model: no person yet
+                }
                 if model.is_none() {
-                    *model = Some(BodyModel::new((bottom - top + 1) as f64, 1.0).map_err(|e| e.to_string())?);
+                    *model = Some(BodyModel::new(height, 1.0).map_err(|e| e.to_string())?);
                 }
                 let model = model.clone().expect("set above");
                 *tracker =
@@ -124,7 +131,14 @@ impl PyTracker {
             }
             Ok(Some(tracker.as_mut().expect("set above").step(&observation)))
         });
-        let step = result.map_err(invalid)?;
+        let step = match result {
+            Ok(step) => step.map_err(invalid)?,
+            Err(panicked) => {
+                // The tracker may be half-way through a frame: start afresh on the next one.
+                (self.tracker, self.status, self.score) = (None, "not started", None);
+                return Err(panicked);
+            }
+        };
         let Some(step) = step else {
             (self.status, self.score) = ("no person", None);
             return Ok(None);
@@ -196,21 +210,29 @@ impl PyTracker {
 
     fn __setstate__(&mut self, state: State) -> PyResult<()> {
         let (status, score, facing, history, rhythm) = state;
-        self.status = STATUSES
+        let status = STATUSES
             .into_iter()
             .find(|known| *known == status)
             .ok_or_else(|| invalid(format!("unknown tracker status {status:?}")))?;
-        self.score = score;
+        if let Some(score) = score.filter(|s| !s.is_finite()) {
+            return Err(invalid(format!("a pickled tracker's score must be finite, got {score}")));
+        }
+        let mut restored = None;
         if let (Some(direction), Some(model), Some(camera)) = (facing, self.model.clone(), self.camera) {
             let facing = Facing::from_direction(direction).map_err(body_error)?;
             let history = history
                 .map(|(pose, before, centroid)| -> PyResult<History> {
+                    if !(centroid.0.is_finite() && centroid.1.is_finite()) {
+                        return Err(invalid(format!("a pickled centroid must be finite, got {centroid:?}")));
+                    }
                     let before = before.as_deref().map(from_fields).transpose()?;
                     Ok(History { pose: from_fields(&pose)?, before, centroid })
                 })
                 .transpose()?;
-            let mut tracker = Tracker::new(model, &camera, self.config, self.key_poses.clone())
-                .map_err(|e| invalid(e.to_string()))?;
+            let mut tracker = guard(|| {
+                Tracker::new(model, &camera, self.config, self.key_poses.clone())
+                    .map_err(|e| invalid(e.to_string()))
+            })?;
             let frames = rhythm
                 .iter()
                 .map(|fields| match fields.split_last() {
@@ -218,8 +240,13 @@ impl PyTracker {
                     _ => Err(invalid("a pickled rhythm frame is [x, y, ten angles, S]".to_string())),
                 })
                 .collect::<PyResult<Vec<_>>>()?;
-            tracker.restore(facing, history, Rhythm::from_frames(facing, frames));
-            self.tracker = Some(tracker);
+            guard(|| Ok(tracker.restore(facing, history, Rhythm::from_frames(facing, frames))))?;
+            restored = Some(tracker);
+        }
+        // All checked: only now is the state replaced, so a refused one leaves the tracker as it was.
+        (self.status, self.score) = (status, score);
+        if restored.is_some() {
+            self.tracker = restored;
         }
         Ok(())
     }

@@ -98,9 +98,10 @@ impl BoundaryMatch {
         self.pixels += probes.len();
     }
 
-    /// `E_b`, Eq. (2): the mean error in pixels; μ when there is no boundary pixel at all.
+    /// `E_b`, Eq. (2): the mean error in pixels; μ when there is no boundary pixel at all. At
+    /// most μ, also where summing many errors of μ rounds up.
     pub fn error(&self, config: &PefConfig) -> f64 {
-        if self.pixels == 0 { config.mu } else { self.error_sum / self.pixels as f64 }
+        if self.pixels == 0 { config.mu } else { (self.error_sum / self.pixels as f64).min(config.mu) }
     }
 
     /// `F_b`, Eq. (4): the mean clipped spring, pixels, image axes.

@@ -36,12 +36,13 @@ pub struct Score {
 }
 
 impl Score {
-    /// Combines the two matches with weight `alpha` on the region.
+    /// Combines the two matches with weight `alpha` on the region. `S` is kept to [0, 1]: a
+    /// weighted mean of two numbers in it can round a little past 1 (found by `tests/fuzz.rs`).
     pub fn combine(boundary: &BoundaryMatch, region: &RegionMatch, alpha: f64, config: &PefConfig) -> Score {
         let (boundary_error, region_error) = (boundary.error(config), region.error());
         let (boundary_force, region_force) = (boundary.force(), region.force());
         Score {
-            score: (1.0 - alpha) * boundary_error / config.mu + alpha * region_error,
+            score: ((1.0 - alpha) * boundary_error / config.mu + alpha * region_error).clamp(0.0, 1.0),
             boundary_error,
             region_error,
             force: boundary_force * (1.0 - alpha) + region_force * alpha,

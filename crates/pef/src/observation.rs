@@ -14,6 +14,7 @@
 //! Both are kept only where they can be nonzero: the sums over the foreground's bounding box,
 //! the step maps over the edges' bounding box grown by the search range.
 
+use crate::config::MAX_MU;
 use crate::direction::Direction;
 use crate::error::PefError;
 
@@ -76,7 +77,8 @@ pub struct Observation {
 
 impl Observation {
     /// Prepares a frame: `mask` and `edges` are row-major `height × width`, nonzero meaning
-    /// foreground and edge. Edges are searched for up to `max_distance` pixels away (the PEF's μ).
+    /// foreground and edge. Edges are searched for up to `max_distance` pixels away (the PEF's μ;
+    /// taken to 1 … 126, a NaN is an error).
     pub fn new(
         mask: &[u8],
         edges: &[u8],
@@ -91,6 +93,9 @@ impl Observation {
             if image.len() != width * height {
                 return Err(PefError::SizeMismatch { name, len: image.len(), width, height });
             }
+        }
+        if max_distance.is_nan() {
+            return Err(PefError::BadConfig { name: "mu", value: max_distance, min: 1.0, max: MAX_MU });
         }
         let max_steps = max_distance.ceil().clamp(1.0, f64::from(NONE / 2 - 1));
         let max_half_steps = 2 * max_steps as u8;

@@ -106,6 +106,18 @@ impl Default for TrackConfig {
     }
 }
 
+/// The valid range of each whole-number field, in one place for [`TrackConfig::validate`] and
+/// [`TrackConfig::count`].
+const COUNT_RANGES: [(&str, u32, u32); 7] = [
+    ("search_radius", 0, 50),
+    ("max_iterations", 0, 1000),
+    ("polish_rounds", 0, 20),
+    ("passes", 1, 20),
+    ("arm_passes", 0, 20),
+    ("particles", 0, 100_000),
+    ("particle_layers", 1, 50),
+];
+
 impl TrackConfig {
     /// Checks every field lies in its valid range.
     pub fn validate(&self) -> Result<(), ConfigError> {
@@ -116,20 +128,62 @@ impl TrackConfig {
                 Err(ConfigError { name, value, min, max })
             }
         };
-        check("search_radius", f64::from(self.search_radius), 0.0, 50.0)?;
+        let counts = [
+            self.search_radius,
+            self.max_iterations,
+            self.polish_rounds,
+            self.passes,
+            self.arm_passes,
+            self.particles,
+            self.particle_layers,
+        ];
+        for ((name, min, max), value) in COUNT_RANGES.into_iter().zip(counts) {
+            check(name, f64::from(value), f64::from(min), f64::from(max))?;
+        }
         check("gamma", self.gamma, 0.0, 10.0)?;
         check("epsilon", self.epsilon, 0.0, 10.0)?;
         check("delta", self.delta, 0.0, 1.0)?;
-        check("max_iterations", f64::from(self.max_iterations), 0.0, 1000.0)?;
         check("polish_step", self.polish_step, 0.0, 45.0)?;
-        check("polish_rounds", f64::from(self.polish_rounds), 0.0, 20.0)?;
-        check("passes", f64::from(self.passes), 1.0, 20.0)?;
-        check("arm_passes", f64::from(self.arm_passes), 0.0, 20.0)?;
         check("failure_score", self.failure_score, 0.0, 1.0)?;
         check("failure_ratio", self.failure_ratio, 0.0, 100.0)?;
-        check("particles", f64::from(self.particles), 0.0, 100_000.0)?;
-        check("particle_layers", f64::from(self.particle_layers), 1.0, 50.0)?;
         check("particle_spread", self.particle_spread, 0.0, 90.0)?;
         self.pef.validate().map_err(|_| ConfigError { name: "pef", value: f64::NAN, min: 0.0, max: 0.0 })
+    }
+
+    /// `value` for the whole-number field `name` (`search_radius`, `max_iterations`,
+    /// `polish_rounds`, `passes`, `arm_passes`, `particles`, `particle_layers`), checked against
+    /// its range: for callers whose integers may be negative or beyond `u32`.
+    pub fn count(name: &'static str, value: i64) -> Result<u32, ConfigError> {
+        let (_, min, max) =
+            COUNT_RANGES.into_iter().find(|(field, _, _)| *field == name).unwrap_or((name, 0, 0));
+        u32::try_from(value).ok().filter(|v| (min..=max).contains(v)).ok_or(ConfigError {
+            name,
+            value: value as f64,
+            min: f64::from(min),
+            max: f64::from(max),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_count_is_checked_against_its_fields_range() {
+        assert_eq!(TrackConfig::count("passes", 3), Ok(3));
+        assert_eq!(TrackConfig::count("passes", 0).unwrap_err().min, 1.0);
+        assert_eq!(TrackConfig::count("search_radius", -1).unwrap_err().value, -1.0);
+        assert_eq!(TrackConfig::count("particles", i64::MAX).unwrap_err().max, 100_000.0);
+    }
+
+    #[test]
+    fn the_default_config_is_valid_and_each_count_at_its_bounds_too() {
+        assert_eq!(TrackConfig::default().validate(), Ok(()));
+        for (name, min, max) in COUNT_RANGES {
+            assert_eq!(TrackConfig::count(name, i64::from(min)), Ok(min));
+            assert_eq!(TrackConfig::count(name, i64::from(max)), Ok(max));
+            assert!(TrackConfig::count(name, i64::from(max) + 1).is_err());
+        }
     }
 }

@@ -93,11 +93,18 @@ def test_a_truncated_video_yields_what_decodes_and_says_where_it_stopped(walk, t
     np.testing.assert_array_equal(frames[-2].image, whole[len(frames) - 2].image)
 
 
-def test_mixed_sizes_in_a_folder_raise_at_the_odd_frame(tmp_path):
-    cv2.imwrite(str(tmp_path / "1.png"), np.zeros((10, 10, 3), np.uint8))
-    cv2.imwrite(str(tmp_path / "2.png"), np.zeros((10, 12, 3), np.uint8))
-    with pytest.raises(InvalidInputError, match=r"2.png is 12×10 .* all frames must be one size"):
-        list(open_frames(tmp_path))
+def test_a_folder_stops_at_a_frame_of_another_size_or_one_that_does_not_read(tmp_path):
+    for i in (1, 2, 4):
+        cv2.imwrite(str(tmp_path / f"{i}.png"), np.zeros((10, 10, 3), np.uint8))
+    cv2.imwrite(str(tmp_path / "3.png"), np.zeros((10, 12, 3), np.uint8))
+    source = open_frames(tmp_path)
+    assert [frame.index for frame in source] == [0, 1]
+    assert (source.truncation.stopped_at, source.truncation.expected) == (2, 4)
+    assert str(source.truncation) == (f"{tmp_path.name}: frame 2 of 4 (3.png) is 12×10, not the first frame's 10×10; "
+                                      "the frames before it were used")
+    (tmp_path / "3.png").write_bytes(b"not a png")
+    assert [frame.index for frame in source] == [0, 1]
+    assert "(3.png) is not an image OpenCV can read" in str(source.truncation)
 
 
 def test_bad_inputs_raise_one_clear_error(walk, tmp_path):

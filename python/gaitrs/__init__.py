@@ -35,7 +35,7 @@ from gaitrs._native import (
     render,
 )
 from gaitrs.edges import edge_map
-from gaitrs.errors import GaitrsError, InternalError, InvalidInputError
+from gaitrs.errors import GaitrsError, InternalError, InvalidInputError, OutputError
 from gaitrs.frames import FrameSource, Truncation, open_frames
 from gaitrs.pipeline import TrackOptions, TrackResult, track_video
 from gaitrs.silhouette import SegmentConfig, Segmenter
@@ -52,6 +52,7 @@ __all__ = [
     "InternalError",
     "InvalidInputError",
     "Observation",
+    "OutputError",
     "PartScore",
     "PefConfig",
     "Pose",

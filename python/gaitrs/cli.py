@@ -8,11 +8,15 @@ says how far the angles are from the truth. ``gaitrs synth`` renders a synthetic
 the walker and scene you choose.
 
 Exit status: 0 done; 3 done with a warning (a truncated video, whose frames that decode were
-tracked; no person in any frame): every file was written and one line per warning went to
-stderr; 2 an error (no such input, not a video, no frames, a person too small to fit, a bad
-argument): one line on stderr and nothing written; 130 interrupted (Ctrl-C): nothing written.
-No file is ever left half-written. FFmpeg's own messages about a damaged file are silenced, as
-the line gaitrs prints says what happened; set ``OPENCV_FFMPEG_LOGLEVEL`` (e.g. to 16) to see them.
+tracked; a folder with a frame of another size or one that does not read, tracked up to it; no
+person in any frame): every file was written and one line per warning went to stderr; 2 an
+error (no such input, not a video, no frames, a person too small to fit, a bad argument, an
+output folder that cannot be written, no room on the disk, a bug): one line on stderr and
+nothing written; 130 interrupted (Ctrl-C): nothing written. No file is ever left half-written.
+FFmpeg's and OpenCV's own messages about a damaged file or a failed write are silenced, as the
+line gaitrs prints says what happened; set ``OPENCV_FFMPEG_LOGLEVEL`` (e.g. to 16) or
+``OPENCV_LOG_LEVEL`` (e.g. to ``WARNING``) to see them, and ``GAITRS_TRACEBACK=1`` for the
+traceback of a bug.
 """
 
 from __future__ import annotations
@@ -22,6 +26,8 @@ import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+
+import cv2
 
 from gaitrs import __version__, gait_cycles, synth
 from gaitrs.accuracy import joint_errors
@@ -150,19 +156,34 @@ def _run_demo(arguments: argparse.Namespace) -> list[str]:
     return result.warnings
 
 
+def _message(error: Exception) -> str:
+    """One line for an error: gaitrs's own as they are, an OS error without its errno."""
+    if isinstance(error, GaitrsError) or not isinstance(error, OSError) or not error.strerror:
+        return str(error)
+    return f"{error.strerror}: {error.filename}" if error.filename else error.strerror
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``gaitrs`` command; returns the exit status."""
     os.environ.setdefault("OPENCV_FFMPEG_LOGLEVEL", "-8")  # FFmpeg's own messages: see the module doc
+    if "OPENCV_LOG_LEVEL" not in os.environ:
+        cv2.utils.logging.setLogLevel(cv2.utils.logging.LOG_LEVEL_SILENT)
     arguments = _parser().parse_args(argv)
     run = {"track": _run_track, "demo": _run_demo, "synth": _run_synth}[arguments.command]
     try:
         warnings = run(arguments)
     except (GaitrsError, OSError) as error:
-        print(f"gaitrs {arguments.command}: error: {error}", file=sys.stderr)
+        print(f"gaitrs {arguments.command}: error: {_message(error)}", file=sys.stderr)
         return EXIT_ERROR
     except KeyboardInterrupt:
         print(f"gaitrs {arguments.command}: interrupted; no file was left half-written", file=sys.stderr)
         return EXIT_INTERRUPTED
+    except Exception as error:  # a bug: one line all the same, and nothing written
+        if os.environ.get("GAITRS_TRACEBACK"):
+            raise
+        print(f"gaitrs {arguments.command}: internal error: {type(error).__name__}: {error} (a bug: please report "
+              "it; GAITRS_TRACEBACK=1 shows where); no file was left half-written", file=sys.stderr)
+        return EXIT_ERROR
     for warning in warnings:
         print(f"gaitrs {arguments.command}: warning: {warning}", file=sys.stderr)
     return EXIT_WARNING if warnings else 0

@@ -9,7 +9,7 @@ never pyo3's ``PanicException``: gaitrs stays usable, and the message says where
 
 from __future__ import annotations
 
-__all__ = ["GaitrsError", "InternalError", "InvalidInputError"]
+__all__ = ["GaitrsError", "InternalError", "InvalidInputError", "OutputError"]
 
 
 class GaitrsError(Exception):
@@ -24,3 +24,11 @@ class InternalError(GaitrsError, RuntimeError):
     """A bug in gaitrs: a panic in its Rust code, caught where Python called it. The message
     names the place in the Rust source; please report it with the input that caused it. A
     :class:`gaitrs.Tracker` that raised it starts afresh on the next frame."""
+
+
+class OutputError(GaitrsError, OSError):
+    """The outputs could not be written: no permission, no room on the disk, a file-size limit.
+    Also an :class:`OSError`, with its ``errno``; nothing was left half-written."""
+
+    def __str__(self) -> str:
+        return self.strerror or super().__str__()

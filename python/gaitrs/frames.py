@@ -19,7 +19,8 @@ equal).
 
 A video that stops decoding before the frame count its container states (a truncated or
 damaged file) yields what decodes; the pass then sets :attr:`FrameSource.truncation`, whose
-``str`` is one line for the user.
+``str`` is one line for the user. A folder stops the same way at its first file that is not an
+image or not of the first frame's size.
 
 >>> import tempfile, cv2, numpy as np
 >>> folder = tempfile.mkdtemp()
@@ -70,13 +71,18 @@ class Frame:
 
 @dataclass(frozen=True)
 class Truncation:
-    """Where a video stopped decoding: the first frame that did not decode, of ``expected``."""
+    """Where an input stopped: the first frame that could not be used, of ``expected``; for a
+    folder, ``reason`` says what was wrong with it (``None`` for a video that stopped decoding)."""
 
     path: Path
     stopped_at: int
     expected: int
+    reason: str | None = None
 
     def __str__(self) -> str:
+        if self.reason is not None:
+            return (f"{self.path.name}: frame {self.stopped_at} of {self.expected} {self.reason}; "
+                    "the frames before it were used")
         return (
             f"{self.path.name}: decoding stopped at frame {self.stopped_at} of {self.expected} "
             "(the file is truncated or damaged); the frames before it were used"
@@ -147,20 +153,28 @@ class FrameSource:
         return self.expected
 
     def _folder(self) -> Iterator[tuple[int, np.ndarray]]:
+        """The folder's frames up to the first that is not an image or not of the first's size,
+        where :attr:`truncation` is set, as for a damaged video."""
         assert self._files is not None
+        self.truncation = None
         stop = len(self._files) if self.end is None else min(self.end, len(self._files))
         for index in range(self.start, stop):
-            image = _read_image(self._files[index])
+            file = self._files[index]
+            image = cv2.imread(str(file), cv2.IMREAD_COLOR)
+            if image is None:
+                self.truncation = Truncation(self.path, index, len(self._files), f"({file.name}) is not an image OpenCV can read")
+                return
             if (image.shape[1], image.shape[0]) != self.size:
-                raise InvalidInputError(
-                    f"{self._files[index]} is {image.shape[1]}×{image.shape[0]} but the folder's "
-                    f"first frame is {self.size[0]}×{self.size[1]}: all frames must be one size"
+                self.truncation = Truncation(
+                    self.path, index, len(self._files),
+                    f"({file.name}) is {image.shape[1]}×{image.shape[0]}, not the first frame's {self.size[0]}×{self.size[1]}",
                 )
+                return
             yield index, image
 
     def _video(self) -> Iterator[tuple[int, np.ndarray]]:
         self.truncation = None
-        capture = cv2.VideoCapture(str(self.path))
+        capture = video_capture(self.path)
         try:
             index = 0
             while index < self.start and capture.grab():
@@ -177,13 +191,22 @@ class FrameSource:
             capture.release()
 
 
+def video_capture(path: Path) -> cv2.VideoCapture:
+    """A capture of ``path`` by FFmpeg, where this OpenCV has it. OpenCV's other backends, tried
+    in turn when FFmpeg cannot open a file, print their own complaints about a damaged one to
+    stderr (raw bytes of it among them), which no log level silences."""
+    if cv2.videoio_registry.hasBackend(cv2.CAP_FFMPEG):
+        return cv2.VideoCapture(str(path), cv2.CAP_FFMPEG)
+    return cv2.VideoCapture(str(path))
+
+
 def _container_fps(capture: cv2.VideoCapture) -> float:
     fps = capture.get(cv2.CAP_PROP_FPS)
     return float(fps) if math.isfinite(fps) and 0 < fps <= 1000 else DEFAULT_FPS
 
 
 def _open_video(path: Path, kind: str, start: int, end: int | None) -> FrameSource:
-    capture = cv2.VideoCapture(str(path))
+    capture = video_capture(path)
     try:
         if not capture.isOpened():
             raise InvalidInputError(f"{path}: not a video OpenCV can read (or damaged before its first frame)")
@@ -230,8 +253,8 @@ def open_frames(
 
     Raises:
         InvalidInputError: no such file or folder, not a video OpenCV reads, no frames (also
-            when ``start`` is past the last frame), a bad range, kind or fps; a folder's
-            frames of mixed sizes raise when iteration reaches the first odd one.
+            when ``start`` is past the last frame), a bad range, kind or fps. A folder's frame
+            of another size, or one that does not read, ends iteration there (``truncation``).
     """
     path = Path(path)
     if kind not in KINDS:

@@ -8,13 +8,15 @@ The video is mp4 (``mp4v``) where OpenCV can write it, else MJPG ``.avi``.
 
 from __future__ import annotations
 
+import errno
 from pathlib import Path
 
 import cv2
 import numpy as np
 
 from gaitrs._native import PART_NAMES, BodyModel, Camera, Pose, render
-from gaitrs.errors import GaitrsError
+from gaitrs.errors import GaitrsError, OutputError
+from gaitrs.frames import video_capture
 from gaitrs.results import FrameRecord
 
 __all__ = ["FAR_COLOUR", "NEAR_COLOUR", "TRUNK_COLOUR", "OverlayWriter", "draw_outline", "draw_status"]
@@ -69,9 +71,15 @@ def draw_status(image: np.ndarray, record: FrameRecord) -> None:
 
 class OverlayWriter:
     """Writes the overlay video of frames ``size`` = (width, height) at ``fps`` to
-    ``folder/overlay.mp4`` (or ``overlay.avi`` when OpenCV cannot write mp4 here)."""
+    ``folder/overlay.mp4`` (or ``overlay.avi`` when OpenCV cannot write mp4 here).
+
+    OpenCV's writer does not report a failed write (a full disk, a file-size limit): it logs
+    and goes on, leaving a file that does not play. :meth:`close` therefore reads the finished
+    file's frame count back (:meth:`verify`), and raises :class:`gaitrs.errors.OutputError` when
+    it is not every frame written."""
 
     def __init__(self, folder: Path, size: tuple[int, int], fps: float) -> None:
+        self.frames = 0
         for name, codec in (("overlay.mp4", "mp4v"), ("overlay.avi", "MJPG")):
             self.path = folder / name
             self._writer = cv2.VideoWriter(str(self.path), cv2.VideoWriter_fourcc(*codec), fps, size)
@@ -89,7 +97,20 @@ class OverlayWriter:
             draw_outline(image, render(model, pose, camera, record.facing)[1], record.facing)
         draw_status(image, record)
         self._writer.write(image)
+        self.frames += 1
 
     def close(self) -> None:
         """Finish the file."""
         self._writer.release()
+
+    def verify(self) -> None:
+        """After :meth:`close`: raise :class:`OutputError` unless the file holds every frame
+        written."""
+        capture = video_capture(self.path)
+        try:
+            held = int(capture.get(cv2.CAP_PROP_FRAME_COUNT)) if capture.isOpened() else 0
+        finally:
+            capture.release()
+        if held != self.frames:
+            raise OutputError(errno.EIO, f"{self.path.name} could not be written whole ({held} of {self.frames} frames "
+                                         "readable: is the disk full, or a file-size limit set?)")

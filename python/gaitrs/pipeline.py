@@ -282,6 +282,7 @@ def track_video(path: str | os.PathLike[str], out_dir: str | os.PathLike[str],
             records, model = _track(observer, stature, given, overlay, options, timings)
         finally:
             overlay.close()
+        overlay.verify()
         writing = time.perf_counter()
         warnings = _warnings(source, records)
         passes = find_passes(records, source.fps, model.stature / observer.scale) if model is not None else []

@@ -121,6 +121,7 @@ def test_bad_inputs_raise_one_clear_error(walk, tmp_path):
         (dict(path=folder, kind="movie"), "kind must be"),
         (dict(path=folder, kind="video"), "is a folder"),
         (dict(path=folder, fps=float("nan")), "fps must be positive"),
+        (dict(path=folder, fps=1e-300), "fps must be positive, 0.01 to 10000"),
     ]
     for arguments, message in cases:
         with pytest.raises(InvalidInputError, match=message):

@@ -36,6 +36,7 @@ from gaitrs import (
     Tracker,
     edge_map,
 )
+from gaitrs import open_frames
 from gaitrs.background import background_from_frames, lmeds
 from gaitrs.blobs import fill_holes, select_walker
 from gaitrs.threshold import automatic_threshold
@@ -66,7 +67,8 @@ def outcome(call):
 
 # --- strategies -------------------------------------------------------------------------------
 
-NASTY_FLOATS = [math.nan, math.inf, -math.inf, -1.0, 0.0, -0.0, 1e-300, 1e300, -1e300, 2.0**63]
+NASTY_FLOATS = [math.nan, math.inf, -math.inf, -1.0, 0.0, -0.0, 1e-300, 1e300, -1e300, 2.0**63, 10**400, -(10**400)]
+"""Past every bound, and ``10**400``, an int no float holds (taken as infinity, not OverflowError)."""
 NASTY_INTS = [-(2**70), -(2**63) - 1, -(2**31), -1, 0, 1, 2**31, 2**32, 2**63, 2**70]
 
 
@@ -571,3 +573,24 @@ def test_a_one_pixel_frame_is_segmented():
     segmenter = Segmenter(np.zeros((1, 1, 3)), 0.1)
     mask, edges = segmenter(np.full((1, 1, 3), 255, np.uint8))
     assert mask.tolist() == [[255]] and edges.shape == (1, 1)
+
+
+@pytest.fixture(scope="module")
+def frame_folder(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("frames")
+    for i in range(4):
+        cv2.imwrite(str(folder / f"{i}.png"), np.full((6, 8, 3), 40 * i, np.uint8))
+    return folder
+
+
+@examples(60)
+@given(start=ints_near(0, 4), end=st.one_of(st.none(), ints_near(0, 5)), fps=st.one_of(st.none(), floats_near(0.01, 1e4)),
+       kind=st.sampled_from(["auto", "frames", "silhouettes", "video", "movie", ""]))
+def test_open_frames_reads_its_range_or_refuses(frame_folder, start, end, fps, kind):
+    source = outcome(lambda: open_frames(frame_folder, kind, start, end, fps))
+    if source is None:
+        return
+    frames = list(source)
+    assert [frame.index for frame in frames] == list(range(start, min(4, end if end is not None else 4)))
+    assert all(math.isfinite(frame.time_s) and frame.time_s >= 0 for frame in frames)
+    assert 0.01 <= source.fps <= 1e4 and source.truncation is None

@@ -45,11 +45,15 @@ import numpy as np
 
 from gaitrs.errors import InvalidInputError
 
-__all__ = ["DEFAULT_FPS", "IMAGE_SUFFIXES", "KINDS", "Frame", "FrameSource", "Truncation", "open_frames"]
+__all__ = ["DEFAULT_FPS", "FPS_RANGE", "IMAGE_SUFFIXES", "KINDS", "Frame", "FrameSource", "Truncation", "open_frames"]
 
 DEFAULT_FPS = 25.0
 """Frames per second of a folder, or of a video whose container states no usable rate: the
 rate of the paper's SOTON and NLPR sequences (and of PAL video)."""
+
+FPS_RANGE = (0.01, 10_000.0)
+"""The frame rates ``open_frames(fps=...)`` accepts: a frame every 100 s to a high-speed camera's
+10,000 a second (what the overlay video's writer takes)."""
 
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff")
 """File endings a folder of frames may hold; other files in it are ignored."""
@@ -249,7 +253,8 @@ def open_frames(
         path: the video file or the folder.
         kind: one of :data:`KINDS`.
         start, end: read frames ``start ≤ index < end`` (``end=None``: to the last one).
-        fps: frames per second; ``None`` takes the container's, or :data:`DEFAULT_FPS`.
+        fps: frames per second (within :data:`FPS_RANGE`); ``None`` takes the container's, or
+            :data:`DEFAULT_FPS`.
 
     Raises:
         InvalidInputError: no such file or folder, not a video OpenCV reads, no frames (also
@@ -261,8 +266,8 @@ def open_frames(
         raise InvalidInputError(f"kind must be one of {', '.join(KINDS)}; got {kind!r}")
     if start < 0 or (end is not None and end <= start):
         raise InvalidInputError(f"the frame range must have 0 <= start < end; got start={start}, end={end}")
-    if fps is not None and not (math.isfinite(fps) and fps > 0):
-        raise InvalidInputError(f"fps must be positive; got {fps}")
+    if fps is not None and not (FPS_RANGE[0] <= fps <= FPS_RANGE[1]):
+        raise InvalidInputError(f"fps must be positive, {FPS_RANGE[0]:g} to {FPS_RANGE[1]:g}; got {fps}")
     if not path.exists():
         raise InvalidInputError(f"{path}: no such file or folder")
     if path.is_dir():

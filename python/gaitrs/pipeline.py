@@ -34,8 +34,10 @@ when the job has succeeded (:mod:`gaitrs._staging`), so an error or Ctrl-C leave
 half-written and the output folder as it was.
 
 Errors (:class:`gaitrs.InvalidInputError`): no such input, not a video, no frame in the range,
-a person under :data:`MIN_STATURE` pixels tall. Warnings, with every file still written
-(:attr:`TrackResult.warnings`): a truncated video (the frames that decode are tracked), no
+a person under :data:`MIN_STATURE` pixels tall; :class:`gaitrs.OutputError`: an output folder
+that cannot be written (found before the work), no room for the files (after it). Warnings, with
+every file still written (:attr:`TrackResult.warnings`): a truncated video (the frames that
+decode are tracked; a folder's frames up to one of another size or that does not read), no
 person in any frame.
 """
 
@@ -266,7 +268,8 @@ def _summary(source: FrameSource, observer: Observer, options: TrackOptions, mod
 def track_video(path: str | os.PathLike[str], out_dir: str | os.PathLike[str],
                 options: TrackOptions = TrackOptions()) -> TrackResult:
     """Track the person in ``path`` and write every output into ``out_dir`` (see the module
-    doc). Raises :class:`gaitrs.InvalidInputError` for input that cannot be tracked."""
+    doc). Raises :class:`gaitrs.InvalidInputError` for input that cannot be tracked and
+    :class:`gaitrs.OutputError` for outputs that cannot be written."""
     began = time.perf_counter()
     timings = dict.fromkeys(STAGES, 0.0)
     source = open_frames(path, options.kind, options.start, options.end, options.fps)

@@ -112,6 +112,8 @@ class Segmenter:
             raise InvalidInputError(
                 f"the background must be a finite, non-empty H×W×3 BGR image; got {background.dtype} {background.shape}"
             )
+        if not isinstance(threshold, (int, float, np.integer, np.floating)):
+            raise TypeError(f"the threshold must be a number; got {type(threshold).__name__}")
         self.background = np.clip(np.rint(background), 0, 255).astype(np.uint8)
         self.threshold, self.config = float(threshold), config
         low, high = unchanged_range(threshold)

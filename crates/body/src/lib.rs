@@ -38,7 +38,7 @@ pub mod raster;
 
 pub use camera::{Camera, MAX_IMAGE_SIDE};
 pub use cone::ProjectedCone;
-pub use error::BodyError;
+pub use error::{BodyError, Shown};
 pub use joint::{JOINT_COUNT, Joint};
 pub use kinematics::Skeleton;
 pub use landmarks::{Landmarks, SideLandmarks, segment_phi};

@@ -6,8 +6,8 @@ use pyo3::prelude::*;
 
 use crate::errors::{body_error, detach, invalid};
 use crate::evaluate::PyObservation;
-use crate::int::Int;
 use crate::model::PyCamera;
+use crate::number::{Int, Real};
 use crate::pose::PyPose;
 
 /// The width factor (build) of a body model of `stature` whose projections at `poses` (facing
@@ -20,7 +20,7 @@ pub fn fit_width(
     observations: Vec<PyRef<'_, PyObservation>>,
     poses: Vec<PyRef<'_, PyPose>>,
     directions: Vec<Int>,
-    stature: f64,
+    stature: Real,
     camera: Option<&PyCamera>,
 ) -> PyResult<Option<f64>> {
     if observations.len() != poses.len() || poses.len() != directions.len() {
@@ -52,5 +52,5 @@ pub fn fit_width(
     let frames: Vec<_> =
         observations.iter().zip(&poses).zip(facings).map(|((o, p), f)| (&o.inner, p.inner, f)).collect();
     let config = first.config;
-    detach(py, || fit(stature, &camera, &frames, config))?.map_err(body_error)
+    detach(py, || fit(stature.0, &camera, &frames, config))?.map_err(body_error)
 }

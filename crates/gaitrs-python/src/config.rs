@@ -6,7 +6,7 @@ use pyo3::types::{PyDict, PyTuple};
 
 use crate::errors::invalid;
 use crate::evaluate::{PyPefConfig, keyword_constructor};
-use crate::int::Int;
+use crate::number::{Int, Real};
 
 /// A whole-number field: `default` when not given, else `value` checked against its range.
 fn count(name: &'static str, value: Option<Int>, default: u32) -> PyResult<u32> {
@@ -34,39 +34,39 @@ impl PyTrackConfig {
     #[allow(clippy::too_many_arguments)]
     fn new(
         search_radius: Option<Int>,
-        gamma: Option<f64>,
-        epsilon: Option<f64>,
-        delta: Option<f64>,
+        gamma: Option<Real>,
+        epsilon: Option<Real>,
+        delta: Option<Real>,
         max_iterations: Option<Int>,
-        polish_step: Option<f64>,
+        polish_step: Option<Real>,
         polish_rounds: Option<Int>,
         mirror_far_arm: Option<bool>,
         passes: Option<Int>,
         arm_passes: Option<Int>,
-        failure_score: Option<f64>,
-        failure_ratio: Option<f64>,
+        failure_score: Option<Real>,
+        failure_ratio: Option<Real>,
         particles: Option<Int>,
         particle_layers: Option<Int>,
-        particle_spread: Option<f64>,
+        particle_spread: Option<Real>,
         pef: Option<&PyPefConfig>,
     ) -> PyResult<Self> {
         let d = TrackConfig::default();
         let inner = TrackConfig {
             search_radius: count("search_radius", search_radius, d.search_radius)?,
-            gamma: gamma.unwrap_or(d.gamma),
-            epsilon: epsilon.unwrap_or(d.epsilon),
-            delta: delta.unwrap_or(d.delta),
+            gamma: gamma.map_or(d.gamma, |r| r.0),
+            epsilon: epsilon.map_or(d.epsilon, |r| r.0),
+            delta: delta.map_or(d.delta, |r| r.0),
             max_iterations: count("max_iterations", max_iterations, d.max_iterations)?,
-            polish_step: polish_step.unwrap_or(d.polish_step),
+            polish_step: polish_step.map_or(d.polish_step, |r| r.0),
             polish_rounds: count("polish_rounds", polish_rounds, d.polish_rounds)?,
             mirror_far_arm: mirror_far_arm.unwrap_or(d.mirror_far_arm),
             passes: count("passes", passes, d.passes)?,
             arm_passes: count("arm_passes", arm_passes, d.arm_passes)?,
-            failure_score: failure_score.unwrap_or(d.failure_score),
-            failure_ratio: failure_ratio.unwrap_or(d.failure_ratio),
+            failure_score: failure_score.map_or(d.failure_score, |r| r.0),
+            failure_ratio: failure_ratio.map_or(d.failure_ratio, |r| r.0),
             particles: count("particles", particles, d.particles)?,
             particle_layers: count("particle_layers", particle_layers, d.particle_layers)?,
-            particle_spread: particle_spread.unwrap_or(d.particle_spread),
+            particle_spread: particle_spread.map_or(d.particle_spread, |r| r.0),
             pef: pef.map_or(d.pef, |p| p.inner),
         };
         inner.validate().map_err(|e| invalid(e.to_string()))?;

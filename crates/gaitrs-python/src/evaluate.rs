@@ -7,8 +7,8 @@ use pyo3::types::{IntoPyDict, PyDict, PyTuple};
 
 use crate::errors::{body_error, detach, guard, invalid, pef_error};
 use crate::image::Image;
-use crate::int::Int;
 use crate::model::{PyBodyModel, PyCamera};
+use crate::number::{Int, Real};
 use crate::pose::PyPose;
 
 /// The constants of the pose evaluation function: μ and ρ in pixels, α per limb class and for
@@ -24,21 +24,21 @@ impl PyPefConfig {
     #[new]
     #[pyo3(signature = (*, mu = None, rho = None, alpha_arm = None, alpha_leg = None, alpha_trunk = None, alpha_body = None))]
     fn new(
-        mu: Option<f64>,
-        rho: Option<f64>,
-        alpha_arm: Option<f64>,
-        alpha_leg: Option<f64>,
-        alpha_trunk: Option<f64>,
-        alpha_body: Option<f64>,
+        mu: Option<Real>,
+        rho: Option<Real>,
+        alpha_arm: Option<Real>,
+        alpha_leg: Option<Real>,
+        alpha_trunk: Option<Real>,
+        alpha_body: Option<Real>,
     ) -> PyResult<Self> {
         let d = PefConfig::default();
         let inner = PefConfig {
-            mu: mu.unwrap_or(d.mu),
-            rho: rho.unwrap_or(d.rho),
-            alpha_arm: alpha_arm.unwrap_or(d.alpha_arm),
-            alpha_leg: alpha_leg.unwrap_or(d.alpha_leg),
-            alpha_trunk: alpha_trunk.unwrap_or(d.alpha_trunk),
-            alpha_body: alpha_body.unwrap_or(d.alpha_body),
+            mu: mu.map_or(d.mu, |r| r.0),
+            rho: rho.map_or(d.rho, |r| r.0),
+            alpha_arm: alpha_arm.map_or(d.alpha_arm, |r| r.0),
+            alpha_leg: alpha_leg.map_or(d.alpha_leg, |r| r.0),
+            alpha_trunk: alpha_trunk.map_or(d.alpha_trunk, |r| r.0),
+            alpha_body: alpha_body.map_or(d.alpha_body, |r| r.0),
         };
         inner.validate().map_err(pef_error)?;
         Ok(PyPefConfig { inner })

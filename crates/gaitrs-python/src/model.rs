@@ -5,7 +5,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 use crate::errors::{body_error, guard};
-use crate::int::Int;
+use crate::number::{Int, Real};
 
 /// A person-specific body model: generic proportions scaled to `stature` pixels (top of head
 /// to sole, standing, at the walking plane) with radii and lateral offsets times `width`.
@@ -18,9 +18,9 @@ pub struct PyBodyModel {
 #[pymethods]
 impl PyBodyModel {
     #[new]
-    #[pyo3(signature = (stature, width = 1.0))]
-    fn new(stature: f64, width: f64) -> PyResult<Self> {
-        guard(|| Ok(PyBodyModel { inner: BodyModel::new(stature, width).map_err(body_error)? }))
+    #[pyo3(signature = (stature, width = Real(1.0)))]
+    fn new(stature: Real, width: Real) -> PyResult<Self> {
+        guard(|| Ok(PyBodyModel { inner: BodyModel::new(stature.0, width.0).map_err(body_error)? }))
     }
 
     /// Stature in pixels at the walking plane.
@@ -64,8 +64,15 @@ pub struct PyCamera {
 impl PyCamera {
     #[new]
     #[pyo3(signature = (width, height, focal = None, cx = None, cy = None))]
-    fn new(width: Int, height: Int, focal: Option<f64>, cx: Option<f64>, cy: Option<f64>) -> PyResult<Self> {
+    fn new(
+        width: Int,
+        height: Int,
+        focal: Option<Real>,
+        cx: Option<Real>,
+        cy: Option<Real>,
+    ) -> PyResult<Self> {
         let (width, height) = (side("width", width)?, side("height", height)?);
+        let (focal, cx, cy) = (focal.map(|r| r.0), cx.map(|r| r.0), cy.map(|r| r.0));
         guard(|| {
             let default = Camera::new(width, height).map_err(body_error)?;
             let (dx, dy) = default.principal_point();

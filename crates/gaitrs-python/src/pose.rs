@@ -5,6 +5,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 
 use crate::errors::{body_error, guard};
+use crate::number::Real;
 
 /// A pose in the contract of method.md §7: the pelvis centre `(x, y)` in image pixels and
 /// ten sagittal joint angles in degrees (hip, knee, ankle, shoulder, elbow; `_l`/`_r` the
@@ -27,27 +28,28 @@ impl PyPose {
 impl PyPose {
     #[new]
     #[pyo3(signature = (
-        x, y, hip_l = 0.0, knee_l = 0.0, ankle_l = 0.0, hip_r = 0.0, knee_r = 0.0, ankle_r = 0.0,
-        shoulder_l = 0.0, elbow_l = 0.0, shoulder_r = 0.0, elbow_r = 0.0
+        x, y, hip_l = Real(0.0), knee_l = Real(0.0), ankle_l = Real(0.0), hip_r = Real(0.0), knee_r = Real(0.0), ankle_r = Real(0.0),
+        shoulder_l = Real(0.0), elbow_l = Real(0.0), shoulder_r = Real(0.0), elbow_r = Real(0.0)
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
-        x: f64,
-        y: f64,
-        hip_l: f64,
-        knee_l: f64,
-        ankle_l: f64,
-        hip_r: f64,
-        knee_r: f64,
-        ankle_r: f64,
-        shoulder_l: f64,
-        elbow_l: f64,
-        shoulder_r: f64,
-        elbow_r: f64,
+        x: Real,
+        y: Real,
+        hip_l: Real,
+        knee_l: Real,
+        ankle_l: Real,
+        hip_r: Real,
+        knee_r: Real,
+        ankle_r: Real,
+        shoulder_l: Real,
+        elbow_l: Real,
+        shoulder_r: Real,
+        elbow_r: Real,
     ) -> PyResult<Self> {
         let angles =
-            [hip_l, knee_l, ankle_l, hip_r, knee_r, ankle_r, shoulder_l, elbow_l, shoulder_r, elbow_r];
-        PyPose::checked(Pose { x, y, angles })
+            [hip_l, knee_l, ankle_l, hip_r, knee_r, ankle_r, shoulder_l, elbow_l, shoulder_r, elbow_r]
+                .map(|a| a.0);
+        PyPose::checked(Pose { x: x.0, y: y.0, angles })
     }
 
     /// Pelvis centre, image x in pixels.
@@ -139,7 +141,7 @@ impl PyPose {
         let mut pose = self.inner;
         for (key, value) in changes.into_iter().flatten() {
             let name: String = key.extract()?;
-            let value: f64 = value.extract()?;
+            let Real(value) = value.extract()?;
             match name.as_str() {
                 "x" => pose.x = value,
                 "y" => pose.y = value,

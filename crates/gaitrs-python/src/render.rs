@@ -6,8 +6,8 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::errors::{body_error, detach, guard};
-use crate::int::Int;
 use crate::model::{PyBodyModel, PyCamera};
+use crate::number::{Int, Real};
 use crate::pose::PyPose;
 
 /// A uint8 `height × width` numpy image.
@@ -82,9 +82,9 @@ pub fn place_on_floor(
     model: &PyBodyModel,
     pose: &PyPose,
     camera: &PyCamera,
-    floor_row: f64,
+    floor_row: Real,
 ) -> PyResult<PyPose> {
     let mut placed = pose.inner;
-    placed.y = guard(|| Ok(floor::pose_y_on_floor(&model.inner, &pose.inner, &camera.inner, floor_row)))?;
+    placed.y = guard(|| Ok(floor::pose_y_on_floor(&model.inner, &pose.inner, &camera.inner, floor_row.0)))?;
     PyPose::checked(placed)
 }

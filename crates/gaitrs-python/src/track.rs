@@ -10,6 +10,7 @@ use crate::config::PyTrackConfig;
 use crate::errors::{body_error, detach, guard, invalid, pef_error};
 use crate::image::Image;
 use crate::model::{PyBodyModel, PyCamera};
+use crate::number::{Int, Real};
 use crate::pose::PyPose;
 
 /// A pickled tracker's history: pose, pose before, as `[x, y, ten angles]`, and the foreground
@@ -19,6 +20,15 @@ type PickledHistory = (Vec<f64>, Option<Vec<f64>>, (f64, f64));
 /// A pickled tracker's state: last status, score, facing, history and the rhythm's frames
 /// (`[x, y, ten angles, S]` each).
 type State = (String, Option<f64>, Option<i64>, Option<PickledHistory>, Vec<Vec<f64>>);
+
+/// [`State`] as `__setstate__` takes it: any Python numbers, checked after.
+type StateIn =
+    (String, Option<Real>, Option<Int>, Option<(Vec<Real>, Option<Vec<Real>>, (Real, Real))>, Vec<Vec<Real>>);
+
+/// Python numbers as `f64`s.
+fn reals(values: Vec<Real>) -> Vec<f64> {
+    values.into_iter().map(|Real(v)| v).collect()
+}
 
 /// A pose as `[x, y, ten angles]`.
 fn to_fields(pose: &Pose) -> Vec<f64> {
@@ -208,8 +218,11 @@ impl PyTracker {
         Ok((slf.get_type().into_any(), args, state))
     }
 
-    fn __setstate__(&mut self, state: State) -> PyResult<()> {
+    fn __setstate__(&mut self, state: StateIn) -> PyResult<()> {
         let (status, score, facing, history, rhythm) = state;
+        let (score, facing) = (score.map(|Real(s)| s), facing.map(|Int(d)| d));
+        let history = history.map(|(pose, before, (x, y))| (reals(pose), before.map(reals), (x.0, y.0)));
+        let rhythm: Vec<Vec<f64>> = rhythm.into_iter().map(reals).collect();
         let status = STATUSES
             .into_iter()
             .find(|known| *known == status)
@@ -240,7 +253,10 @@ impl PyTracker {
                     _ => Err(invalid("a pickled rhythm frame is [x, y, ten angles, S]".to_string())),
                 })
                 .collect::<PyResult<Vec<_>>>()?;
-            guard(|| Ok(tracker.restore(facing, history, Rhythm::from_frames(facing, frames))))?;
+            guard(|| {
+                tracker.restore(facing, history, Rhythm::from_frames(facing, frames));
+                Ok(())
+            })?;
             restored = Some(tracker);
         }
         // All checked: only now is the state replaced, so a refused one leaves the tracker as it was.

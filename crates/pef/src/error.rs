@@ -1,5 +1,6 @@
 //! Errors of the pose evaluation function.
 
+use gaitrs_body::Shown;
 use thiserror::Error;
 
 /// What can be wrong with a frame's observation or the PEF's configuration.
@@ -44,7 +45,7 @@ pub enum PefError {
         max: usize,
     },
     /// A configuration value outside its valid range.
-    #[error("config {name} = {value} is outside its valid range [{min}, {max}]")]
+    #[error("config {name} = {} is outside its valid range [{min}, {max}]", Shown(*.value))]
     BadConfig {
         /// The field's name.
         name: &'static str,

@@ -1,11 +1,12 @@
 //! The tracker's constants, in one place.
 
+use gaitrs_body::Shown;
 use gaitrs_pef::PefConfig;
 use thiserror::Error;
 
 /// A configuration value outside its valid range.
 #[derive(Debug, Clone, PartialEq, Error)]
-#[error("config {name} = {value} is outside its valid range [{min}, {max}]")]
+#[error("config {name} = {} is outside its valid range [{min}, {max}]", Shown(*.value))]
 pub struct ConfigError {
     /// The field's name.
     pub name: &'static str,

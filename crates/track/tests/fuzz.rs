@@ -1,5 +1,5 @@
-//! Fuzzing the tracker, with proptest: short sequences of random frames (a rendered walker
-//! moved about, random bytes, all off, all on, blocks) through trackers of any body model, any
+//! Fuzzing the tracker, with proptest: short sequences of random frames of any size (a rendered
+//! walker moved about, random bytes, all off, all on, blocks) through trackers of any body model, any
 //! key poses and any configuration within its bounds (the costly counts kept small), both
 //! refiners. Nothing may panic (the test profile checks integer overflow too); every pose a
 //! step returns is within the contract's ranges (`Pose::validate`) with a finite score in
@@ -33,22 +33,24 @@ fn angles() -> impl Strategy<Value = [f64; JOINT_COUNT]> {
     })
 }
 
-/// One frame's (mask, edges): a rendered body (any pose, facing, and model), noise, nothing,
-/// everything, a block.
-fn frame() -> impl Strategy<Value = (Vec<u8>, Vec<u8>)> {
-    let n = W * H;
-    let body = (8.0..120.0f64, 0.3..=3.0f64, -40.0..140.0f64, -20.0..120.0f64, angles(), any::<bool>())
-        .prop_map(|(stature, width, x, y, angles, right)| {
-            let model = BodyModel::new(stature, width).unwrap();
-            let facing = if right { Facing::Right } else { Facing::Left };
-            let projection =
-                Projection::render(&model, &Pose { x, y, angles }, &Camera::new(W, H).unwrap(), facing);
-            (projection.mask(), projection.edges())
-        });
-    let block = (0..W, 0..H, 1..=W, 1..=H).prop_map(move |(x, y, w, h)| {
+/// One `w × h` frame's (mask, edges): a rendered body (any pose, facing, and model), noise,
+/// nothing, everything, a block.
+fn frame(w: usize, h: usize) -> impl Strategy<Value = Frame> {
+    let n = w * h;
+    let (fw, fh) = (w as f64, h as f64);
+    let body =
+        (8.0..120.0f64, 0.3..=3.0f64, -0.5 * fw..1.5 * fw, -0.2 * fh..1.5 * fh, angles(), any::<bool>())
+            .prop_map(move |(stature, width, x, y, angles, right)| {
+                let model = BodyModel::new(stature, width).unwrap();
+                let facing = if right { Facing::Right } else { Facing::Left };
+                let camera = Camera::new(w, h).unwrap();
+                let projection = Projection::render(&model, &Pose { x, y, angles }, &camera, facing);
+                (projection.mask(), projection.edges())
+            });
+    let block = (0..w, 0..h, 1..=w, 1..=h).prop_map(move |(x, y, bw, bh)| {
         let mut mask = vec![0; n];
-        for row in y..(y + h).min(H) {
-            mask[row * W + x..(x + w).min(W) + row * W].fill(255);
+        for row in y..(y + bh).min(h) {
+            mask[row * w + x..row * w + (x + bw).min(w)].fill(255);
         }
         (mask.clone(), mask)
     });
@@ -60,6 +62,17 @@ fn frame() -> impl Strategy<Value = (Vec<u8>, Vec<u8>)> {
         1 => Just((vec![255; n], vec![0; n])),
         1 => block,
     ]
+}
+
+/// A frame's (mask, edges).
+type Frame = (Vec<u8>, Vec<u8>);
+
+/// A sequence of `1..frames` frames of one size: mostly the tracker's usual 96 × 80, else
+/// anything from one pixel to 200 a side.
+fn sequence(frames: usize) -> impl Strategy<Value = (usize, usize, Vec<Frame>)> {
+    let side = || prop_oneof![1..=8usize, 8..=200usize];
+    prop_oneof![3 => Just((W, H)), 1 => (side(), side())]
+        .prop_flat_map(move |(w, h)| (Just(w), Just(h), proptest::collection::vec(frame(w, h), 1..frames)))
 }
 
 /// A configuration anywhere within its bounds, the counts that multiply the work kept small.
@@ -106,17 +119,18 @@ proptest! {
     /// valid with a score in [0, 1].
     #[test]
     fn every_step_gives_a_valid_pose_or_none(
-        frames in proptest::collection::vec(frame(), 1..5),
-        stature in prop_oneof![8.0..150.0f64, 8.0..=20000.0f64], width in 0.3..=3.0f64,
+        (width, height, frames) in sequence(5),
+        stature in prop_oneof![8.0..150.0f64, 8.0..=20000.0f64], build in 0.3..=3.0f64,
         key_poses in proptest::collection::vec(angles(), 1..4),
         config in track_config(),
         start in proptest::option::of((-50.0..150.0f64, -50.0..150.0f64, angles(), any::<bool>())),
     ) {
         config.validate().unwrap();
-        let camera = Camera::new(W, H).unwrap();
-        let mut tracker = Tracker::new(BodyModel::new(stature, width).unwrap(), &camera, config, key_poses).unwrap();
+        let camera = Camera::new(width, height).unwrap();
+        let model = BodyModel::new(stature, build).unwrap();
+        let mut tracker = Tracker::new(model, &camera, config, key_poses).unwrap();
         for (i, (mask, edges)) in frames.iter().enumerate() {
-            let observation = Observation::new(mask, edges, W, H, config.pef.mu).unwrap();
+            let observation = Observation::new(mask, edges, width, height, config.pef.mu).unwrap();
             let step = match (i, start) {
                 (0, Some((x, y, angles, right))) => {
                     let facing = if right { Facing::Right } else { Facing::Left };
@@ -140,11 +154,11 @@ proptest! {
     /// A tracker's state, restored into a fresh tracker, continues exactly as the original.
     #[test]
     fn a_restored_tracker_continues_exactly(
-        frames in proptest::collection::vec(frame(), 2..4), config in track_config(),
+        frames in proptest::collection::vec(frame(W, H), 2..4), config in track_config(),
         key_poses in proptest::collection::vec(angles(), 1..3),
     ) {
         let (model, camera) = (BodyModel::new(50.0, 1.0).unwrap(), Camera::new(W, H).unwrap());
-        let observe = |(mask, edges): &(Vec<u8>, Vec<u8>)| Observation::new(mask, edges, W, H, config.pef.mu).unwrap();
+        let observe = |(mask, edges): &Frame| Observation::new(mask, edges, W, H, config.pef.mu).unwrap();
         let mut original = Tracker::new(model.clone(), &camera, config, key_poses.clone()).unwrap();
         original.step(&observe(&frames[0]));
         let (facing, history, rhythm) = original.state();

@@ -1,4 +1,4 @@
-//! Whole-number arguments from Python.
+//! Numbers from Python: whole numbers and reals that a Python `int` of any size may give.
 
 use pyo3::exceptions::PyOverflowError;
 use pyo3::prelude::*;
@@ -21,6 +21,27 @@ impl FromPyObject<'_, '_> for Int {
             Err(error) if error.is_instance_of::<PyOverflowError>(value.py()) => {
                 let bits: u64 = value.call_method0("bit_length")?.extract()?;
                 Err(invalid(format!("an integer of {bits} bits is beyond the 64-bit range gaitrs takes")))
+            }
+            Err(error) => Err(error),
+        }
+    }
+}
+
+/// A Python number as an `f64`; an `int` beyond the floats' range is taken as the infinity it
+/// rounds to (pyo3's own conversion raises `OverflowError`), which the bindings' range checks
+/// then refuse as `InvalidInputError`, as they refuse `float("inf")`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Real(pub f64);
+
+impl FromPyObject<'_, '_> for Real {
+    type Error = PyErr;
+
+    fn extract(value: Borrowed<'_, '_, PyAny>) -> PyResult<Real> {
+        match value.extract::<f64>() {
+            Ok(number) => Ok(Real(number)),
+            Err(error) if error.is_instance_of::<PyOverflowError>(value.py()) => {
+                let negative = value.lt(0)?;
+                Ok(Real(if negative { f64::NEG_INFINITY } else { f64::INFINITY }))
             }
             Err(error) => Err(error),
         }

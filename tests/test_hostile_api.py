@@ -98,14 +98,15 @@ def arrays(draw, ndim=None, max_side=24, dtype=None, shape=None):
     rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
     layout = draw(st.sampled_from(["C", "F", "strided", "reversed", "transposed"]))
     big = tuple(2 * side for side in shape) if layout == "strided" else shape
+    on = True if dtype == np.bool_ else 127 if dtype == np.int8 else 255
     if content == "zeros":
         data = np.zeros(big, dtype)
     elif content == "full":
-        data = np.full(big, True if dtype == np.bool_ else 127 if dtype == np.int8 else 255, dtype)
+        data = np.full(big, on, dtype)
     elif content == "blob" and len(big) >= 2:
         data = np.zeros(big, dtype)
         h, w = big[0], big[1]
-        data[h // 4 : max(h // 4 + 1, 3 * h // 4), w // 3 : max(w // 3 + 1, 2 * w // 3)] = 1 if dtype == np.bool_ else 255 if dtype != np.int8 else 127
+        data[h // 4 : max(h // 4 + 1, 3 * h // 4), w // 3 : max(w // 3 + 1, 2 * w // 3)] = on
     else:
         data = rng.integers(0, 256, big).astype(dtype) if dtype.kind != "b" else rng.integers(0, 2, big).astype(bool)
         if content in ("nan", "inf") and dtype.kind in "fc" and data.size:
@@ -286,6 +287,7 @@ def test_render_gives_uint8_images_of_the_cameras_size(model, pose, camera, dire
 
 @examples(60)
 @given(valid_models(), valid_poses(), valid_cameras(), floats_near(-1e6, 1e6))
+@example(BodyModel(25, 0.4), Pose(x=0, y=0), Camera(1, 1, 1, 0, 0), 0.0)  # a shoulder behind the camera
 def test_landmarks_and_floor_placement_are_finite_or_refused(model, pose, camera, floor_row):
     points = gaitrs.landmarks(model, pose, camera)
     assert len(points) == 16 and all(math.isfinite(c) for point in points.values() for c in point)

@@ -87,15 +87,26 @@ impl Camera {
         )
     }
 
-    /// Projects a point in camera coordinates to the image: `M X / z`.
+    /// Projects a point in camera coordinates to the image: `M X / z`. A point at or behind the
+    /// camera's centre (possible only with a focal length below the body's own depth, the person
+    /// nearer the camera than their breadth) is taken at [`Camera::nearest_depth`], so that
+    /// every image point is finite, if meaningless.
     pub fn project(&self, point: &Point3<f64>) -> Point2<f64> {
-        let h = self.matrix() * point.to_homogeneous();
+        let h =
+            self.matrix() * Point3::new(point.x, point.y, point.z.max(self.nearest_depth())).to_homogeneous();
         Point2::new(h.x / h.z, h.y / h.z)
     }
 
-    /// The image radius of a sphere of radius `radius` centred at depth `z`.
+    /// The image radius of a sphere of radius `radius` centred at depth `z` (taken at least at
+    /// [`Camera::nearest_depth`], as in [`Camera::project`]).
     pub fn project_radius(&self, radius: f64, z: f64) -> f64 {
-        self.focal * radius / z
+        self.focal * radius / z.max(self.nearest_depth())
+    }
+
+    /// The nearest depth projected, a thousandth of the focal length: the walking plane lies at
+    /// the focal length, so no body of a sane camera comes near it.
+    pub fn nearest_depth(&self) -> f64 {
+        1e-3 * self.focal
     }
 
     /// Camera coordinates of the pelvis centre for a pose at image `(x, y)`.
@@ -122,6 +133,18 @@ mod tests {
         let p = camera.project(&(pelvis + nalgebra::Vector3::new(3.0, -7.0, 0.0)));
         assert!((p.x - 103.0).abs() < 1e-12 && (p.y - 73.0).abs() < 1e-12);
         assert_eq!(camera.project_radius(5.0, camera.focal()), 5.0);
+    }
+
+    #[test]
+    fn a_point_behind_the_camera_projects_finite() {
+        let camera = Camera::with_intrinsics(1, 1, 1.0, 0.0, 0.0).unwrap();
+        for z in [0.0, -5.0, 1e-300] {
+            let p = camera.project(&Point3::new(2.0, -3.0, z));
+            assert!(
+                p.x.is_finite() && p.y.is_finite() && camera.project_radius(4.0, z).is_finite(),
+                "z = {z}"
+            );
+        }
     }
 
     #[test]

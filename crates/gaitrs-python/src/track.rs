@@ -1,15 +1,16 @@
 //! `Tracker`: the hierarchical search frame by frame, from Python.
 
-use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Pose};
+use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Pose, STATURE_RANGE};
 use gaitrs_pef::Observation;
 use gaitrs_track::{History, Rhythm, Status, TrackConfig, Tracker};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 use crate::config::PyTrackConfig;
-use crate::errors::{body_error, invalid, pef_error};
+use crate::errors::{body_error, detach, guard, invalid, pef_error};
 use crate::image::Image;
 use crate::model::{PyBodyModel, PyCamera};
+use crate::number::{Int, Real};
 use crate::pose::PyPose;
 
 /// A pickled tracker's history: pose, pose before, as `[x, y, ten angles]`, and the foreground
@@ -19,6 +20,15 @@ type PickledHistory = (Vec<f64>, Option<Vec<f64>>, (f64, f64));
 /// A pickled tracker's state: last status, score, facing, history and the rhythm's frames
 /// (`[x, y, ten angles, S]` each).
 type State = (String, Option<f64>, Option<i64>, Option<PickledHistory>, Vec<Vec<f64>>);
+
+/// [`State`] as `__setstate__` takes it: any Python numbers, checked after.
+type StateIn =
+    (String, Option<Real>, Option<Int>, Option<(Vec<Real>, Option<Vec<Real>>, (Real, Real))>, Vec<Vec<Real>>);
+
+/// Python numbers as `f64`s.
+fn reals(values: Vec<Real>) -> Vec<f64> {
+    values.into_iter().map(|Real(v)| v).collect()
+}
 
 /// A pose as `[x, y, ten angles]`.
 fn to_fields(pose: &Pose) -> Vec<f64> {
@@ -82,7 +92,10 @@ impl PyTracker {
         })
     }
 
-    /// Tracks one frame; returns its `Pose`, or `None` when no person is seen.
+    /// Tracks one frame; returns its `Pose`, or `None` when no person is seen (before the first
+    /// pose without a model given, also while the silhouette is too short for any body model,
+    /// under `STATURE_RANGE[0]` rows). An `InternalError` (a bug) leaves the tracker to start
+    /// afresh on the next frame.
     fn step(
         &mut self,
         py: Python<'_>,
@@ -110,13 +123,17 @@ impl PyTracker {
         self.camera = Some(camera);
         let (tracker, key_poses, model, config) =
             (&mut self.tracker, &self.key_poses, &mut self.model, self.config);
-        let result = py.detach(move || -> Result<_, String> {
+        let result = detach(py, move || -> Result<_, String> {
             let observation = Observation::new(&mask, &edges, width, height, config.pef.mu)
                 .map_err(|e| pef_error(e).to_string())?;
             if tracker.is_none() {
                 let Some((top, bottom)) = observation.foreground_rows() else { return Ok(None) };
+                let height = (bottom - top + 1) as f64;
+                if model.is_none() && height < STATURE_RANGE.0 {
+                    return Ok(None); // too short for any body model: no person yet
+                }
                 if model.is_none() {
-                    *model = Some(BodyModel::new((bottom - top + 1) as f64, 1.0).map_err(|e| e.to_string())?);
+                    *model = Some(BodyModel::new(height, 1.0).map_err(|e| e.to_string())?);
                 }
                 let model = model.clone().expect("set above");
                 *tracker =
@@ -124,7 +141,14 @@ impl PyTracker {
             }
             Ok(Some(tracker.as_mut().expect("set above").step(&observation)))
         });
-        let step = result.map_err(invalid)?;
+        let step = match result {
+            Ok(step) => step.map_err(invalid)?,
+            Err(panicked) => {
+                // The tracker may be half-way through a frame: start afresh on the next one.
+                (self.tracker, self.status, self.score) = (None, "not started", None);
+                return Err(panicked);
+            }
+        };
         let Some(step) = step else {
             (self.status, self.score) = ("no person", None);
             return Ok(None);
@@ -194,23 +218,34 @@ impl PyTracker {
         Ok((slf.get_type().into_any(), args, state))
     }
 
-    fn __setstate__(&mut self, state: State) -> PyResult<()> {
+    fn __setstate__(&mut self, state: StateIn) -> PyResult<()> {
         let (status, score, facing, history, rhythm) = state;
-        self.status = STATUSES
+        let (score, facing) = (score.map(|Real(s)| s), facing.map(|Int(d)| d));
+        let history = history.map(|(pose, before, (x, y))| (reals(pose), before.map(reals), (x.0, y.0)));
+        let rhythm: Vec<Vec<f64>> = rhythm.into_iter().map(reals).collect();
+        let status = STATUSES
             .into_iter()
             .find(|known| *known == status)
             .ok_or_else(|| invalid(format!("unknown tracker status {status:?}")))?;
-        self.score = score;
+        if let Some(score) = score.filter(|s| !s.is_finite()) {
+            return Err(invalid(format!("a pickled tracker's score must be finite, got {score}")));
+        }
+        let mut restored = None;
         if let (Some(direction), Some(model), Some(camera)) = (facing, self.model.clone(), self.camera) {
             let facing = Facing::from_direction(direction).map_err(body_error)?;
             let history = history
                 .map(|(pose, before, centroid)| -> PyResult<History> {
+                    if !(centroid.0.is_finite() && centroid.1.is_finite()) {
+                        return Err(invalid(format!("a pickled centroid must be finite, got {centroid:?}")));
+                    }
                     let before = before.as_deref().map(from_fields).transpose()?;
                     Ok(History { pose: from_fields(&pose)?, before, centroid })
                 })
                 .transpose()?;
-            let mut tracker = Tracker::new(model, &camera, self.config, self.key_poses.clone())
-                .map_err(|e| invalid(e.to_string()))?;
+            let mut tracker = guard(|| {
+                Tracker::new(model, &camera, self.config, self.key_poses.clone())
+                    .map_err(|e| invalid(e.to_string()))
+            })?;
             let frames = rhythm
                 .iter()
                 .map(|fields| match fields.split_last() {
@@ -218,8 +253,16 @@ impl PyTracker {
                     _ => Err(invalid("a pickled rhythm frame is [x, y, ten angles, S]".to_string())),
                 })
                 .collect::<PyResult<Vec<_>>>()?;
-            tracker.restore(facing, history, Rhythm::from_frames(facing, frames));
-            self.tracker = Some(tracker);
+            guard(|| {
+                tracker.restore(facing, history, Rhythm::from_frames(facing, frames));
+                Ok(())
+            })?;
+            restored = Some(tracker);
+        }
+        // All checked: only now is the state replaced, so a refused one leaves the tracker as it was.
+        (self.status, self.score) = (status, score);
+        if restored.is_some() {
+            self.tracker = restored;
         }
         Ok(())
     }

@@ -23,7 +23,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from gaitrs import __version__, gait_cycles, synth
+from gaitrs import __version__, batch, gait_cycles, synth
 from gaitrs.accuracy import joint_errors
 from gaitrs.errors import GaitrsError
 from gaitrs.frames import KINDS
@@ -85,6 +85,7 @@ def _parser() -> argparse.ArgumentParser:
     made = commands.add_parser("synth", help="render a synthetic walking sequence of your choosing")
     made.add_argument("-o", "--output", type=Path, required=True, help="output folder")
     _synth_arguments(made)
+    batch.add_parser(commands)
     return parser
 
 
@@ -154,7 +155,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``gaitrs`` command; returns the exit status."""
     os.environ.setdefault("OPENCV_FFMPEG_LOGLEVEL", "-8")  # FFmpeg's own messages: see the module doc
     arguments = _parser().parse_args(argv)
-    run = {"track": _run_track, "demo": _run_demo, "synth": _run_synth}[arguments.command]
+    run = {"track": _run_track, "demo": _run_demo, "synth": _run_synth, "batch": batch.run}[arguments.command]
     try:
         warnings = run(arguments)
     except (GaitrsError, OSError) as error:

@@ -1,0 +1,86 @@
+"""Speed of ``gaitrs batch`` with one worker process against two, on synthetic videos.
+
+Renders ``--videos`` synthetic walks (384×288, 25 frames/s, walkers 150–200 px of the eight
+real gaits, both directions, textured scene, blur and noise) of ``--frames`` frames each into a
+tree, then runs ``gaitrs batch TREE -o OUT --workers N --quiet`` as a user does (a fresh output
+folder each time, so nothing is skipped), alternating one and two workers, ``--repeats`` times
+each. Prints every run's wall-clock seconds and the 1-minute load average before it, the best
+and the median per worker count, the speed-up (best over best, median over median), and checks
+that every run wrote the same pose.csv files, byte for byte. The machine may be shared: read
+the load figures beside the times.
+
+    python benchmarks/batch_speed.py [--videos 8] [--frames 150] [--repeats 3]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from gaitrs import gait_cycles, synth
+
+
+def render_tree(root: Path, videos: int, frames: int) -> None:
+    """Write ``videos`` synthetic walks of ``frames`` frames under ``root``, two per folder."""
+    gaits = gait_cycles.available()
+    for number in range(videos):
+        walker = synth.Walker(stature=150 + 25 * (number % 3), gait=gaits[number % len(gaits)],
+                              direction=1 if number % 2 == 0 else -1, phase=0.17 * number)
+        synth.write_sequence(root / f"group{number // 2}", walker, synth.Scene(seed=number), frames,
+                             video_name=f"walk{number}.mp4")
+
+
+def run_batch(tree: Path, out: Path, workers: int) -> float:
+    """Wall-clock seconds of one ``gaitrs batch`` run."""
+    start = time.perf_counter()
+    result = subprocess.run([sys.executable, "-m", "gaitrs", "batch", str(tree), "-o", str(out), "--workers",
+                             str(workers), "--quiet"], capture_output=True, text=True)
+    seconds = time.perf_counter() - start
+    if result.returncode != 0:
+        raise SystemExit(f"gaitrs batch failed ({result.returncode}): {result.stderr}")
+    return seconds
+
+
+def pose_files(out: Path) -> dict[str, bytes]:
+    return {str(path.relative_to(out)): path.read_bytes() for path in sorted(out.rglob("pose.csv"))}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--videos", type=int, default=8)
+    parser.add_argument("--frames", type=int, default=150)
+    parser.add_argument("--repeats", type=int, default=3)
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as folder:
+        tree = Path(folder) / "tree"
+        render_tree(tree, args.videos, args.frames)
+        times: dict[int, list[float]] = {1: [], 2: []}
+        reference = None
+        for repeat in range(args.repeats):
+            for workers in (1, 2):
+                load = os.getloadavg()[0]
+                out = Path(folder) / f"out-{workers}-{repeat}"
+                seconds = run_batch(tree, out, workers)
+                times[workers].append(seconds)
+                files = pose_files(out)
+                reference = reference or files
+                same = "same pose.csv" if files == reference else "DIFFERENT pose.csv"
+                print(f"run {repeat + 1}, {workers} worker{'s' if workers > 1 else ' '}: {seconds:6.2f} s "
+                      f"(load {load:.2f} before; {same})", flush=True)
+    total = args.videos * args.frames
+    print(f"{args.videos} videos × {args.frames} frames (384×288) = {total} frames, {os.cpu_count()} cores")
+    for workers, runs in times.items():
+        print(f"  {workers} worker(s): best {min(runs):6.2f} s ({total / min(runs):5.1f} frames/s), "
+              f"median {statistics.median(runs):6.2f} s")
+    print(f"  speed-up with two workers: {min(times[1]) / min(times[2]):.2f}× best over best, "
+          f"{statistics.median(times[1]) / statistics.median(times[2]):.2f}× median over median")
+
+
+if __name__ == "__main__":
+    main()

@@ -287,7 +287,7 @@ def track_video(path: str | os.PathLike[str], out_dir: str | os.PathLike[str],
         passes = find_passes(records, source.fps, model.stature / observer.scale) if model is not None else []
         files = {"pose": stage / "pose.csv", "summary": stage / "summary.json", "overlay": overlay.path,
                  "angles": stage / "angles.png", "mot": stage / "pose.mot"}
-        write_pose_csv(files["pose"], [record.row() for record in records])
+        write_pose_csv(files["pose"], (record.row() for record in records))
         write_mot(files["mot"], records, name=source.path.stem)
         plot_angles(files["angles"], records, passes, source.fps, f"{source.path.name}: joint angles")
         timings["writing"] += time.perf_counter() - writing

@@ -30,14 +30,39 @@ LEFT_COLOUR = "#d62728"
 RIGHT_COLOUR = "#1f77b4"
 """The right side's curves (blue)."""
 
+MAX_RUNS = 250
+"""A curve of more than four times this many frames is drawn from its first, lowest, highest and
+last point (and first gap) in each of this many equal runs of frames, each under 4 of the
+panels' 900 pixel columns: the same picture, at a cost that stops growing with the video
+(drawn whole, 20,000 frames took 22 MB more memory than 1,000). Shorter curves are drawn whole."""
+
 _ARROWS = {1: "→", -1: "←", 0: "·"}
 
 
 def _series(records: Sequence[FrameRecord], name: str, partial: bool) -> np.ndarray:
     """One angle per frame for plotting, NaN (a gap in the line) where there is no pose or the
     frame's ``partial`` flag differs."""
-    return np.array([getattr(r.pose, name) if r.pose is not None and r.partial == partial else np.nan
-                     for r in records])
+    return np.fromiter((getattr(r.pose, name) if r.pose is not None and r.partial == partial else np.nan
+                        for r in records), float, len(records))
+
+
+def _reduced(values: np.ndarray, runs: int = MAX_RUNS) -> np.ndarray:
+    """The positions of ``values`` to draw (see :data:`MAX_RUNS`), in order; NaN is a gap."""
+    count = len(values)
+    if count <= 4 * runs:
+        return np.arange(count)
+    width = -(-count // runs)
+    grid = np.full(runs * width, np.nan)
+    grid[:count] = values
+    grid = grid.reshape(runs, width)
+    valid = ~np.isnan(grid)
+    picks = [valid.argmax(axis=1), width - 1 - valid[:, ::-1].argmax(axis=1),
+             np.where(valid, grid, np.inf).argmin(axis=1), np.where(valid, grid, -np.inf).argmax(axis=1)]
+    posed, gaps = valid.any(axis=1), (~valid).any(axis=1)
+    chosen = [np.flatnonzero(posed) * width + pick[posed] for pick in picks]
+    chosen.append(np.flatnonzero(gaps) * width + (~valid).argmax(axis=1)[gaps])
+    positions = np.unique(np.concatenate(chosen))
+    return positions[positions < count]
 
 
 def _limits(records: Sequence[FrameRecord], joint: str) -> tuple[float, float] | None:
@@ -52,16 +77,18 @@ def plot_angles(path: str | os.PathLike[str], records: Sequence[FrameRecord], pa
     """Draw the curves of ``records`` to the PNG ``path`` (whole or not at all)."""
     from matplotlib.figure import Figure
 
-    times = np.array([r.time_s for r in records])
+    times = np.fromiter((r.time_s for r in records), float, len(records))
     figure = Figure(figsize=(10, 11), dpi=100)
     figure.subplots_adjust(left=0.08, right=0.98, bottom=0.05, top=0.93, hspace=0.12)
     axes = figure.subplots(len(JOINTS), 1, sharex=True)
     for ax, joint in zip(axes, JOINTS):
-        for number, walk in enumerate(passes, start=1):
-            ax.axvspan(walk.first / fps, walk.last / fps, color="0.93" if number % 2 else "0.86", lw=0)
+        for shade, alternate in (("0.93", passes[0::2]), ("0.86", passes[1::2])):  # one shape each, not one a pass
+            ax.broken_barh([(walk.first / fps, (walk.last - walk.first) / fps) for walk in alternate], (0, 1),
+                           transform=ax.get_xaxis_transform(), color=shade, lw=0)
         for side, colour, label in (("l", LEFT_COLOUR, "left"), ("r", RIGHT_COLOUR, "right")):
-            ax.plot(times, _series(records, f"{joint}_{side}", False), color=colour, lw=1.2, label=label)
-            ax.plot(times, _series(records, f"{joint}_{side}", True), color=colour, lw=0.8, ls=":", alpha=0.5)
+            whole, cut = (_series(records, f"{joint}_{side}", partial) for partial in (False, True))
+            ax.plot(times[kept := _reduced(whole)], whole[kept], color=colour, lw=1.2, label=label)
+            ax.plot(times[kept := _reduced(cut)], cut[kept], color=colour, lw=0.8, ls=":", alpha=0.5)
         if (limits := _limits(records, joint)) is not None:
             ax.set_ylim(*limits)
         ax.axhline(0, color="0.5", lw=0.6)

@@ -21,7 +21,7 @@ EMPTY_STATUSES = {
 (``tracked``, ``initialized``, ``recovered``, ``started``) come with a pose."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class FrameRecord:
     """One frame's outcome.
 

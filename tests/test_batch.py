@@ -167,13 +167,14 @@ def test_ctrl_c_stops_the_workers_leaves_nothing_half_written_and_writes_the_ind
 
 def test_bad_arguments_get_one_line_and_exit_2(tree, tmp_path):
     (tmp_path / "empty").mkdir()
-    for arguments, message in [((tmp_path / "missing",), "no such folder"),
-                               ((tmp_path / "empty",), "no video (.mp4"),
-                               ((tree, "--workers", 0), "--workers must be at least 1")]:
-        result = gaitrs("batch", *arguments, "-o", tmp_path / "out", cwd=tmp_path)
+    for arguments, message in [((tmp_path / "missing", "-o", "out"), "no such folder"),
+                               ((tmp_path / "empty", "-o", "out"), "no video (.mp4"),
+                               ((tree, "-o", "out", "--workers", 0), "--workers must be at least 1"),
+                               ((tree, "-o", tree), "must not be the input folder")]:
+        result = gaitrs("batch", *arguments, cwd=tmp_path)
         lines = result.stderr.strip().splitlines()
         assert result.returncode == 2 and len(lines) == 1 and message in lines[0], result.stderr
-    assert not (tmp_path / "out").exists()
+    assert not (tmp_path / "out").exists() and not (tree / "index.csv").exists()
 
 
 def test_without_dask_the_scheduler_option_says_what_to_install(tree, tmp_path, monkeypatch):

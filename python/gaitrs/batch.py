@@ -139,6 +139,8 @@ def run_batch(input_dir: str | os.PathLike[str], output_dir: str | os.PathLike[s
         raise InvalidInputError(f"{input_dir}: no such folder")
     if out.exists() and not out.is_dir():
         raise InvalidInputError(f"{output_dir} exists and is not a folder")
+    if out.resolve() == root.resolve():
+        raise InvalidInputError(f"the output folder must not be the input folder ({input_dir}); a folder inside it will do")
     inputs = find_inputs(root, exclude=out)
     if not inputs:
         raise InvalidInputError(f"{input_dir}: no video ({', '.join(VIDEO_SUFFIXES)}) or folder of frames in it")

@@ -29,7 +29,7 @@ from pathlib import Path
 
 import cv2
 
-from gaitrs import __version__, gait_cycles, synth
+from gaitrs import __version__, batch, gait_cycles, synth
 from gaitrs.accuracy import joint_errors
 from gaitrs.errors import GaitrsError
 from gaitrs.frames import KINDS
@@ -91,6 +91,7 @@ def _parser() -> argparse.ArgumentParser:
     made = commands.add_parser("synth", help="render a synthetic walking sequence of your choosing")
     made.add_argument("-o", "--output", type=Path, required=True, help="output folder")
     _synth_arguments(made)
+    batch.add_parser(commands)
     return parser
 
 
@@ -169,7 +170,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if "OPENCV_LOG_LEVEL" not in os.environ:
         cv2.utils.logging.setLogLevel(cv2.utils.logging.LOG_LEVEL_SILENT)
     arguments = _parser().parse_args(argv)
-    run = {"track": _run_track, "demo": _run_demo, "synth": _run_synth}[arguments.command]
+    run = {"track": _run_track, "demo": _run_demo, "synth": _run_synth, "batch": batch.run}[arguments.command]
     try:
         warnings = run(arguments)
     except (GaitrsError, OSError) as error:

@@ -120,3 +120,15 @@ def test_an_unknown_video_format_writes_nothing(tmp_path):
     with pytest.raises(gaitrs.InvalidInputError, match="video must end"):
         synth.write_sequence(tmp_path, frames=2, video_name="walk.gif")
     assert not any(tmp_path.iterdir())
+
+
+def test_a_walker_may_walk_a_gait_cycle_of_its_own(tmp_path):
+    from gaitrs.recognition.gallery import varied_cycle
+
+    cycle = varied_cycle(gaitrs.gait_cycles.load("rajagopal"), np.random.default_rng(0), "own")
+    walker = synth.Walker(stature=120, gait=cycle, cadence=100.0)
+    files = synth.write_sequence(tmp_path, walker, synth.Scene(352, 240), frames=4)
+    rows = read_pose_csv(files.truth)
+    expected = cycle.angles(np.arange(4) / 25 * 100 / 120)
+    assert rows[3].pose.knee_r == pytest.approx(expected[3, 4], abs=1e-3)
+    assert json.loads(files.description.read_text())["walker"]["gait"] == "own"

@@ -61,7 +61,8 @@ class Walker:
     Attributes:
         stature: pixels, top of head to sole, at the walking plane.
         width: build factor of the body model (1 = generic).
-        gait: a gait cycle name from :func:`gaitrs.gait_cycles.available`.
+        gait: a gait cycle name from :func:`gaitrs.gait_cycles.available`, or a
+            :class:`gaitrs.gait_cycles.GaitCycle` of one's own (a walker with a gait of its own).
         direction: +1 faces and walks image right, -1 image left.
         cadence: steps per minute; ``None`` takes the gait source's, else :data:`DEFAULT_CADENCE`.
         stride_ratio: stride length over stature; ``None`` as for cadence.
@@ -71,20 +72,24 @@ class Walker:
 
     stature: float = 180.0
     width: float = 1.0
-    gait: str = "cgm23"
+    gait: str | gait_cycles.GaitCycle = "cgm23"
     direction: int = 1
     cadence: float | None = None
     stride_ratio: float | None = None
     phase: float = 0.0
     x0: float | None = None
 
+    def cycle(self) -> gait_cycles.GaitCycle:
+        """The gait cycle walked."""
+        return gait_cycles.load(self.gait) if isinstance(self.gait, str) else self.gait
+
     def cycles_per_second(self) -> float:
         """Gait cycles (strides) per second."""
-        return (self.cadence or gait_cycles.load(self.gait).cadence or DEFAULT_CADENCE) / 120.0
+        return (self.cadence or self.cycle().cadence or DEFAULT_CADENCE) / 120.0
 
     def speed(self) -> float:
         """Walking speed in pixels per second at the walking plane."""
-        ratio = self.stride_ratio or gait_cycles.load(self.gait).stride_ratio or DEFAULT_STRIDE_RATIO
+        ratio = self.stride_ratio or self.cycle().stride_ratio or DEFAULT_STRIDE_RATIO
         return ratio * self.stature * self.cycles_per_second()
 
     def margin(self) -> float:
@@ -151,7 +156,7 @@ def _check(walker: Walker, scene: Scene, frames: int | None) -> None:
     scene.camera()
     if walker.direction not in (1, -1):
         raise InvalidInputError(f"direction must be +1 or -1, got {walker.direction}")
-    if walker.gait not in gait_cycles.available():
+    if isinstance(walker.gait, str) and walker.gait not in gait_cycles.available():
         raise InvalidInputError(f"unknown gait {walker.gait!r}; available: {', '.join(gait_cycles.available())}")
     if not (np.isfinite(scene.fps) and scene.fps > 0):
         raise InvalidInputError(f"fps must be positive, got {scene.fps}")
@@ -174,7 +179,7 @@ def trajectory(walker: Walker, scene: Scene, frames: int) -> list[Pose]:
     pelvis moving at the walker's speed, feet on the floor."""
     model, camera = BodyModel(walker.stature, walker.width), scene.camera()
     time = np.arange(frames) / scene.fps
-    angles = gait_cycles.load(walker.gait).angles(walker.phase + time * walker.cycles_per_second())
+    angles = walker.cycle().angles(walker.phase + time * walker.cycles_per_second())
     start = walker.x0
     if start is None:
         start = walker.margin() if walker.direction > 0 else scene.width - 1 - walker.margin()
@@ -263,11 +268,11 @@ def render_sequence(walker: Walker, scene: Scene, frames: int | None = None) -> 
 
 def _describe(walker: Walker, scene: Scene, frames: int) -> dict:
     camera = scene.camera()
-    cycle = gait_cycles.load(walker.gait)
+    cycle = walker.cycle()
     return {
         "generator": "gaitrs.synth",
         "frames": frames,
-        "walker": dataclasses.asdict(walker),
+        "walker": dataclasses.asdict(walker) | {"gait": cycle.name},
         "scene": dataclasses.asdict(scene) | {"floor_row": scene.floor()},
         "camera": {"width": camera.width, "height": camera.height, "focal": camera.focal, "cx": camera.cx, "cy": camera.cy},
         "speed_px_per_s": walker.speed(),

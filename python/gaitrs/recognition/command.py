@@ -1,0 +1,123 @@
+"""``gaitrs recognize TRACK_DIR [TRACK_DIR …] --labels LABELS.csv -o OUTDIR``.
+
+Reads the track folders (:mod:`.tracks`), finds each sequence's gait cycles and features
+(:mod:`.api`), evaluates leave-one-out identification and verification for dynamic, static
+and fused features, and writes ``OUTDIR/report.json``, ``OUTDIR/cmc.png`` and ``OUTDIR/roc.png``.
+A sequence with no whole gait cycle is left out and listed under ``"excluded"``; static and fused
+features are evaluated only where every sequence's summary gives its body model.
+
+:func:`add_parser` adds the command to ``gaitrs``'s sub-commands and :func:`run` runs it;
+:func:`main` runs it alone (``python -m gaitrs.recognition recognize …``). Errors print one line
+to stderr and give exit status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from gaitrs._atomic import atomic_path
+from gaitrs.errors import GaitrsError, InvalidInputError
+from gaitrs.posecsv import read_pose_csv
+from gaitrs.recognition import plots
+from gaitrs.recognition.distances import DEFAULT_MAX_SHIFT
+from gaitrs.recognition.evaluation import Scores
+from gaitrs.recognition.api import DISTANCES, SequenceGait, recognize, sequence_gait
+from gaitrs.recognition.tracks import POSE_FILE, find_track_dirs, read_body_model, read_labels
+
+__all__ = ["add_parser", "main", "run"]
+
+REPORT_FILE, CMC_FILE, ROC_FILE = "report.json", "cmc.png", "roc.png"
+
+
+def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    """Add ``recognize`` to ``subparsers`` (those of the ``gaitrs`` parser)."""
+    parser = subparsers.add_parser("recognize", help="identify and verify walkers from their tracked gait",
+                                   description=__doc__.splitlines()[0].strip("`"))
+    parser.add_argument("tracks", nargs="+", type=Path, metavar="TRACK_DIR",
+                        help="an output folder of gaitrs track, or a folder holding them")
+    parser.add_argument("--labels", type=Path, required=True, help="CSV with the header sequence,subject")
+    parser.add_argument("-o", "--output", type=Path, required=True, help="output folder")
+    parser.add_argument("--distance", choices=DISTANCES, default="euclidean",
+                        help="dynamic distance: the paper's euclidean, or shift (tolerates timing differences)")
+    parser.add_argument("--max-shift", type=int, default=DEFAULT_MAX_SHIFT,
+                        help=f"circular shifts tried each way by --distance shift, samples (default {DEFAULT_MAX_SHIFT})")
+    parser.add_argument("--scale", type=float, default=None, metavar="M_PER_PX",
+                        help="metres per pixel at the walking plane, for stride lengths in metres")
+    return parser
+
+
+def _gait(track_dir: Path, scale: float | None) -> SequenceGait:
+    try:
+        rows = read_pose_csv(track_dir / POSE_FILE)
+    except (ValueError, KeyError) as error:
+        raise InvalidInputError(f"{track_dir / POSE_FILE}: cannot read it ({error})") from None
+    return sequence_gait(track_dir.name, rows, read_body_model(track_dir), scale)
+
+
+def _sequence_entry(gait: SequenceGait, subject: str) -> dict:
+    return {"sequence": gait.name, "subject": subject, "cycles": int(gait.cycles.shape[0]),
+            "stature": gait.stature, "width": gait.width,
+            "passes": [dataclasses.asdict(parameters) for parameters in gait.passes]}
+
+
+def _report(arguments: argparse.Namespace) -> tuple[dict, dict[str, Scores]]:
+    """The report's content, and the scores to plot."""
+    labels = read_labels(arguments.labels)
+    gaits = [_gait(track_dir, arguments.scale) for track_dir in find_track_dirs(arguments.tracks)]
+    unlabelled = [gait.name for gait in gaits if gait.name not in labels]
+    if unlabelled:
+        raise InvalidInputError(f"{arguments.labels}: no label for sequence {unlabelled[0]!r}")
+    used = [gait for gait in gaits if gait.cycles.shape[0] > 0]
+    if len(used) < 2:
+        raise InvalidInputError(f"fewer than two sequences hold a whole gait cycle ({len(used)} of {len(gaits)})")
+    subjects = [labels[gait.name] for gait in used]
+    scores = recognize(used, subjects, distance=arguments.distance, max_shift=arguments.max_shift)
+    report = {"distance": arguments.distance, **{name: score.to_json() for name, score in scores.items()},
+              "static_known": "static" in scores,
+              "excluded": [{"sequence": g.name, "reason": "no whole gait cycle"} for g in gaits if g not in used],
+              "sequences": [_sequence_entry(gait, labels[gait.name]) for gait in gaits]}
+    return report, scores
+
+
+def _write(output: Path, report: dict, scores: dict[str, Scores]) -> list[str]:
+    """Write the plots (where matplotlib is installed) and report.json; the plots' names."""
+    output.mkdir(parents=True, exist_ok=True)
+    written = []
+    if plots.available():
+        plots.plot_cmc(scores, output / CMC_FILE)
+        plots.plot_roc(scores, output / ROC_FILE)
+        written = [CMC_FILE, ROC_FILE]
+    report["plots"] = written
+    with atomic_path(output / REPORT_FILE) as temporary:
+        temporary.write_text(json.dumps(report, indent=2) + "\n", "utf-8")
+    return written
+
+
+def run(arguments: argparse.Namespace) -> int:
+    """Run ``gaitrs recognize``; the exit status (errors: one line on stderr, status 2)."""
+    try:
+        report, scores = _report(arguments)
+        written = _write(arguments.output, report, scores)
+    except (GaitrsError, OSError) as error:
+        print(f"gaitrs recognize: error: {error}", file=sys.stderr)
+        return 2
+    for name in ("dynamic", "static", "fused"):
+        if name in report:
+            figures = report[name]
+            print(f"{name:8} rank-1 {figures['rank1']:6.1%}  EER {figures['eer']:6.1%}  ({figures['probes']} probes)")
+    print(f"wrote {arguments.output / REPORT_FILE}" + "".join(f", {name}" for name in written))
+    if not written:
+        print("no plots: matplotlib is not installed", file=sys.stderr)
+    return 0
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """``gaitrs recognize`` on its own, as ``python -m gaitrs.recognition recognize …``."""
+    parser = argparse.ArgumentParser(prog="gaitrs")
+    add_parser(parser.add_subparsers(dest="command", required=True))
+    return run(parser.parse_args(argv))

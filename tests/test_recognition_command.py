@@ -1,0 +1,122 @@
+"""``gaitrs recognize``, run as a user runs it, on track folders made from known gaits."""
+
+import csv
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from gaitrs import Pose
+from gaitrs.posecsv import PoseRow, write_pose_csv
+from gaitrs.recognition import gallery, plots
+
+SUBJECTS = gallery.make_subjects(4, seed=3)
+
+
+def write_track(folder, subject, seed, summary=True, frames=120):
+    """A track folder as gaitrs track writes it: the subject's true angles with 1° noise."""
+    rng = np.random.default_rng(seed)
+    times = np.arange(frames) / 25.0
+    angles = subject.cycle.angles(rng.uniform() + times * subject.cadence / 120) + rng.normal(0, 1.0, (frames, 10))
+    rows = [PoseRow(i, t, Pose(50.0 + 100 * t, 150.0, *map(float, a)), 0.1, "tracked")
+            for i, (t, a) in enumerate(zip(times, angles))]
+    folder.mkdir(parents=True)
+    write_pose_csv(folder / "pose.csv", rows)
+    if summary:
+        stature = subject.stature_m * 100 + rng.normal(0, 1.0)
+        (folder / "summary.json").write_text(json.dumps({"model": {"stature": stature, "width": subject.width}}))
+
+
+def write_labels(path, names):
+    """Labels for sequences called SUBJECT_N."""
+    with open(path, "w", newline="") as file:
+        csv.writer(file).writerows([("sequence", "subject"), *((name, name.split("_")[0]) for name in names)])
+
+
+@pytest.fixture(scope="module")
+def gallery_dir(tmp_path_factory):
+    root = tmp_path_factory.mktemp("recognize")
+    names = []
+    for subject in SUBJECTS:
+        for i in range(3):
+            names.append(f"{subject.name}_{i}")
+            write_track(root / "tracks" / names[-1], subject, seed=len(names))
+    write_labels(root / "labels.csv", names)
+    return root
+
+
+def run(*arguments, cwd):
+    return subprocess.run([sys.executable, "-m", "gaitrs.recognition", "recognize", *map(str, arguments)],
+                          cwd=cwd, capture_output=True, text=True, timeout=120)
+
+
+def test_recognize_writes_the_report_and_the_plots(gallery_dir):
+    result = run(gallery_dir / "tracks", "--labels", gallery_dir / "labels.csv", "-o", "out", "--scale", "0.01",
+                 cwd=gallery_dir)
+    assert result.returncode == 0, result.stderr
+    report = json.loads((gallery_dir / "out" / "report.json").read_text())
+    for name in ("dynamic", "static", "fused"):
+        assert report[name]["rank1"] == 1.0 and report[name]["eer"] == 0.0, name
+        assert len(report[name]["cmc"]) == 4 and report[name]["cmc"][-1] == 1.0
+        assert report[name]["probes"] == 12 and report[name]["genuine_pairs"] == 12
+    assert report["distance"] == "euclidean" and report["static_known"] and report["excluded"] == []
+    first = report["sequences"][0]
+    assert first["sequence"] == "s00_0" and first["subject"] == "s00" and first["cycles"] >= 3
+    passed = first["passes"][0]
+    assert passed["cadence"] == pytest.approx(SUBJECTS[0].cadence, abs=1.0)
+    assert passed["stride_m"] == pytest.approx(passed["stride_px"] * 0.01)
+    assert passed["stride_px"] == pytest.approx(100 * passed["cycle_s"], rel=0.01)
+    if plots.available():
+        assert report["plots"] == ["cmc.png", "roc.png"]
+        assert (gallery_dir / "out" / "cmc.png").read_bytes()[:4] == b"\x89PNG"
+    assert "fused" in result.stdout and "rank-1 100.0%" in result.stdout
+
+
+def test_without_summaries_only_dynamic_features_are_evaluated(tmp_path):
+    names = []
+    for subject in SUBJECTS[:2]:
+        for i in range(2):
+            names.append(f"{subject.name}_{i}")
+            write_track(tmp_path / names[-1], subject, seed=len(names), summary=False)
+    write_track(tmp_path / f"{SUBJECTS[0].name}_short", SUBJECTS[0], seed=9, summary=False, frames=20)
+    write_labels(tmp_path / "labels.csv", [*names, f"{SUBJECTS[0].name}_short"])
+    result = run(tmp_path, "--labels", tmp_path / "labels.csv",
+                 "-o", tmp_path / "out", "--distance", "shift", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    report = json.loads((tmp_path / "out" / "report.json").read_text())
+    assert "static" not in report and "fused" not in report and not report["static_known"]
+    assert report["dynamic"]["rank1"] == 1.0 and report["distance"] == "shift"
+    assert report["excluded"] == [{"sequence": "s00_short", "reason": "no whole gait cycle"}]
+
+
+@pytest.mark.parametrize("case", ["no labels file", "unlabelled", "bad header", "not a folder", "empty folder",
+                                  "bad summary", "bad pose.csv"])
+def test_bad_input_gets_one_line_and_status_2(gallery_dir, tmp_path, case):
+    tracks, labels = gallery_dir / "tracks", gallery_dir / "labels.csv"
+    if case == "no labels file":
+        labels = tmp_path / "missing.csv"
+    elif case == "unlabelled":
+        write_labels(tmp_path / "labels.csv", ["s00_0"])
+        labels = tmp_path / "labels.csv"
+    elif case == "bad header":
+        (tmp_path / "labels.csv").write_text("name,who\ns00_0,s00\n")
+        labels = tmp_path / "labels.csv"
+    elif case == "not a folder":
+        tracks = tmp_path / "nowhere"
+    elif case == "empty folder":
+        tracks = tmp_path
+    elif case == "bad summary":
+        write_track(tmp_path / "s00_0", SUBJECTS[0], seed=1)
+        (tmp_path / "s00_0" / "summary.json").write_text("{not json")
+        tracks = tmp_path / "s00_0"
+    elif case == "bad pose.csv":
+        (tmp_path / "s00_0").mkdir()
+        (tmp_path / "s00_0" / "pose.csv").write_text("frame,time_s\n0,0\n")
+        tracks = tmp_path / "s00_0"
+    result = run(tracks, "--labels", labels, "-o", tmp_path / "out", cwd=tmp_path)
+    assert result.returncode == 2, (case, result.stdout)
+    assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.stderr, result.stderr
+    assert result.stderr.startswith("gaitrs recognize: error: ")
+    assert not (tmp_path / "out" / "report.json").exists()

@@ -1,0 +1,136 @@
+"""Identification (CMC), verification (ROC, EER), distances and fusion on constructed cases."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from gaitrs import InvalidInputError
+from gaitrs.recognition import cmc, equal_error_rate, evaluate, recognize_arrays, roc
+from gaitrs.recognition.distances import euclidean, pairwise, shift_tolerant, static_distances
+from gaitrs.recognition.evaluation import genuine_impostor, probe_ranks
+from gaitrs.recognition.fusion import fuse, z_normalize
+
+
+def symmetric(upper):
+    matrix = np.array(upper, float)
+    return np.triu(matrix, 1) + np.triu(matrix, 1).T
+
+
+# a1 a2 b1 b2 c1: a1's nearest is b1 (2nd subject: a at 3 vs b at 1, c at 5) -> rank 2
+DISTANCES = symmetric([
+    [0, 3, 1, 4, 5],
+    [0, 0, 6, 2, 7],
+    [0, 0, 0, 8, 9],
+    [0, 0, 0, 0, 9],
+    [0, 0, 0, 0, 0],
+])
+LABELS = ["a", "a", "b", "b", "c"]
+
+
+def test_ranks_and_cmc_have_the_known_answer():
+    # a1: a 3, b 1, c 5 -> 2; a2: a 3, b 2, c 7 -> 2; b1: b 8, a 1, c 9 -> 2; b2: b 8, a 2, c 9 -> 2;
+    # c1 has no other sequence and is not a probe
+    assert probe_ranks(DISTANCES, LABELS).tolist() == [2, 2, 2, 2]
+    assert cmc(DISTANCES, LABELS).tolist() == [0.0, 1.0, 1.0]
+    better = DISTANCES.copy()
+    better[0, 1] = better[1, 0] = 0.5
+    assert probe_ranks(better, LABELS).tolist() == [1, 1, 2, 2]
+    assert evaluate(better, LABELS).rank1 == 0.5
+
+
+def test_a_tie_counts_against_the_probe():
+    tied = symmetric([[0, 1, 1], [0, 0, 2], [0, 0, 0]])
+    assert probe_ranks(tied, ["a", "a", "b"]).tolist() == [2, 1]
+
+
+def test_genuine_and_impostor_pairs_are_split_by_label():
+    genuine, impostor = genuine_impostor(DISTANCES, LABELS)
+    assert sorted(genuine) == [3, 8]
+    assert sorted(impostor) == [1, 2, 4, 5, 6, 7, 9, 9]
+
+
+def test_eer_known_answers():
+    assert equal_error_rate([1, 2, 3], [4, 5, 6]) == 0.0
+    assert equal_error_rate([4, 5, 6], [1, 2, 3]) == 1.0
+    # genuine 1 2 3 4, impostor 3.5 5 6 7: at t = 3 FAR 0, FRR 1/4; at t = 3.5 FAR 1/4, FRR 1/4
+    assert equal_error_rate([1, 2, 3, 4], [3.5, 5, 6, 7]) == pytest.approx(0.25)
+    # interleaved: at t = 2 FAR 1/2 FRR 1/2
+    assert equal_error_rate([1, 3], [2, 4]) == pytest.approx(0.5)
+
+
+def test_the_roc_runs_from_all_rejected_to_all_accepted():
+    curve = roc([1, 2, 3], [2.5, 4])
+    assert curve.far[0] == 0 and curve.frr[0] == 1 and curve.far[-1] == 1 and curve.frr[-1] == 0
+    assert np.all(np.diff(curve.far) >= 0) and np.all(np.diff(curve.frr) <= 0)
+
+
+@settings(max_examples=100, deadline=None)
+@given(genuine=st.lists(st.integers(0, 20), min_size=1, max_size=30),
+       impostor=st.lists(st.integers(0, 20), min_size=1, max_size=30))
+def test_the_eer_lies_between_the_rocs_bounds(genuine, impostor):
+    curve = roc(genuine, impostor)
+    eer = equal_error_rate(genuine, impostor)
+    assert np.max(np.minimum(curve.far, curve.frr)) - 1e-12 <= eer <= np.min(np.maximum(curve.far, curve.frr)) + 1e-12
+
+
+def test_the_shift_tolerant_distance_forgives_a_small_shift_only():
+    phase = np.arange(64) / 64
+    cycle = np.stack([30 * np.sin(2 * np.pi * phase), 50 * np.sin(2 * np.pi * phase) ** 2], axis=1)
+    shifted = np.roll(cycle, 2, axis=0)
+    assert euclidean(cycle, shifted) > 3
+    assert shift_tolerant(cycle, shifted, max_shift=3) == pytest.approx(0.0)
+    assert shift_tolerant(cycle, np.roll(cycle, 6, axis=0), max_shift=3) > 3
+    assert euclidean(cycle, cycle + 2.0) == pytest.approx(2.0)
+
+
+def test_static_distances_weigh_each_feature_by_its_spread():
+    static = np.array([[170.0, 1.0], [180.0, 1.0], [170.0, 1.2]])
+    matrix = static_distances(static)
+    assert matrix[0, 1] == pytest.approx(matrix[0, 2])
+    assert np.allclose(np.diag(matrix), 0) and np.allclose(matrix, matrix.T)
+
+
+def test_fusion_z_normalizes_each_matrix():
+    a = symmetric([[0, 1, 2], [0, 0, 3], [0, 0, 0]])
+    normalized = z_normalize(a)
+    pairs = normalized[~np.eye(3, dtype=bool)]
+    assert pairs.mean() == pytest.approx(0) and pairs.std() == pytest.approx(1)
+    assert fuse([a, 100 * a]) == pytest.approx(normalized)
+    assert fuse([a, 100 * a[::-1, ::-1]], weights=(1, 0)) == pytest.approx(normalized)
+
+
+def test_fusion_beats_either_feature_where_each_has_its_confusion():
+    # four subjects × two sequences; the dynamic feature confuses a with b, the static c with d
+    labels = ["a", "a", "b", "b", "c", "c", "d", "d"]
+    dynamic_codes = np.array([0, 0.2, 0.1, 0.3, 5, 5.2, 10, 10.2])
+    static_codes = np.array([[0.0], [0.2], [5], [5.2], [10], [10.3], [10.1], [10.4]])
+    dynamic = np.repeat(dynamic_codes[:, None, None], 4, axis=1)
+    scores = recognize_arrays(dynamic, labels, static_codes)
+    assert scores["dynamic"].rank1 < 1 and scores["static"].rank1 < 1
+    assert scores["fused"].rank1 == 1.0 and scores["fused"].eer < min(scores["dynamic"].eer, scores["static"].eer)
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=st.integers(0, 10_000), n=st.integers(2, 7), scale=st.floats(0.01, 100.0))
+def test_the_all_at_once_euclidean_matrix_matches_pair_by_pair(seed, n, scale):
+    features = 30 + scale * np.random.default_rng(seed).normal(size=(n, 8, 2))
+    matrix = pairwise(features)
+    reference = pairwise(features, lambda a, b: euclidean(a, b))
+    assert np.allclose(matrix, matrix.T) and np.all(np.diag(matrix) == 0)
+    assert matrix == pytest.approx(reference, rel=1e-6, abs=1e-6 * scale)
+
+
+@pytest.mark.parametrize("call", [
+    lambda: cmc(np.zeros((3, 3)), ["a", "b", "c"]),
+    lambda: cmc(np.zeros((2, 3)), ["a", "b"]),
+    lambda: evaluate(np.full((2, 2), np.nan), ["a", "a"]),
+    lambda: equal_error_rate([], [1.0]),
+    lambda: recognize_arrays(np.zeros((3, 4)), ["a", "a", "b"]),
+    lambda: recognize_arrays(np.zeros((3, 4, 2)), ["a", "a", "b"], distance="manhattan"),
+    lambda: recognize_arrays(np.zeros((3, 4, 2)), ["a", "a", "b"], static=np.zeros((2, 2))),
+    lambda: fuse([np.zeros((2, 2))], weights=(0,)),
+])
+def test_bad_input_is_refused(call):
+    with pytest.raises(InvalidInputError):
+        call()

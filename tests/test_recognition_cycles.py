@@ -9,6 +9,7 @@ from gaitrs import InvalidInputError, Pose
 from gaitrs.posecsv import PoseRow
 from gaitrs.recognition import cycle_events, gait_parameters, period, resample_cycles
 from gaitrs.recognition.passes import split_passes
+from gaitrs.recognition.slips import bridge, slipped_frames
 
 
 def hips(times, cycle_s, phase=0.0, amplitude=22.0, noise=0.0, seed=0):
@@ -101,3 +102,25 @@ def test_bad_curves_are_refused(times, hip):
 def test_a_bad_scale_is_refused():
     with pytest.raises(InvalidInputError, match="metres per pixel"):
         gait_parameters(np.arange(3.0), np.arange(3.0), np.array([0.0, 1.0]), scale_m_per_px=-1.0)
+
+
+def test_a_few_swapped_frames_are_found_and_bridged():
+    times = np.arange(110) / 25.0
+    hip_l, hip_r = hips(times, 1.1, noise=1.0, seed=3)
+    clean = np.stack([hip_l, hip_r], axis=1)
+    swapped = clean.copy()
+    swapped[40:44] = swapped[40:44, ::-1]  # the legs confused for four frames
+    found = slipped_frames(times, swapped, 1.1)
+    assert np.flatnonzero(found).tolist() == [i for i in range(40, 44) if abs(clean[i, 0] - clean[i, 1]) > 10]
+    error = np.abs(bridge(times, swapped, found, 1.1) - clean).max(axis=1)
+    # a swapped frame where the thighs are less than 10° apart is not found, and no worse than that
+    assert error[found].max() < 3.5 and error.max() < 10.0 and np.all(error[:40] == 0) and np.all(error[44:] == 0)
+
+
+@settings(max_examples=25, deadline=None)
+@given(cycle_s=st.floats(0.9, 1.4), noise=st.floats(0, 2.0), seed=st.integers(0, 1000))
+def test_clean_tracking_has_no_slips(cycle_s, noise, seed):
+    times = np.arange(100) / 25.0
+    curves = np.stack(hips(times, cycle_s, noise=noise, seed=seed), axis=1)
+    assert not slipped_frames(times, curves, cycle_s).any()
+    assert bridge(times, curves, np.zeros(100, bool), cycle_s) == pytest.approx(curves)

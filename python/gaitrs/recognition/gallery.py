@@ -103,13 +103,21 @@ def make_subjects(count: int, seed: int = 0) -> list[Subject]:
     return subjects
 
 
-def sequences_of(subject: Subject, count: int, seed: int, noise: float = 3.0) -> list[tuple[synth.Walker, synth.Scene]]:
-    """``count`` sequences of ``subject``: walker and scene, reproducibly from ``seed``."""
+def sequences_of(
+    subject: Subject,
+    count: int,
+    seed: int,
+    noise: float = 3.0,
+    px_per_m: float = PX_PER_M,
+    size: tuple[int, int] = SCENE_SIZE,
+) -> list[tuple[synth.Walker, synth.Scene]]:
+    """``count`` sequences of ``subject``: walker and scene, reproducibly from ``seed``; the
+    camera sees ``px_per_m`` pixels per metre at the walking plane, in images of ``size``."""
     rng = np.random.default_rng(seed)
-    width, height = SCENE_SIZE
+    width, height = size
     pairs = []
     for i in range(count):
-        stature = subject.stature_m * PX_PER_M * rng.uniform(0.98, 1.02)
+        stature = subject.stature_m * px_per_m * rng.uniform(0.98, 1.02)
         walker = synth.Walker(stature, subject.width, subject.cycle, 1 if i % 2 == 0 else -1,
                               subject.cadence, subject.stride_ratio, float(rng.uniform()))
         pairs.append((walker, synth.Scene(width, height, noise=noise, seed=int(rng.integers(1 << 30)))))

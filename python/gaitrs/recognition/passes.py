@@ -1,8 +1,9 @@
 """A tracked sequence (rows of ``pose.csv``) split into passes and turned into gait cycles.
 
 A pass is a run of consecutive frames with a pose; a frame without one (no person seen) ends it.
-Each pass's cycles are found from its own hip curves (:mod:`.cycles`), so a walker who leaves the
-image and comes back gives two passes and the cycles of both.
+Each pass's cycles are found from its own hip curves (:mod:`.cycles`), after the frames where the
+tracker slipped are bridged (:mod:`.slips`), so a walker who leaves the image and comes back gives
+two passes and the cycles of both.
 """
 
 from __future__ import annotations
@@ -13,9 +14,17 @@ from dataclasses import dataclass
 import numpy as np
 
 from gaitrs.posecsv import PoseRow
-from gaitrs.recognition.cycles import CYCLE_SAMPLES, GaitParameters, cycle_events, gait_parameters, resample_cycles
+from gaitrs.recognition.cycles import (
+    CYCLE_SAMPLES,
+    GaitParameters,
+    cycle_events,
+    gait_parameters,
+    period,
+    resample_cycles,
+)
+from gaitrs.recognition.slips import bridge, slipped_frames
 
-__all__ = ["DYNAMIC_JOINTS", "Pass", "pass_cycles", "split_passes"]
+__all__ = ["DYNAMIC_JOINTS", "Pass", "bridged_angles", "pass_cycles", "split_passes"]
 
 DYNAMIC_JOINTS: tuple[str, ...] = ("hip_l", "knee_l", "hip_r", "knee_r")
 """The joint angles whose cycles are the dynamic features: thigh and knee, both sides (Sec. 6.4)."""
@@ -53,12 +62,25 @@ def split_passes(rows: Sequence[PoseRow]) -> list[Pass]:
     return passes
 
 
+def bridged_angles(walk: Pass) -> np.ndarray:
+    """The pass's angles with the frames where the tracker slipped bridged (:mod:`.slips`)."""
+    estimate = period(walk.times, _hip_difference(walk.angles))
+    if estimate is None:
+        return walk.angles
+    return bridge(walk.times, walk.angles, slipped_frames(walk.times, walk.angles, estimate), estimate)
+
+
+def _hip_difference(angles: np.ndarray) -> np.ndarray:
+    return angles[:, DYNAMIC_JOINTS.index("hip_r")] - angles[:, DYNAMIC_JOINTS.index("hip_l")]
+
+
 def pass_cycles(
     walk: Pass, scale_m_per_px: float | None = None, samples: int = CYCLE_SAMPLES
 ) -> tuple[np.ndarray, GaitParameters | None]:
-    """One pass's cycles (cycles × samples × joints, phase-aligned) and its gait parameters
-    (``None`` when it holds no whole cycle)."""
-    hip_l, hip_r = walk.angles[:, DYNAMIC_JOINTS.index("hip_l")], walk.angles[:, DYNAMIC_JOINTS.index("hip_r")]
+    """One pass's cycles (cycles × samples × joints, phase-aligned, slips bridged) and its gait
+    parameters (``None`` when it holds no whole cycle)."""
+    angles = bridged_angles(walk)
+    hip_l, hip_r = angles[:, DYNAMIC_JOINTS.index("hip_l")], angles[:, DYNAMIC_JOINTS.index("hip_r")]
     events = cycle_events(walk.times, hip_l, hip_r)
-    cycles = resample_cycles(walk.times, walk.angles, events, samples)
+    cycles = resample_cycles(walk.times, angles, events, samples)
     return cycles, gait_parameters(walk.times, walk.x, events, scale_m_per_px)

@@ -42,6 +42,7 @@ def plot_cmc(scores: Mapping[str, Scores], path: str | os.PathLike[str]) -> None
     for name, score in scores.items():
         axes.plot(range(1, len(score.cmc) + 1), 100 * score.cmc, marker=".", label=f"{name} (rank-1 {score.rank1:.1%})")
     axes.set(xlabel="rank", ylabel="identification rate (%)", title="CMC, leave-one-out", ylim=(0, 101))
+    axes.xaxis.get_major_locator().set_params(integer=True)
     axes.grid(alpha=0.3)
     axes.legend(loc="lower right")
     figure.tight_layout()

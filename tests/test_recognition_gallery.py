@@ -1,0 +1,73 @@
+"""The synthetic gallery: subjects of their own, tracked and recognized end to end."""
+
+import json
+
+import numpy as np
+import pytest
+
+from gaitrs import gait_cycles
+from gaitrs.recognition import gallery
+from gaitrs.recognition.command import main
+
+SUBJECTS, SEQUENCES, FRAMES = 5, 3, 80
+PX_PER_M, SIZE = 64.0, (420, 190)  # walkers about 110 px tall: smaller and faster than the benchmark's
+
+
+def test_subjects_are_reproducible_and_within_normal_ranges():
+    subjects = gallery.make_subjects(8, seed=4)
+    again = gallery.make_subjects(8, seed=4)
+    phase = np.linspace(0, 1, 50)
+    for subject, same in zip(subjects, again):
+        assert subject.cycle.angles(phase) == pytest.approx(same.cycle.angles(phase))
+        assert 1.52 <= subject.stature_m <= 1.95 and 0.8 <= subject.width <= 1.25
+        assert 90 <= subject.cadence <= 125 and 0.62 <= subject.stride_ratio <= 0.86
+    for k, subject in enumerate(subjects):
+        base = gait_cycles.load(gait_cycles.available()[k]).angles(phase)
+        change = np.abs(subject.cycle.angles(phase) - base).max(axis=0)
+        assert 0.1 < change.min() and change.max() < 20, subject.name
+        # the left side varies as the right side half a cycle later
+        own = subject.cycle.angles(phase) - base
+        later = subject.cycle.angles(phase + 0.5) - gait_cycles.load(gait_cycles.available()[k]).angles(phase + 0.5)
+        # (up to the range-of-motion scaling of the source's own left/right asymmetry)
+        assert own[:, 0] == pytest.approx(later[:, 3], abs=0.5)
+
+
+@pytest.fixture(scope="module")
+def tracked(tmp_path_factory):
+    from gaitrs.recognition.synthetic_tracks import track_synthetic
+
+    root = tmp_path_factory.mktemp("gallery")
+    lines = ["sequence,subject"]
+    for subject in gallery.make_subjects(SUBJECTS, seed=11):
+        pairs = gallery.sequences_of(subject, SEQUENCES, seed=500 + int(subject.name[1:]), px_per_m=PX_PER_M, size=SIZE)
+        for i, (walker, scene) in enumerate(pairs):
+            track_synthetic(root / "tracks" / f"{subject.name}_{i}", walker, scene, frames=FRAMES)
+            lines.append(f"{subject.name}_{i},{subject.name}")
+    (root / "labels.csv").write_text("\n".join(lines) + "\n")
+    return root
+
+
+def test_tracked_sequences_are_recognized(tracked):
+    assert main(["recognize", str(tracked / "tracks"), "--labels", str(tracked / "labels.csv"),
+                 "-o", str(tracked / "out")]) == 0
+    report = json.loads((tracked / "out" / "report.json").read_text())
+    assert report["excluded"] == [] and report["static_known"]
+    assert all(entry["cycles"] >= 1 for entry in report["sequences"])
+    assert report["dynamic"]["rank1"] >= 0.8 and report["dynamic"]["eer"] <= 0.2
+    assert report["fused"]["rank1"] >= 0.9 and report["fused"]["eer"] <= 0.1
+    assert report["static"]["rank1"] >= 0.4
+    assert main(["recognize", str(tracked / "tracks"), "--labels", str(tracked / "labels.csv"),
+                 "-o", str(tracked / "shift"), "--distance", "shift"]) == 0
+    shifted = json.loads((tracked / "shift" / "report.json").read_text())
+    assert shifted["dynamic"]["rank1"] >= 0.9 and shifted["dynamic"]["eer"] <= 0.1
+
+
+def test_the_fitted_model_and_gait_parameters_match_the_truth(tracked):
+    report = json.loads((tracked / "out" / "report.json").read_text())
+    for entry in report["sequences"]:
+        truth = json.loads((tracked / "tracks" / entry["sequence"] / "summary.json").read_text())["truth"]
+        assert entry["stature"] == pytest.approx(truth["stature"], rel=0.04)
+        assert entry["width"] == pytest.approx(truth["width"], abs=0.1)
+        for found in entry["passes"]:
+            assert found["cadence"] == pytest.approx(truth["cadence"], rel=0.05)
+            assert found["stride_px"] == pytest.approx(truth["stride_px"], rel=0.06)

@@ -92,7 +92,7 @@ def test_without_summaries_only_dynamic_features_are_evaluated(tmp_path):
 
 
 @pytest.mark.parametrize("case", ["no labels file", "unlabelled", "bad header", "not a folder", "empty folder",
-                                  "bad summary", "bad pose.csv"])
+                                  "bad summary", "bad pose.csv", "bad scale", "bad shift"])
 def test_bad_input_gets_one_line_and_status_2(gallery_dir, tmp_path, case):
     tracks, labels = gallery_dir / "tracks", gallery_dir / "labels.csv"
     if case == "no labels file":
@@ -115,7 +115,8 @@ def test_bad_input_gets_one_line_and_status_2(gallery_dir, tmp_path, case):
         (tmp_path / "s00_0").mkdir()
         (tmp_path / "s00_0" / "pose.csv").write_text("frame,time_s\n0,0\n")
         tracks = tmp_path / "s00_0"
-    result = run(tracks, "--labels", labels, "-o", tmp_path / "out", cwd=tmp_path)
+    options = {"bad scale": ("--scale", "-0.01"), "bad shift": ("--distance", "shift", "--max-shift", "-1")}
+    result = run(tracks, "--labels", labels, "-o", tmp_path / "out", *options.get(case, ()), cwd=tmp_path)
     assert result.returncode == 2, (case, result.stdout)
     assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.stderr, result.stderr
     assert result.stderr.startswith("gaitrs recognize: error: ")

@@ -4,6 +4,7 @@ One idea per module:
 
 - :mod:`.cycles`: gait cycles found in the hip curves, resampled and phase-aligned; cadence,
   cycle duration and stride length.
+- :mod:`.slips`: frames where the tracker slipped, found by a periodic fit and bridged.
 - :mod:`.passes`: a tracked sequence (``pose.csv`` rows) split into passes and their cycles.
 - :mod:`.distances`: Euclidean and shift-tolerant distances of mean cycles; static distances.
 - :mod:`.fusion`: z-normalized score-level fusion.
@@ -13,6 +14,8 @@ One idea per module:
 - :mod:`.plots`: CMC and ROC figures.
 - :mod:`.command`: ``gaitrs recognize``.
 - :mod:`.matfile`, :mod:`.baseline`: MATLAB v5 arrays and the silhouette baseline on real data.
+- :mod:`.gallery`, :mod:`.synthetic_tracks`: synthetic subjects from real motion, and track
+  folders made from their rendered sequences (the end-to-end experiment).
 """
 
 from gaitrs.recognition.cycles import GaitParameters, cycle_events, gait_parameters, period, resample_cycles

@@ -76,6 +76,8 @@ def sequence_gait(
     samples: int = CYCLE_SAMPLES,
 ) -> SequenceGait:
     """The gait of one tracked sequence; ``model`` is its (stature, width) where known."""
+    if scale_m_per_px is not None and not (np.isfinite(scale_m_per_px) and scale_m_per_px > 0):
+        raise InvalidInputError(f"the scale must be a positive number of metres per pixel, got {scale_m_per_px}")
     found = [pass_cycles(walk, scale_m_per_px, samples) for walk in split_passes(rows)]
     cycles = [c for c, _ in found if c.shape[0] > 0]
     stacked = np.concatenate(cycles) if cycles else np.empty((0, samples, len(DYNAMIC_JOINTS)))
@@ -86,6 +88,8 @@ def sequence_gait(
 def _dynamic_distances(dynamic: np.ndarray, distance: str, max_shift: int) -> np.ndarray:
     if distance not in DISTANCES:
         raise InvalidInputError(f"unknown distance {distance!r}; choose one of {', '.join(DISTANCES)}")
+    if max_shift < 0:
+        raise InvalidInputError(f"the largest shift must be 0 or more samples, got {max_shift}")
     metric = euclidean if distance == "euclidean" else partial(shift_tolerant, max_shift=max_shift)
     return pairwise(dynamic, metric)
 

@@ -36,8 +36,9 @@ REPORT_FILE, CMC_FILE, ROC_FILE = "report.json", "cmc.png", "roc.png"
 
 def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
     """Add ``recognize`` to ``subparsers`` (those of the ``gaitrs`` parser)."""
-    parser = subparsers.add_parser("recognize", help="identify and verify walkers from their tracked gait",
-                                   description=__doc__.splitlines()[0].strip("`"))
+    summary = "identify and verify walkers from their tracked gait"
+    parser = subparsers.add_parser("recognize", help=summary, description=f"{summary.capitalize()}: leave-one-out "
+                                   "CMC, ROC and EER of dynamic, static and fused features.")
     parser.add_argument("tracks", nargs="+", type=Path, metavar="TRACK_DIR",
                         help="an output folder of gaitrs track, or a folder holding them")
     parser.add_argument("--labels", type=Path, required=True, help="CSV with the header sequence,subject")
@@ -79,7 +80,7 @@ def _report(arguments: argparse.Namespace) -> tuple[dict, dict[str, Scores]]:
     scores = recognize(used, subjects, distance=arguments.distance, max_shift=arguments.max_shift)
     report = {"distance": arguments.distance, **{name: score.to_json() for name, score in scores.items()},
               "static_known": "static" in scores,
-              "excluded": [{"sequence": g.name, "reason": "no whole gait cycle"} for g in gaits if g not in used],
+              "excluded": [{"sequence": g.name, "reason": "no whole gait cycle"} for g in gaits if g.cycles.shape[0] == 0],
               "sequences": [_sequence_entry(gait, labels[gait.name]) for gait in gaits]}
     return report, scores
 

@@ -111,7 +111,9 @@ def cycle_events(times: np.ndarray, hip_l: np.ndarray, hip_r: np.ndarray) -> np.
     found.
     """
     times, hip_l, hip_r = (np.asarray(a, float) for a in (times, hip_l, hip_r))
-    _check_curve(times, np.stack([hip_l, hip_r], axis=1) if hip_l.shape == hip_r.shape else hip_r)
+    if hip_l.shape != hip_r.shape:
+        raise InvalidInputError(f"hip_l ({hip_l.shape}) and hip_r ({hip_r.shape}) must have one value per frame each")
+    _check_curve(times, hip_r - hip_l)
     difference = hip_r - hip_l
     estimate = period(times, difference)
     if estimate is None:

@@ -9,9 +9,11 @@ cycle later; the cadence is N(105, 8) steps/min within 90–125 and the stride N
 statures within 0.62–0.86 (adults' normal ranges). Its body: stature N(1.72, 0.09) m within
 1.52–1.95, seen at :data:`PX_PER_M`, and build N(1, 0.1) within 0.8–1.25.
 
-A subject's sequences differ in the scene's seed (background, clothing texture, sensor noise),
-the phase at the first frame, the direction (alternating) and the distance from the camera
-(stature in pixels × U(0.98, 1.02)).
+A subject's sequences differ as sessions on different days do: the subject's own cycle varied
+again with every standard deviation times :data:`SESSION_SPREAD` (mean ±1.5°, range of motion
+±4 %), the cadence by N(0, 3) steps/min and the stride by N(1, 0.03); and they differ in the
+scene's seed (background, clothing texture, sensor noise), the phase at the first frame, the
+direction (alternating) and the distance from the camera (stature in pixels × U(0.98, 1.02)).
 """
 
 from __future__ import annotations
@@ -22,13 +24,22 @@ import numpy as np
 
 from gaitrs import gait_cycles, synth
 
-__all__ = ["PX_PER_M", "SCENE_SIZE", "Subject", "make_subjects", "sequences_of", "varied_cycle"]
+__all__ = ["PX_PER_M", "SCENE_SIZE", "SESSION_SPREAD", "Subject", "make_subjects", "sequences_of", "varied_cycle"]
 
 PX_PER_M = 105.0
 """Pixels per metre at the walking plane: a 1.72 m subject is 181 px tall."""
 
 SCENE_SIZE = (640, 288)
 """Image width and height: room for about four gait cycles in one crossing."""
+
+SESSION_SPREAD = 0.5
+"""Session-to-session variation of a subject's gait, as a share of the between-subject one."""
+
+SESSION_CADENCE_SD = 3.0
+"""Session-to-session standard deviation of a subject's cadence, steps/min."""
+
+SESSION_STRIDE_SD = 0.03
+"""Session-to-session relative standard deviation of a subject's stride length."""
 
 _FIT_SAMPLES = 64
 _VARIED_HARMONICS = 4
@@ -70,14 +81,17 @@ def _entry(name: str, base: gait_cycles.GaitCycle, a0: np.ndarray, a: np.ndarray
     }
 
 
-def varied_cycle(base: gait_cycles.GaitCycle, rng: np.random.Generator, name: str) -> gait_cycles.GaitCycle:
-    """``base`` varied as the module says: mean, range of motion and shape of each joint."""
+def varied_cycle(
+    base: gait_cycles.GaitCycle, rng: np.random.Generator, name: str, spread: float = 1.0
+) -> gait_cycles.GaitCycle:
+    """``base`` varied as the module says (mean, range of motion and shape of each joint), every
+    standard deviation times ``spread``."""
     a0, a, b = _coefficients(base)
     order = np.arange(1, base.harmonics + 1)
     later = (-1.0) ** order  # a harmonic's coefficients half a cycle later
-    shape_sd = np.where(order <= _VARIED_HARMONICS, 1.2 / order, 0.0)
+    shape_sd = spread * np.where(order <= _VARIED_HARMONICS, 1.2 / order, 0.0)
     for right, left in _SIDE_PAIRS:
-        offset, scale = rng.normal(0.0, 3.0), rng.normal(1.0, 0.08)
+        offset, scale = rng.normal(0.0, 3.0 * spread), rng.normal(1.0, 0.08 * spread)
         da, db = rng.normal(0.0, 1.0, base.harmonics) * shape_sd, rng.normal(0.0, 1.0, base.harmonics) * shape_sd
         for joint, turn in ((right, 1.0), (left, later)):
             a0[joint] += offset
@@ -118,7 +132,10 @@ def sequences_of(
     pairs = []
     for i in range(count):
         stature = subject.stature_m * px_per_m * rng.uniform(0.98, 1.02)
-        walker = synth.Walker(stature, subject.width, subject.cycle, 1 if i % 2 == 0 else -1,
-                              subject.cadence, subject.stride_ratio, float(rng.uniform()))
+        cycle = varied_cycle(subject.cycle, rng, f"{subject.name}_{i}", SESSION_SPREAD)
+        cadence = subject.cadence + rng.normal(0.0, SESSION_CADENCE_SD)
+        stride = subject.stride_ratio * rng.normal(1.0, SESSION_STRIDE_SD)
+        walker = synth.Walker(stature, subject.width, cycle, 1 if i % 2 == 0 else -1, cadence, stride,
+                              float(rng.uniform()))
         pairs.append((walker, synth.Scene(width, height, noise=noise, seed=int(rng.integers(1 << 30)))))
     return pairs

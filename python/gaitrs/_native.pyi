@@ -182,7 +182,9 @@ class TrackConfig:
         polish_rounds: int | None = None,
         mirror_far_arm: bool | None = None,
         passes: int | None = None,
+        arm_passes: int | None = None,
         failure_score: float | None = None,
+        failure_ratio: float | None = None,
         pef: PefConfig | None = None,
     ) -> None: ...
     search_radius: int
@@ -194,7 +196,9 @@ class TrackConfig:
     polish_rounds: int
     mirror_far_arm: bool
     passes: int
+    arm_passes: int
     failure_score: float
+    failure_ratio: float
     pef: PefConfig
 
 class _Tracker:

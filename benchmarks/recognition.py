@@ -3,14 +3,16 @@
 Makes subjects with bodies and gaits of their own drawn from real motion
 (:mod:`gaitrs.recognition.gallery`), renders several sequences of each (seed, phase, direction
 and distance vary), observes each frame by its true silhouette and the edges of the masked frame
-(:func:`gaitrs.edges.edge_map`), tracks it with :class:`gaitrs.Tracker` (fitting stature and
-build itself) into a track folder, then runs ``gaitrs recognize`` on the folders with the
-Euclidean and the shift-tolerant distance and prints rank-1, CMC and EER for dynamic, static
-and fused features, with cadence and stride errors against the truth.
+(:func:`gaitrs.edges.edge_map`) and tracks it with :class:`gaitrs.Tracker` (fitting stature and
+build itself) into a track folder, or with ``--observe video`` writes it as a video and runs
+``gaitrs track`` on it (the whole pipeline: background, segmentation, tracking); then runs
+``gaitrs recognize`` on the folders with the Euclidean and the shift-tolerant distance and
+prints rank-1, CMC and EER for dynamic, static and fused features, with cadence and stride
+errors against the truth.
 
-    python benchmarks/recognition.py [--subjects 20] [--sequences 4] [--seed 0] [-o DIR]
+    python benchmarks/recognition.py [--subjects 20] [--sequences 4] [--seed 0] [--observe video] [-o DIR]
 
-20 × 4 takes about four minutes on one core.
+20 × 4 takes about four minutes on one core either way.
 """
 
 from __future__ import annotations
@@ -24,20 +26,20 @@ from pathlib import Path
 import numpy as np
 
 from gaitrs.recognition import command, gallery
-from gaitrs.recognition.synthetic_tracks import track_synthetic
+from gaitrs.recognition.synthetic_tracks import OBSERVATIONS, TRUTH_FILE, track_synthetic
 
 RANKS = (1, 2, 3, 5)
 
 
-def build(out: Path, subjects: int, sequences: int, seed: int) -> Path:
+def build(out: Path, subjects: int, sequences: int, seed: int, observe: str) -> Path:
     """Track every sequence of every subject into ``out/tracks``; write ``out/labels.csv``."""
     tracks = out / "tracks"
     labels = [("sequence", "subject")]
     for subject in gallery.make_subjects(subjects, seed):
         for i, (walker, scene) in enumerate(gallery.sequences_of(subject, sequences, seed * 1000 + int(subject.name[1:]))):
             name = f"{subject.name}_{i}"
-            if not (tracks / name / "summary.json").is_file():
-                track_synthetic(tracks / name, walker, scene)
+            if not (tracks / name / TRUTH_FILE).is_file():
+                track_synthetic(tracks / name, walker, scene, observe=observe)
             labels.append((name, subject.name))
     with open(out / "labels.csv", "w", newline="") as file:
         csv.writer(file).writerows(labels)
@@ -48,7 +50,7 @@ def truth_errors(tracks: Path, report: dict) -> tuple[float, float]:
     """Mean absolute cadence error (steps/min) and stride error (% of the truth)."""
     cadence, stride = [], []
     for entry in report["sequences"]:
-        truth = json.loads((tracks / entry["sequence"] / "summary.json").read_text())["truth"]
+        truth = json.loads((tracks / entry["sequence"] / TRUTH_FILE).read_text())
         for found in entry["passes"]:
             cadence.append(found["cadence"] - truth["cadence"])
             stride.append(found["stride_px"] / truth["stride_px"] - 1.0)
@@ -60,17 +62,20 @@ def main() -> None:
     parser.add_argument("--subjects", type=int, default=20)
     parser.add_argument("--sequences", type=int, default=4)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--observe", choices=OBSERVATIONS, default="truth",
+                        help="true silhouettes and their edges, or a video through gaitrs track")
     parser.add_argument("-o", "--output", type=Path, default=None, help="keep the track folders here")
     arguments = parser.parse_args()
     out = arguments.output or Path(tempfile.mkdtemp(prefix="gaitrs-recognition-"))
     out.mkdir(parents=True, exist_ok=True)
-    tracks = build(out, arguments.subjects, arguments.sequences, arguments.seed)
-    print(f"{arguments.subjects} subjects × {arguments.sequences} sequences tracked into {tracks}")
+    tracks = build(out, arguments.subjects, arguments.sequences, arguments.seed, arguments.observe)
+    print(f"{arguments.subjects} subjects × {arguments.sequences} sequences, observed by {arguments.observe}, "
+          f"tracked into {tracks}")
     for distance in ("euclidean", "shift"):
         result = out / f"recognized-{distance}"
         status = command.main(["recognize", str(tracks), "--labels", str(out / "labels.csv"), "-o", str(result),
                                "--distance", distance])
-        if status != 0:
+        if status not in (0, 3):  # 3: warnings, printed
             raise SystemExit(status)
         report = json.loads((result / "report.json").read_text())
         print(f"\ndynamic distance {distance}:")

@@ -10,7 +10,7 @@ import pytest
 
 from gaitrs import Pose
 from gaitrs.posecsv import PoseRow, write_pose_csv
-from gaitrs.recognition import gallery, plots
+from gaitrs.recognition import gallery
 
 SUBJECTS = gallery.make_subjects(4, seed=3)
 
@@ -26,7 +26,8 @@ def write_track(folder, subject, seed, summary=True, frames=120):
     write_pose_csv(folder / "pose.csv", rows)
     if summary:
         stature = subject.stature_m * 100 + rng.normal(0, 1.0)
-        (folder / "summary.json").write_text(json.dumps({"model": {"stature": stature, "width": subject.width}}))
+        key = "model" if seed % 5 == 0 else "body_model"  # gaitrs track's key, and the other one read
+        (folder / "summary.json").write_text(json.dumps({key: {"stature": stature, "width": subject.width}}))
 
 
 def write_labels(path, names):
@@ -68,10 +69,10 @@ def test_recognize_writes_the_report_and_the_plots(gallery_dir):
     assert passed["cadence"] == pytest.approx(SUBJECTS[0].cadence, abs=1.0)
     assert passed["stride_m"] == pytest.approx(passed["stride_px"] * 0.01)
     assert passed["stride_px"] == pytest.approx(100 * passed["cycle_s"], rel=0.01)
-    if plots.available():
-        assert report["plots"] == ["cmc.png", "roc.png"]
-        assert (gallery_dir / "out" / "cmc.png").read_bytes()[:4] == b"\x89PNG"
-    assert "fused" in result.stdout and "rank-1 100.0%" in result.stdout
+    assert report["plots"] == ["cmc.png", "roc.png"]
+    for name in report["plots"]:
+        assert (gallery_dir / "out" / name).read_bytes()[:4] == b"\x89PNG"
+    assert "fused" in result.stdout and "rank-1 100.0%" in result.stdout and result.stderr == ""
 
 
 def test_without_summaries_only_dynamic_features_are_evaluated(tmp_path):
@@ -84,11 +85,36 @@ def test_without_summaries_only_dynamic_features_are_evaluated(tmp_path):
     write_labels(tmp_path / "labels.csv", [*names, f"{SUBJECTS[0].name}_short"])
     result = run(tmp_path, "--labels", tmp_path / "labels.csv",
                  "-o", tmp_path / "out", "--distance", "shift", cwd=tmp_path)
-    assert result.returncode == 0, result.stderr
+    assert result.returncode == 3, result.stderr  # warnings: a sequence left out, no static features
+    assert result.stderr.count("gaitrs recognize: warning: ") == 2 and "s00_short" in result.stderr
     report = json.loads((tmp_path / "out" / "report.json").read_text())
     assert "static" not in report and "fused" not in report and not report["static_known"]
     assert report["dynamic"]["rank1"] == 1.0 and report["distance"] == "shift"
     assert report["excluded"] == [{"sequence": "s00_short", "reason": "no whole gait cycle"}]
+
+
+def test_the_passes_of_the_summary_split_a_walk_there_and_back(tmp_path):
+    subject = SUBJECTS[1]
+    times = np.arange(200) / 25.0
+    angles = subject.cycle.angles(times * subject.cadence / 120)
+    x = np.where(times < 4, 50 + 100 * times, 450 - 100 * (times - 4))
+    rows = [PoseRow(i, t, None if i in (30, 31) else Pose(float(xi), 150.0, *map(float, a)), 0.1, "tracked")
+            for i, (t, xi, a) in enumerate(zip(times, x, angles))]
+    for name, passes in (("s01_a", [{"frames": [0, 99]}, {"frames": [100, 199]}]), ("s01_b", None)):
+        (tmp_path / name).mkdir()
+        write_pose_csv(tmp_path / name / "pose.csv", rows)
+        summary = {"body_model": {"stature": 170.0, "width": 1.0}} | ({"passes": passes} if passes else {})
+        (tmp_path / name / "summary.json").write_text(json.dumps(summary))
+    for i in range(2):  # a second subject, for impostor pairs
+        write_track(tmp_path / f"s02_{i}", SUBJECTS[2], seed=20 + i)
+    write_labels(tmp_path / "labels.csv", ["s01_a", "s01_b", "s02_0", "s02_1"])
+    result = run(tmp_path, "--labels", tmp_path / "labels.csv", "-o", tmp_path / "out", cwd=tmp_path)
+    report = json.loads((tmp_path / "out" / "report.json").read_text())
+    there_and_back = report["sequences"][0]["passes"]
+    assert result.returncode == 0 and len(there_and_back) == 2, result.stderr
+    for found in there_and_back:  # the two-frame gap bridged, the turn between the passes
+        assert found["cadence"] == pytest.approx(subject.cadence, abs=1.0)
+        assert found["stride_px"] == pytest.approx(100 * found["cycle_s"], rel=0.01)
 
 
 @pytest.mark.parametrize("case", ["no labels file", "unlabelled", "bad header", "not a folder", "empty folder",

@@ -67,7 +67,7 @@ def test_tracked_sequences_are_recognized(tracked):
 def test_the_fitted_model_and_gait_parameters_match_the_truth(tracked):
     report = json.loads((tracked / "out" / "report.json").read_text())
     for entry in report["sequences"]:
-        truth = json.loads((tracked / "tracks" / entry["sequence"] / "summary.json").read_text())["truth"]
+        truth = json.loads((tracked / "tracks" / entry["sequence"] / "truth.json").read_text())
         assert entry["stature"] == pytest.approx(truth["stature"], rel=0.04)
         assert entry["width"] == pytest.approx(truth["width"], abs=0.1)
         for found in entry["passes"]:

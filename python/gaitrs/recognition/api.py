@@ -74,11 +74,13 @@ def sequence_gait(
     model: tuple[float, float] | None = None,
     scale_m_per_px: float | None = None,
     samples: int = CYCLE_SAMPLES,
+    passes: Sequence[tuple[int, int]] | None = None,
 ) -> SequenceGait:
-    """The gait of one tracked sequence; ``model`` is its (stature, width) where known."""
+    """The gait of one tracked sequence; ``model`` is its (stature, width) where known,
+    ``passes`` the (first, last) frames of its walking passes where known."""
     if scale_m_per_px is not None and not (np.isfinite(scale_m_per_px) and scale_m_per_px > 0):
         raise InvalidInputError(f"the scale must be a positive number of metres per pixel, got {scale_m_per_px}")
-    found = [pass_cycles(walk, scale_m_per_px, samples) for walk in split_passes(rows)]
+    found = [pass_cycles(walk, scale_m_per_px, samples) for walk in split_passes(rows, passes)]
     cycles = [c for c, _ in found if c.shape[0] > 0]
     stacked = np.concatenate(cycles) if cycles else np.empty((0, samples, len(DYNAMIC_JOINTS)))
     stature, width = model if model is not None else (None, None)

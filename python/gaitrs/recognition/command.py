@@ -6,9 +6,10 @@ and fused features, and writes ``OUTDIR/report.json``, ``OUTDIR/cmc.png`` and ``
 A sequence with no whole gait cycle is left out and listed under ``"excluded"``; static and fused
 features are evaluated only where every sequence's summary gives its body model.
 
-:func:`add_parser` adds the command to ``gaitrs``'s sub-commands and :func:`run` runs it;
-:func:`main` runs it alone (``python -m gaitrs.recognition recognize …``). Errors print one line
-to stderr and give exit status 2.
+:func:`add_parser` adds the command to ``gaitrs``'s sub-commands and :func:`execute` runs it as
+``gaitrs``'s other commands run (returning its warnings, raising :class:`gaitrs.GaitrsError`);
+:func:`main` runs it alone (``python -m gaitrs.recognition recognize …``), where errors print one
+line to stderr and give exit status 2, warnings status 3, as ``gaitrs`` does.
 """
 
 from __future__ import annotations
@@ -27,11 +28,12 @@ from gaitrs.recognition import plots
 from gaitrs.recognition.distances import DEFAULT_MAX_SHIFT
 from gaitrs.recognition.evaluation import Scores
 from gaitrs.recognition.api import DISTANCES, SequenceGait, recognize, sequence_gait
-from gaitrs.recognition.tracks import POSE_FILE, find_track_dirs, read_body_model, read_labels
+from gaitrs.recognition.tracks import POSE_FILE, find_track_dirs, read_body_model, read_labels, read_pass_frames
 
-__all__ = ["add_parser", "main", "run"]
+__all__ = ["add_parser", "execute", "main"]
 
 REPORT_FILE, CMC_FILE, ROC_FILE = "report.json", "cmc.png", "roc.png"
+EXIT_ERROR, EXIT_WARNING = 2, 3
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -57,7 +59,7 @@ def _gait(track_dir: Path, scale: float | None) -> SequenceGait:
         rows = read_pose_csv(track_dir / POSE_FILE)
     except (ValueError, KeyError) as error:
         raise InvalidInputError(f"{track_dir / POSE_FILE}: cannot read it ({error})") from None
-    return sequence_gait(track_dir.name, rows, read_body_model(track_dir), scale)
+    return sequence_gait(track_dir.name, rows, read_body_model(track_dir), scale, passes=read_pass_frames(track_dir))
 
 
 def _sequence_entry(gait: SequenceGait, subject: str) -> dict:
@@ -85,40 +87,41 @@ def _report(arguments: argparse.Namespace) -> tuple[dict, dict[str, Scores]]:
     return report, scores
 
 
-def _write(output: Path, report: dict, scores: dict[str, Scores]) -> list[str]:
-    """Write the plots (where matplotlib is installed) and report.json; the plots' names."""
+def _write(output: Path, report: dict, scores: dict[str, Scores]) -> None:
+    """Write the plots and report.json."""
     output.mkdir(parents=True, exist_ok=True)
-    written = []
-    if plots.available():
-        plots.plot_cmc(scores, output / CMC_FILE)
-        plots.plot_roc(scores, output / ROC_FILE)
-        written = [CMC_FILE, ROC_FILE]
-    report["plots"] = written
+    plots.plot_cmc(scores, output / CMC_FILE)
+    plots.plot_roc(scores, output / ROC_FILE)
+    report["plots"] = [CMC_FILE, ROC_FILE]
     with atomic_path(output / REPORT_FILE) as temporary:
         temporary.write_text(json.dumps(report, indent=2) + "\n", "utf-8")
-    return written
 
 
-def run(arguments: argparse.Namespace) -> int:
-    """Run ``gaitrs recognize``; the exit status (errors: one line on stderr, status 2)."""
-    try:
-        report, scores = _report(arguments)
-        written = _write(arguments.output, report, scores)
-    except (GaitrsError, OSError) as error:
-        print(f"gaitrs recognize: error: {error}", file=sys.stderr)
-        return 2
+def execute(arguments: argparse.Namespace) -> list[str]:
+    """Run ``gaitrs recognize``, print its figures and return its warnings (one line each)."""
+    report, scores = _report(arguments)
+    _write(arguments.output, report, scores)
     for name in ("dynamic", "static", "fused"):
         if name in report:
             figures = report[name]
             print(f"{name:8} rank-1 {figures['rank1']:6.1%}  EER {figures['eer']:6.1%}  ({figures['probes']} probes)")
-    print(f"wrote {arguments.output / REPORT_FILE}" + "".join(f", {name}" for name in written))
-    if not written:
-        print("no plots: matplotlib is not installed", file=sys.stderr)
-    return 0
+    print(f"wrote {arguments.output / REPORT_FILE}, {CMC_FILE}, {ROC_FILE}")
+    warnings = [f"{entry['sequence']}: {entry['reason']}; left out" for entry in report["excluded"]]
+    if not report["static_known"]:
+        warnings.append("not every sequence's summary.json gives its body model: dynamic features only")
+    return warnings
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """``gaitrs recognize`` on its own, as ``python -m gaitrs.recognition recognize …``."""
     parser = argparse.ArgumentParser(prog="gaitrs")
     add_parser(parser.add_subparsers(dest="command", required=True))
-    return run(parser.parse_args(argv))
+    arguments = parser.parse_args(argv)
+    try:
+        warnings = execute(arguments)
+    except (GaitrsError, OSError) as error:
+        print(f"gaitrs recognize: error: {error}", file=sys.stderr)
+        return EXIT_ERROR
+    for warning in warnings:
+        print(f"gaitrs recognize: warning: {warning}", file=sys.stderr)
+    return EXIT_WARNING if warnings else 0

@@ -1,6 +1,8 @@
 """A tracked sequence (rows of ``pose.csv``) split into passes and turned into gait cycles.
 
-A pass is a run of consecutive frames with a pose; a frame without one (no person seen) ends it.
+A pass is given by its first and last frame (``summary.json``'s passes, which ``gaitrs track``
+splits where the walker turns round), frames without a pose inside it bridged by linear
+interpolation; without those, a pass is a run of consecutive frames with a pose.
 Each pass's cycles are found from its own hip curves (:mod:`.cycles`), after the frames where the
 tracker slipped are bridged (:mod:`.slips`), so a walker who leaves the image and comes back gives
 two passes and the cycles of both.
@@ -43,23 +45,33 @@ class Pass:
     angles: np.ndarray
 
 
-def split_passes(rows: Sequence[PoseRow]) -> list[Pass]:
-    """The passes of a tracked sequence: runs of consecutive frames with a pose, at least
-    :data:`MIN_PASS_FRAMES` long."""
-    runs: list[list[PoseRow]] = [[]]
-    for row in rows:
-        if row.pose is None:
-            runs.append([])
-        else:
-            runs[-1].append(row)
-    passes = []
-    for run in runs:
-        if len(run) >= MIN_PASS_FRAMES:
-            times = np.array([row.time_s for row in run])
-            x = np.array([row.pose.x for row in run])
-            angles = np.array([[getattr(row.pose, name) for name in DYNAMIC_JOINTS] for row in run])
-            passes.append(Pass(times, x, angles))
-    return passes
+def _pass(rows: Sequence[PoseRow]) -> Pass | None:
+    """The pass over ``rows`` (consecutive frames), frames without a pose interpolated; ``None``
+    when fewer than :data:`MIN_PASS_FRAMES` have one."""
+    posed = [row for row in rows if row.pose is not None]
+    if len(posed) < MIN_PASS_FRAMES:
+        return None
+    first, last = rows.index(posed[0]), rows.index(posed[-1])
+    times = np.array([row.time_s for row in rows[first : last + 1]])
+    known = np.array([row.time_s for row in posed])
+    values = np.array([[row.pose.x, *(getattr(row.pose, name) for name in DYNAMIC_JOINTS)] for row in posed])
+    filled = np.stack([np.interp(times, known, values[:, j]) for j in range(values.shape[1])], axis=1)
+    return Pass(times, filled[:, 0], filled[:, 1:])
+
+
+def split_passes(rows: Sequence[PoseRow], frames: Sequence[tuple[int, int]] | None = None) -> list[Pass]:
+    """The passes of a tracked sequence: those whose (first, last) ``frames`` are given, else the
+    runs of consecutive frames with a pose; each with at least :data:`MIN_PASS_FRAMES` posed."""
+    if frames is not None:
+        spans = [[row for row in rows if first <= row.frame <= last] for first, last in frames]
+    else:
+        spans = [[]]
+        for row in rows:
+            if row.pose is None:
+                spans.append([])
+            else:
+                spans[-1].append(row)
+    return [walk for walk in map(_pass, spans) if walk is not None]
 
 
 def bridged_angles(walk: Pass) -> np.ndarray:

@@ -1,24 +1,17 @@
 """The CMC and ROC of several feature sets as PNG figures (matplotlib, Agg backend).
 
-matplotlib is imported only here and only when a figure is drawn, so the rest of recognition
-works without it; :func:`available` says whether figures can be drawn.
+matplotlib is imported when a figure is drawn, not when recognition is imported.
 """
 
 from __future__ import annotations
 
-import importlib.util
 import os
 from collections.abc import Mapping
 
 from gaitrs._atomic import atomic_path
 from gaitrs.recognition.evaluation import Scores
 
-__all__ = ["available", "plot_cmc", "plot_roc"]
-
-
-def available() -> bool:
-    """Whether matplotlib is installed."""
-    return importlib.util.find_spec("matplotlib") is not None
+__all__ = ["plot_cmc", "plot_roc"]
 
 
 def _pyplot():

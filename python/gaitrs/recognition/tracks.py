@@ -1,9 +1,11 @@
 """Reading what ``gaitrs track`` wrote, and a labels file.
 
 A track folder holds ``pose.csv`` (method.md §7) and, beside it, ``summary.json`` whose
-``"model"`` object gives the fitted body model's ``"stature"`` (px) and ``"width"``. A folder
-without ``summary.json``, or one whose summary gives no model, still has dynamic features; only
-its static ones are unknown. The labels file is a CSV with the header ``sequence,subject``, where
+``"body_model"`` object gives the fitted body model's ``"stature"`` (input pixels) and
+``"width"`` (``"model"`` is read too), and whose ``"passes"`` give each walking pass's
+``"frames": [first, last]``. A folder without ``summary.json``, or one whose summary gives no
+model, still has dynamic features; only its static ones are unknown. Without passes in the
+summary, the passes are the runs of frames with a pose (:func:`.passes.split_passes`). The labels file is a CSV with the header ``sequence,subject``, where
 ``sequence`` is a track folder's name.
 """
 
@@ -18,11 +20,22 @@ from pathlib import Path
 
 from gaitrs.errors import InvalidInputError
 
-__all__ = ["LABEL_COLUMNS", "POSE_FILE", "SUMMARY_FILE", "find_track_dirs", "read_body_model", "read_labels"]
+__all__ = [
+    "LABEL_COLUMNS",
+    "MODEL_KEYS",
+    "POSE_FILE",
+    "SUMMARY_FILE",
+    "find_track_dirs",
+    "read_body_model",
+    "read_labels",
+    "read_pass_frames",
+]
 
 POSE_FILE = "pose.csv"
 SUMMARY_FILE = "summary.json"
 LABEL_COLUMNS = ("sequence", "subject")
+MODEL_KEYS = ("body_model", "model")
+"""Where in ``summary.json`` the body model may be, in the order looked at."""
 
 
 def find_track_dirs(paths: Iterable[str | os.PathLike[str]]) -> list[Path]:
@@ -43,23 +56,44 @@ def find_track_dirs(paths: Iterable[str | os.PathLike[str]]) -> list[Path]:
     return found
 
 
-def read_body_model(track_dir: str | os.PathLike[str]) -> tuple[float, float] | None:
-    """(stature, width) from ``track_dir/summary.json``'s ``"model"``, ``None`` when the file or
-    the model is absent."""
+def _summary(track_dir: str | os.PathLike[str]) -> dict:
+    """``track_dir/summary.json`` as a dict; empty when there is none."""
     path = Path(track_dir) / SUMMARY_FILE
     if not path.is_file():
-        return None
+        return {}
     try:
         summary = json.loads(path.read_text("utf-8"))
     except (json.JSONDecodeError, UnicodeDecodeError) as error:
         raise InvalidInputError(f"{path}: not JSON ({error})") from None
-    model = summary.get("model") if isinstance(summary, dict) else None
-    if not isinstance(model, dict) or not all(isinstance(model.get(k), (int, float)) for k in ("stature", "width")):
+    return summary if isinstance(summary, dict) else {}
+
+
+def read_body_model(track_dir: str | os.PathLike[str]) -> tuple[float, float] | None:
+    """(stature, width) from ``track_dir/summary.json``'s body model, ``None`` when the file or
+    the model is absent."""
+    summary = _summary(track_dir)
+    model = next((summary[key] for key in MODEL_KEYS if isinstance(summary.get(key), dict)), None)
+    if model is None or not all(isinstance(model.get(k), (int, float)) for k in ("stature", "width")):
         return None
     stature, width = float(model["stature"]), float(model["width"])
     if not (math.isfinite(stature) and math.isfinite(width) and stature > 0 and width > 0):
-        raise InvalidInputError(f"{path}: the model's stature and width must be positive numbers")
+        raise InvalidInputError(f"{Path(track_dir) / SUMMARY_FILE}: the model's stature and width must be positive")
     return stature, width
+
+
+def read_pass_frames(track_dir: str | os.PathLike[str]) -> list[tuple[int, int]] | None:
+    """The (first, last) frames of each walking pass in ``track_dir/summary.json``, ``None``
+    when it lists none."""
+    passes = _summary(track_dir).get("passes")
+    if not isinstance(passes, list) or not passes:
+        return None
+    spans = []
+    for entry in passes:
+        frames = entry.get("frames") if isinstance(entry, dict) else None
+        if not (isinstance(frames, list) and len(frames) == 2 and all(isinstance(f, int) for f in frames)):
+            raise InvalidInputError(f"{Path(track_dir) / SUMMARY_FILE}: a pass without \"frames\": [first, last]")
+        spans.append((frames[0], frames[1]))
+    return spans
 
 
 def read_labels(path: str | os.PathLike[str]) -> dict[str, str]:

@@ -25,7 +25,8 @@ from pathlib import Path
 
 import numpy as np
 
-from gaitrs.recognition import command, gallery
+from gaitrs.cli import main as gaitrs
+from gaitrs.recognition import gallery
 from gaitrs.recognition.synthetic_tracks import OBSERVATIONS, TRUTH_FILE, track_synthetic
 
 RANKS = (1, 2, 3, 5)
@@ -73,8 +74,8 @@ def main() -> None:
           f"tracked into {tracks}")
     for distance in ("euclidean", "shift"):
         result = out / f"recognized-{distance}"
-        status = command.main(["recognize", str(tracks), "--labels", str(out / "labels.csv"), "-o", str(result),
-                               "--distance", distance])
+        status = gaitrs(["recognize", str(tracks), "--labels", str(out / "labels.csv"), "-o", str(result),
+                         "--distance", distance])
         if status not in (0, 3):  # 3: warnings, printed
             raise SystemExit(status)
         report = json.loads((result / "report.json").read_text())

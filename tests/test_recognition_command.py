@@ -49,7 +49,7 @@ def gallery_dir(tmp_path_factory):
 
 
 def run(*arguments, cwd):
-    return subprocess.run([sys.executable, "-m", "gaitrs.recognition", "recognize", *map(str, arguments)],
+    return subprocess.run([sys.executable, "-m", "gaitrs", "recognize", *map(str, arguments)],
                           cwd=cwd, capture_output=True, text=True, timeout=120)
 
 

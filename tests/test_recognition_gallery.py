@@ -8,7 +8,7 @@ import pytest
 
 from gaitrs import gait_cycles
 from gaitrs.recognition import gallery
-from gaitrs.recognition.command import main
+from gaitrs.cli import main
 
 SUBJECTS, SEQUENCES, FRAMES = 5, 3, 80
 PX_PER_M, SIZE = 64.0, (420, 190)  # walkers about 110 px tall: smaller and faster than the benchmark's

@@ -6,8 +6,9 @@ this package adds frame input (:func:`open_frames`), the silhouette and edges
 (:class:`Segmenter`), the tracker (:class:`Tracker`), the whole pipeline from a video to its
 files (:func:`track_video`, :mod:`gaitrs.pipeline`), synthetic walkers (:mod:`gaitrs.synth`), real
 gait cycles (:mod:`gaitrs.gait_cycles`), the six key poses the tracker starts from
-(:mod:`gaitrs.key_poses`), ``pose.csv`` (:mod:`gaitrs.posecsv`) and the ``gaitrs`` command
-(:mod:`gaitrs.cli`).
+(:mod:`gaitrs.key_poses`), ``pose.csv`` (:mod:`gaitrs.posecsv`), gait recognition from the
+tracked angle curves (:func:`sequence_gait`, :func:`recognize`, :func:`recognize_arrays`,
+:mod:`gaitrs.recognition`) and the ``gaitrs`` command (:mod:`gaitrs.cli`).
 
 >>> import gaitrs
 >>> model = gaitrs.BodyModel(stature=200)
@@ -38,6 +39,7 @@ from gaitrs.edges import edge_map
 from gaitrs.errors import GaitrsError, InvalidInputError
 from gaitrs.frames import FrameSource, Truncation, open_frames
 from gaitrs.pipeline import TrackOptions, TrackResult, track_video
+from gaitrs.recognition import GaitParameters, Scores, SequenceGait, recognize, recognize_arrays, sequence_gait
 from gaitrs.silhouette import SegmentConfig, Segmenter
 from gaitrs.tracking import TrackedFrame, Tracker, fit_build
 
@@ -48,14 +50,17 @@ __all__ = [
     "Camera",
     "Evaluation",
     "FrameSource",
+    "GaitParameters",
     "GaitrsError",
     "InvalidInputError",
     "Observation",
     "PartScore",
     "PefConfig",
     "Pose",
+    "Scores",
     "SegmentConfig",
     "Segmenter",
+    "SequenceGait",
     "TrackConfig",
     "TrackOptions",
     "TrackResult",
@@ -70,6 +75,9 @@ __all__ = [
     "landmarks",
     "open_frames",
     "place_on_floor",
+    "recognize",
+    "recognize_arrays",
     "render",
+    "sequence_gait",
     "track_video",
 ]

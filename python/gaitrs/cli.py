@@ -5,14 +5,18 @@ of silhouettes and writes pose.csv, summary.json, an overlay video, angles.png a
 (:mod:`gaitrs.pipeline`). ``gaitrs demo`` runs the whole pipeline on an embedded default: it
 renders a synthetic walker (real walking motion on the project's body model), tracks it and
 says how far the angles are from the truth. ``gaitrs synth`` renders a synthetic sequence with
-the walker and scene you choose.
+the walker and scene you choose. ``gaitrs recognize TRACK_DIR … --labels LABELS.csv -o OUTDIR``
+identifies and verifies walkers from the folders ``gaitrs track`` wrote and writes report.json,
+cmc.png and roc.png (:mod:`gaitrs.recognition.command`).
 
 Exit status: 0 done; 3 done with a warning (a truncated video, whose frames that decode were
-tracked; no person in any frame): every file was written and one line per warning went to
-stderr; 2 an error (no such input, not a video, no frames, a person too small to fit, a bad
-argument): one line on stderr and nothing written; 130 interrupted (Ctrl-C): nothing written.
-No file is ever left half-written. FFmpeg's own messages about a damaged file are silenced, as
-the line gaitrs prints says what happened; set ``OPENCV_FFMPEG_LOGLEVEL`` (e.g. to 16) to see them.
+tracked; no person in any frame; a sequence without a whole gait cycle left out of recognition,
+or no body model to give static features): every file was written and one line per warning went
+to stderr; 2 an error (no such input, not a video, no frames, a person too small to fit, no
+labels file or a sequence without a label, a bad argument): one line on stderr and nothing
+written; 130 interrupted (Ctrl-C): nothing written. No file is ever left half-written. FFmpeg's
+own messages about a damaged file are silenced, as the line gaitrs prints says what happened;
+set ``OPENCV_FFMPEG_LOGLEVEL`` (e.g. to 16) to see them.
 """
 
 from __future__ import annotations
@@ -30,6 +34,7 @@ from gaitrs.frames import KINDS
 from gaitrs.observe import DEFAULT_RESIZE
 from gaitrs.pipeline import TrackOptions, TrackResult, track_video
 from gaitrs.posecsv import read_pose_csv
+from gaitrs.recognition import command as recognition
 
 __all__ = ["EXIT_ERROR", "EXIT_INTERRUPTED", "EXIT_WARNING", "main"]
 
@@ -85,6 +90,7 @@ def _parser() -> argparse.ArgumentParser:
     made = commands.add_parser("synth", help="render a synthetic walking sequence of your choosing")
     made.add_argument("-o", "--output", type=Path, required=True, help="output folder")
     _synth_arguments(made)
+    recognition.add_parser(commands)
     return parser
 
 
@@ -154,7 +160,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``gaitrs`` command; returns the exit status."""
     os.environ.setdefault("OPENCV_FFMPEG_LOGLEVEL", "-8")  # FFmpeg's own messages: see the module doc
     arguments = _parser().parse_args(argv)
-    run = {"track": _run_track, "demo": _run_demo, "synth": _run_synth}[arguments.command]
+    run = {"track": _run_track, "demo": _run_demo, "synth": _run_synth,
+           "recognize": recognition.execute}[arguments.command]
     try:
         warnings = run(arguments)
     except (GaitrsError, OSError) as error:

@@ -4,12 +4,13 @@ Reads the track folders (:mod:`.tracks`), finds each sequence's gait cycles and 
 (:mod:`.api`), evaluates leave-one-out identification and verification for dynamic, static
 and fused features, and writes ``OUTDIR/report.json``, ``OUTDIR/cmc.png`` and ``OUTDIR/roc.png``.
 A sequence with no whole gait cycle is left out and listed under ``"excluded"``; static and fused
-features are evaluated only where every sequence's summary gives its body model.
+features are evaluated only where every sequence's summary gives its body model. The files are
+written into a staging folder and moved into ``OUTDIR`` only when all are done, ``report.json``
+last (:mod:`gaitrs._staging`), so an error or Ctrl-C leaves ``OUTDIR`` as it was.
 
 :func:`add_parser` adds the command to ``gaitrs``'s sub-commands and :func:`execute` runs it as
-``gaitrs``'s other commands run (returning its warnings, raising :class:`gaitrs.GaitrsError`);
-:func:`main` runs it alone (``python -m gaitrs.recognition recognize …``), where errors print one
-line to stderr and give exit status 2, warnings status 3, as ``gaitrs`` does.
+``gaitrs``'s other commands run (:mod:`gaitrs.cli`: it returns its warnings, and raises
+:class:`gaitrs.GaitrsError` on bad input, which ``gaitrs`` turns into one line and status 2).
 """
 
 from __future__ import annotations
@@ -17,12 +18,10 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
-import sys
-from collections.abc import Sequence
 from pathlib import Path
 
-from gaitrs._atomic import atomic_path
-from gaitrs.errors import GaitrsError, InvalidInputError
+from gaitrs._staging import staged_folder
+from gaitrs.errors import InvalidInputError
 from gaitrs.posecsv import read_pose_csv
 from gaitrs.recognition import plots
 from gaitrs.recognition.distances import DEFAULT_MAX_SHIFT
@@ -30,10 +29,9 @@ from gaitrs.recognition.evaluation import Scores
 from gaitrs.recognition.api import DISTANCES, SequenceGait, recognize, sequence_gait
 from gaitrs.recognition.tracks import POSE_FILE, find_track_dirs, read_body_model, read_labels, read_pass_frames
 
-__all__ = ["add_parser", "execute", "main"]
+__all__ = ["CMC_FILE", "REPORT_FILE", "ROC_FILE", "add_parser", "execute"]
 
 REPORT_FILE, CMC_FILE, ROC_FILE = "report.json", "cmc.png", "roc.png"
-EXIT_ERROR, EXIT_WARNING = 2, 3
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -88,13 +86,12 @@ def _report(arguments: argparse.Namespace) -> tuple[dict, dict[str, Scores]]:
 
 
 def _write(output: Path, report: dict, scores: dict[str, Scores]) -> None:
-    """Write the plots and report.json."""
-    output.mkdir(parents=True, exist_ok=True)
-    plots.plot_cmc(scores, output / CMC_FILE)
-    plots.plot_roc(scores, output / ROC_FILE)
-    report["plots"] = [CMC_FILE, ROC_FILE]
-    with atomic_path(output / REPORT_FILE) as temporary:
-        temporary.write_text(json.dumps(report, indent=2) + "\n", "utf-8")
+    """Write the plots and report.json into ``output``, all of them or none."""
+    with staged_folder(output, last=(REPORT_FILE,)) as stage:
+        plots.plot_cmc(scores, stage / CMC_FILE)
+        plots.plot_roc(scores, stage / ROC_FILE)
+        report["plots"] = [CMC_FILE, ROC_FILE]
+        (stage / REPORT_FILE).write_text(json.dumps(report, indent=2) + "\n", "utf-8")
 
 
 def execute(arguments: argparse.Namespace) -> list[str]:
@@ -111,17 +108,3 @@ def execute(arguments: argparse.Namespace) -> list[str]:
         warnings.append("not every sequence's summary.json gives its body model: dynamic features only")
     return warnings
 
-
-def main(argv: Sequence[str] | None = None) -> int:
-    """``gaitrs recognize`` on its own, as ``python -m gaitrs.recognition recognize …``."""
-    parser = argparse.ArgumentParser(prog="gaitrs")
-    add_parser(parser.add_subparsers(dest="command", required=True))
-    arguments = parser.parse_args(argv)
-    try:
-        warnings = execute(arguments)
-    except (GaitrsError, OSError) as error:
-        print(f"gaitrs recognize: error: {error}", file=sys.stderr)
-        return EXIT_ERROR
-    for warning in warnings:
-        print(f"gaitrs recognize: warning: {warning}", file=sys.stderr)
-    return EXIT_WARNING if warnings else 0

@@ -146,4 +146,71 @@ def test_bad_input_gets_one_line_and_status_2(gallery_dir, tmp_path, case):
     assert result.returncode == 2, (case, result.stdout)
     assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.stderr, result.stderr
     assert result.stderr.startswith("gaitrs recognize: error: ")
-    assert not (tmp_path / "out" / "report.json").exists()
+    assert not (tmp_path / "out").exists()  # nothing written, not even the folder
+
+
+def write_constant_track(folder, cycle, stature):
+    """A track folder whose pose.csv depends only on ``cycle`` (same phase, no noise), so equal
+    cycles give equal features, and whose body model is (``stature``, 1)."""
+    times = np.arange(100) / 25.0
+    angles = cycle.angles(times * 100.0 / 120)
+    rows = [PoseRow(i, t, Pose(50.0 + 100 * t, 150.0, *map(float, a)), 0.1, "tracked")
+            for i, (t, a) in enumerate(zip(times, angles))]
+    folder.mkdir(parents=True)
+    write_pose_csv(folder / "pose.csv", rows)
+    (folder / "summary.json").write_text(json.dumps({"body_model": {"stature": stature, "width": 1.0}}))
+
+
+def test_the_report_has_the_known_answer_where_each_feature_confuses_two_subjects(tmp_path):
+    # a and b walk alike but differ in stature; c and d differ in gait but not in stature. Each
+    # feature alone ties two subjects, and a tie counts against the probe: rank-1 4/8, the CMC
+    # (0.5, 1, 1, 1); the genuine pairs and 4 of the 24 impostor pairs lie at distance 0, so the
+    # ROC runs from (FAR 0, FRR 1) to (1/6, 0) and the EER is 1/7. Fused, every probe is right.
+    same, one, other = (subject.cycle for subject in SUBJECTS[:3])
+    bodies = {"a": (same, 160.0), "b": (same, 180.0), "c": (one, 170.0), "d": (other, 170.0)}
+    names = [f"{subject}_{i}" for subject in bodies for i in range(2)]
+    for name in names:
+        write_constant_track(tmp_path / "tracks" / name, *bodies[name[0]])
+    write_labels(tmp_path / "labels.csv", names)
+    result = run(tmp_path / "tracks", "--labels", tmp_path / "labels.csv", "-o", "out", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    report = json.loads((tmp_path / "out" / "report.json").read_text())
+    for name in ("dynamic", "static"):
+        assert report[name]["rank1"] == 0.5 and report[name]["cmc"] == [0.5, 1.0, 1.0, 1.0], name
+        assert report[name]["eer"] == pytest.approx(1 / 7, abs=1e-12), name
+        assert (report[name]["genuine_pairs"], report[name]["impostor_pairs"]) == (4, 24)
+    assert report["fused"]["rank1"] == 1.0 and report["fused"]["cmc"][0] == 1.0 and report["fused"]["eer"] == 0.0
+    assert [entry["stature"] for entry in report["sequences"]] == [160.0, 160.0, 180.0, 180.0, 170.0, 170.0,
+                                                                   170.0, 170.0]
+    assert "dynamic  rank-1  50.0%  EER  14.3%  (8 probes)" in result.stdout
+
+
+def test_the_report_agrees_with_the_python_api(gallery_dir):
+    import gaitrs
+    from gaitrs.posecsv import read_pose_csv
+
+    result = run(gallery_dir / "tracks", "--labels", gallery_dir / "labels.csv", "-o", "api", "--distance",
+                 "shift", "--max-shift", "2", cwd=gallery_dir)
+    assert result.returncode == 0, result.stderr
+    report = json.loads((gallery_dir / "api" / "report.json").read_text())
+    folders = sorted((gallery_dir / "tracks").iterdir())
+    gaits = []
+    for folder in folders:
+        model = json.loads((folder / "summary.json").read_text())
+        model = model.get("body_model") or model["model"]
+        gaits.append(gaitrs.sequence_gait(folder.name, read_pose_csv(folder / "pose.csv"),
+                                          (model["stature"], model["width"])))
+    labels = [folder.name.split("_")[0] for folder in folders]
+    scores = gaitrs.recognize(gaits, labels, distance="shift", max_shift=2)
+    arrays = gaitrs.recognize_arrays(np.array([g.dynamic_feature() for g in gaits]), labels,
+                                     np.array([g.static_feature() for g in gaits]), distance="shift", max_shift=2)
+    for name in ("dynamic", "static", "fused"):
+        assert report[name] == scores[name].to_json() == arrays[name].to_json(), name
+    assert [entry["cycles"] for entry in report["sequences"]] == [g.cycles.shape[0] for g in gaits]
+
+
+def test_gaitrs_lists_the_command(tmp_path):
+    result = subprocess.run([sys.executable, "-m", "gaitrs", "--help"], capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0 and "recognize" in result.stdout
+    result = run("--help", cwd=tmp_path)
+    assert result.returncode == 0 and "--labels" in result.stdout and "--scale" in result.stdout

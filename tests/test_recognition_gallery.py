@@ -2,6 +2,8 @@
 version of benchmarks/recognition.py: 5 subjects × 3 sequences of 80 frames, 1–2 cycles each)."""
 
 import json
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -73,3 +75,48 @@ def test_the_fitted_model_and_gait_parameters_match_the_truth(tracked):
         for found in entry["passes"]:
             assert found["cadence"] == pytest.approx(truth["cadence"], rel=0.05)
             assert found["stride_px"] == pytest.approx(truth["stride_px"], rel=0.06)
+
+
+@pytest.fixture(scope="module")
+def through_gaitrs_track(tmp_path_factory):
+    """Two subjects × two sequences written as videos and tracked by ``gaitrs track``."""
+    from gaitrs import synth
+
+    root = tmp_path_factory.mktemp("videos")
+    lines, truths = ["sequence,subject"], {}
+    for subject in gallery.make_subjects(2, seed=11):
+        pairs = gallery.sequences_of(subject, 2, seed=700 + int(subject.name[1:]), px_per_m=PX_PER_M, size=SIZE)
+        for i, (walker, scene) in enumerate(pairs):
+            name = f"{subject.name}_{i}"
+            files = synth.write_sequence(root / "videos" / name, walker, scene, FRAMES)
+            assert main(["track", str(files.video), "-o", str(root / "tracks" / name), "--quiet"]) == 0
+            lines.append(f"{name},{subject.name}")
+            truths[name] = walker
+    (root / "labels.csv").write_text("\n".join(lines) + "\n")
+    return root, truths
+
+
+def test_the_folders_of_gaitrs_track_are_recognized_by_gaitrs_recognize(through_gaitrs_track):
+    root, truths = through_gaitrs_track
+    result = subprocess.run([sys.executable, "-m", "gaitrs", "recognize", "tracks", "--labels", "labels.csv",
+                             "-o", "out", "--scale", str(1 / PX_PER_M)], cwd=root, capture_output=True, text=True,
+                            timeout=120)
+    assert result.returncode == 0, result.stderr
+    report = json.loads((root / "out" / "report.json").read_text())
+    assert report["static_known"] and report["excluded"] == []
+    assert [entry["sequence"] for entry in report["sequences"]] == sorted(truths)
+    for entry in report["sequences"]:
+        walker = truths[entry["sequence"]]
+        assert entry["stature"] == pytest.approx(walker.stature, rel=0.05)  # measured within 1.7 %
+        (found,) = entry["passes"]  # one crossing, one pass
+        # one or two cycles in 80 frames: an event one frame off moves a 30-frame cycle by 3 %
+        # (measured: cadence within 6.4 %, stride within 6.9 %, both worst on the one-cycle pass)
+        assert found["cycles"] >= 1
+        assert found["cadence"] == pytest.approx(120 * walker.cycles_per_second(), rel=0.1)
+        stride = walker.speed() / walker.cycles_per_second()
+        assert found["stride_px"] == pytest.approx(stride, rel=0.1)
+        assert found["stride_m"] == pytest.approx(found["stride_px"] / PX_PER_M, rel=1e-9)
+    for name in ("dynamic", "static", "fused"):
+        assert report[name]["probes"] == 4 and report[name]["genuine_pairs"] == 2, name
+    # the two subjects' builds differ by 0.15 and are fitted within 0.04 of each other (measured)
+    assert report["static"]["rank1"] == 1.0 and report["static"]["eer"] == 0.0

@@ -36,20 +36,15 @@ def shift_tolerant(a: np.ndarray, b: np.ndarray, max_shift: int = DEFAULT_MAX_SH
 
 
 def _euclidean_matrix(features: np.ndarray) -> np.ndarray:
-    """All :func:`euclidean` distances at once, from the Gram matrix of the flattened features
-    (centred first, so that near-equal features lose no precision)."""
+    """All :func:`euclidean` distances, a row at a time from the differences themselves (not
+    from a Gram matrix, whose rounding leaves equal features 1e-7 apart instead of tied at 0)."""
     flat = features.reshape(features.shape[0], -1)
-    flat = flat - flat.mean(axis=0)
-    norms = np.einsum("ij,ij->i", flat, flat)
-    squared = np.maximum(norms[:, None] + norms[None, :] - 2.0 * flat @ flat.T, 0.0)
-    matrix = np.sqrt(squared / flat.shape[1])
-    np.fill_diagonal(matrix, 0.0)
-    return matrix
+    return np.array([np.sqrt(np.mean((flat - row) ** 2, axis=1)) for row in flat])
 
 
 def pairwise(features: np.ndarray, distance: Callable[[np.ndarray, np.ndarray], float] = euclidean) -> np.ndarray:
     """The symmetric n × n matrix of ``distance`` between the n features (first axis); the
-    Euclidean one is computed for all pairs at once."""
+    Euclidean one is computed a row of pairs at a time."""
     features = np.asarray(features, float)
     if features.ndim < 2 or not np.all(np.isfinite(features)):
         raise InvalidInputError(f"features must be a finite array with one row per sequence; got shape {features.shape}")

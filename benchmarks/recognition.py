@@ -2,15 +2,16 @@
 
 Makes subjects with bodies and gaits of their own drawn from real motion
 (:mod:`gaitrs.recognition.gallery`), renders several sequences of each (seed, phase, direction
-and distance vary), observes each frame by its true silhouette and the edges of the masked frame
-(:func:`gaitrs.edges.edge_map`) and tracks it with :class:`gaitrs.Tracker` (fitting stature and
-build itself) into a track folder, or with ``--observe video`` writes it as a video and runs
-``gaitrs track`` on it (the whole pipeline: background, segmentation, tracking); then runs
-``gaitrs recognize`` on the folders with the Euclidean and the shift-tolerant distance and
-prints rank-1, CMC and EER for dynamic, static and fused features, with cadence and stride
-errors against the truth.
+and distance vary), writes each as a video and runs ``gaitrs track`` on it (the whole pipeline:
+background, segmentation, tracking, the body model fitted), or with ``--observe truth`` observes
+each frame by its true silhouette and the edges of the masked frame (:func:`gaitrs.edges.edge_map`)
+and tracks it with :class:`gaitrs.Tracker` (fitting stature and build itself); then runs
+``gaitrs recognize`` on the folders with the Euclidean and the shift-tolerant distance, each
+cohort-normalized (the default) and not, and prints rank-1, CMC and EER for dynamic, static and
+fused features, with cadence and stride errors against the truth. Track folders already in
+``-o DIR`` are reused, so a second run only recognizes.
 
-    python benchmarks/recognition.py [--subjects 20] [--sequences 4] [--seed 0] [--observe video] [-o DIR]
+    python benchmarks/recognition.py [--subjects 20] [--sequences 4] [--seed 0] [--observe truth] [-o DIR]
 
 20 × 4 takes about four minutes on one core either way.
 """
@@ -19,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import itertools
 import json
 import tempfile
 from pathlib import Path
@@ -63,8 +65,8 @@ def main() -> None:
     parser.add_argument("--subjects", type=int, default=20)
     parser.add_argument("--sequences", type=int, default=4)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--observe", choices=OBSERVATIONS, default="truth",
-                        help="true silhouettes and their edges, or a video through gaitrs track")
+    parser.add_argument("--observe", choices=OBSERVATIONS, default="video",
+                        help="a video through gaitrs track (default), or true silhouettes and their edges")
     parser.add_argument("-o", "--output", type=Path, default=None, help="keep the track folders here")
     arguments = parser.parse_args()
     out = arguments.output or Path(tempfile.mkdtemp(prefix="gaitrs-recognition-"))
@@ -72,14 +74,14 @@ def main() -> None:
     tracks = build(out, arguments.subjects, arguments.sequences, arguments.seed, arguments.observe)
     print(f"{arguments.subjects} subjects × {arguments.sequences} sequences, observed by {arguments.observe}, "
           f"tracked into {tracks}")
-    for distance in ("euclidean", "shift"):
-        result = out / f"recognized-{distance}"
+    for normalize, distance in itertools.product(("cohort", "none"), ("euclidean", "shift")):
+        result = out / f"recognized-{distance}-{normalize}"
         status = gaitrs(["recognize", str(tracks), "--labels", str(out / "labels.csv"), "-o", str(result),
-                         "--distance", distance])
+                         "--distance", distance, "--normalize", normalize])
         if status not in (0, 3):  # 3: warnings, printed
             raise SystemExit(status)
         report = json.loads((result / "report.json").read_text())
-        print(f"\ndynamic distance {distance}:")
+        print(f"\ndynamic distance {distance}, normalization {normalize}, {report['fused']['probes']} probes:")
         for name in ("dynamic", "static", "fused"):
             figures = report[name]
             cmc = ", ".join(f"rank {r} {figures['cmc'][r - 1]:.1%}" for r in RANKS)

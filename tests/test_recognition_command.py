@@ -62,7 +62,8 @@ def test_recognize_writes_the_report_and_the_plots(gallery_dir):
         assert report[name]["rank1"] == 1.0 and report[name]["eer"] == 0.0, name
         assert len(report[name]["cmc"]) == 4 and report[name]["cmc"][-1] == 1.0
         assert report[name]["probes"] == 12 and report[name]["genuine_pairs"] == 12
-    assert report["distance"] == "euclidean" and report["static_known"] and report["excluded"] == []
+    assert report["distance"] == "euclidean" and report["normalize"] == "cohort"
+    assert report["static_known"] and report["excluded"] == []
     first = report["sequences"][0]
     assert first["sequence"] == "s00_0" and first["subject"] == "s00" and first["cycles"] >= 3
     passed = first["passes"][0]
@@ -162,7 +163,7 @@ def write_constant_track(folder, cycle, stature):
 
 
 def test_the_report_has_the_known_answer_where_each_feature_confuses_two_subjects(tmp_path):
-    # a and b walk alike but differ in stature; c and d differ in gait but not in stature. Each
+    # The paper's plain distances (--normalize none). a and b walk alike but differ in stature; c and d differ in gait but not in stature. Each
     # feature alone ties two subjects, and a tie counts against the probe: rank-1 4/8, the CMC
     # (0.5, 1, 1, 1); the genuine pairs and 4 of the 24 impostor pairs lie at distance 0, so the
     # ROC runs from (FAR 0, FRR 1) to (1/6, 0) and the EER is 1/7. Fused, every probe is right.
@@ -172,9 +173,11 @@ def test_the_report_has_the_known_answer_where_each_feature_confuses_two_subject
     for name in names:
         write_constant_track(tmp_path / "tracks" / name, *bodies[name[0]])
     write_labels(tmp_path / "labels.csv", names)
-    result = run(tmp_path / "tracks", "--labels", tmp_path / "labels.csv", "-o", "out", cwd=tmp_path)
+    result = run(tmp_path / "tracks", "--labels", tmp_path / "labels.csv", "-o", "out", "--normalize", "none",
+                 cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     report = json.loads((tmp_path / "out" / "report.json").read_text())
+    assert report["normalize"] == "none"
     for name in ("dynamic", "static"):
         assert report[name]["rank1"] == 0.5 and report[name]["cmc"] == [0.5, 1.0, 1.0, 1.0], name
         assert report[name]["eer"] == pytest.approx(1 / 7, abs=1e-12), name

@@ -7,6 +7,7 @@ from hypothesis import strategies as st
 
 from gaitrs import InvalidInputError
 from gaitrs.recognition import cmc, equal_error_rate, evaluate, recognize_arrays, roc
+from gaitrs.recognition.cohort import cohort_normalize
 from gaitrs.recognition.distances import euclidean, pairwise, shift_tolerant, static_distances
 from gaitrs.recognition.evaluation import genuine_impostor, probe_ranks
 from gaitrs.recognition.fusion import fuse, z_normalize
@@ -134,3 +135,71 @@ def test_the_all_at_once_euclidean_matrix_matches_pair_by_pair(seed, n, scale):
 def test_bad_input_is_refused(call):
     with pytest.raises(InvalidInputError):
         call()
+
+
+def cohort_reference(distances):
+    """Cohort normalization pair by pair, straight from its definition."""
+    n = len(distances)
+    out = np.zeros((n, n))
+    for i in range(n):
+        for j in range(n):
+            if i == j:
+                continue
+            z = []
+            for a, b in ((i, j), (j, i)):
+                cohort = np.array([distances[a][k] for k in range(n) if k not in (a, b)])
+                spread = cohort.std()
+                z.append((distances[a][b] - cohort.mean()) / (spread if spread > 1e-9 else 1.0))
+            out[i, j] = sum(z) / 2
+    return out
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 10_000), n=st.integers(3, 9), scale=st.floats(0.01, 100.0))
+def test_cohort_normalization_matches_its_definition(seed, n, scale):
+    points = scale * np.random.default_rng(seed).normal(size=(n, 3))
+    distances = np.sqrt(((points[:, None] - points[None]) ** 2).sum(axis=2))
+    assert cohort_normalize(distances) == pytest.approx(cohort_reference(distances), rel=1e-6, abs=1e-6)
+
+
+def test_cohort_normalization_takes_an_even_cohort_as_spread_1():
+    distances = symmetric([[0, 2, 5], [0, 0, 5], [0, 0, 0]])
+    # pair (0, 1): each side's cohort is sequence 2 alone, at 5: z = (2 − 5) / 1 on both sides
+    assert cohort_normalize(distances)[0, 1] == pytest.approx(-3.0)
+
+
+def test_cohort_normalization_rescues_the_genuine_pair_of_a_badly_tracked_sequence():
+    # four subjects × two sequences, genuine pairs at 1 and impostors at 3, but a1 was tracked
+    # badly and lies 4 times as far from everything. Plainly a1–a2 (4) lies beyond 18 impostor
+    # pairs (3): the ROC goes from (FAR 0, FRR 1/4) at 1 to (3/4, 1/4) at 3, EER 1/4. Against
+    # each side's cohort it is the nearest pair of all (−3.5; other genuine pairs −1.04,
+    # impostors −0.45 and above): EER 0. So is identification: plainly, probe a2 finds the three
+    # other subjects at 3 before a1 at 4 (rank 4, rank-1 7/8); normalized, every probe is right.
+    labels = ["a", "a", "b", "b", "c", "c", "d", "d"]
+    distances = np.where(np.equal.outer(labels, labels), 1.0, 3.0)
+    distances[0] *= 4
+    distances[:, 0] *= 4
+    np.fill_diagonal(distances, 0)
+    assert evaluate(distances, labels).eer == pytest.approx(0.25)
+    normalized = cohort_normalize(distances)
+    assert normalized[0, 1] == pytest.approx(-3.5)
+    assert normalized[2, 3] == pytest.approx((1 - 4.5) / np.sqrt(11.25))
+    assert evaluate(normalized, labels).eer == 0.0 and evaluate(normalized, labels).rank1 == 1.0
+    assert evaluate(distances, labels).cmc.tolist() == [7 / 8, 7 / 8, 7 / 8, 1.0]
+
+
+def test_recognize_arrays_normalizes_by_cohort_unless_told_not_to():
+    rng = np.random.default_rng(5)
+    labels = [s for s in "abcde" for _ in range(3)]
+    dynamic = rng.normal(size=(15, 8, 2)) + np.repeat(rng.normal(scale=2, size=(5, 8, 2)), 3, axis=0)
+    static = rng.normal(size=(15, 2))
+    both = {n: recognize_arrays(dynamic, labels, static, normalize=n) for n in ("cohort", "none")}
+    dynamic_distances = pairwise(dynamic)
+    assert both["none"]["dynamic"].eer == evaluate(dynamic_distances, labels).eer
+    assert both["cohort"]["dynamic"].eer == evaluate(cohort_normalize(dynamic_distances), labels).eer
+    fused = fuse([cohort_normalize(dynamic_distances), cohort_normalize(static_distances(static))])
+    assert both["cohort"]["fused"].eer == evaluate(fused, labels).eer
+    with pytest.raises(InvalidInputError, match="normalization"):
+        recognize_arrays(dynamic, labels, normalize="t-norm")
+    with pytest.raises(InvalidInputError, match="n ≥ 3"):
+        cohort_normalize(np.zeros((2, 2)))

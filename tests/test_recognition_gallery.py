@@ -56,14 +56,17 @@ def test_tracked_sequences_are_recognized(tracked):
     report = json.loads((tracked / "out" / "report.json").read_text())
     assert report["excluded"] == [] and report["static_known"]
     assert all(entry["cycles"] >= 1 for entry in report["sequences"])
-    # chance is a rank-1 rate of 1/4 and an EER of 1/2; measured: 80 % and 20 %, 100 % and 7.8 %
-    assert report["dynamic"]["rank1"] >= 0.7 and report["dynamic"]["eer"] <= 0.25
-    assert report["fused"]["rank1"] >= 0.9 and report["fused"]["eer"] <= 0.12
-    assert report["static"]["rank1"] >= 0.4
+    # chance is a rank-1 rate of 1/5 and an EER of 1/2; measured (cohort-normalized): dynamic
+    # 93 % and 17 %, static 100 % and 0 %, fused 100 % and 1.1 %; with --distance shift, dynamic
+    # 100 % and 6.7 %. The bounds leave one or two of the 15 probes' worth of margin.
+    assert report["normalize"] == "cohort"
+    assert report["dynamic"]["rank1"] >= 0.8 and report["dynamic"]["eer"] <= 0.25
+    assert report["fused"]["rank1"] >= 0.93 and report["fused"]["eer"] <= 0.06
+    assert report["static"]["rank1"] >= 0.8 and report["static"]["eer"] <= 0.06
     assert main(["recognize", str(tracked / "tracks"), "--labels", str(tracked / "labels.csv"),
                  "-o", str(tracked / "shift"), "--distance", "shift"]) == 0
     shifted = json.loads((tracked / "shift" / "report.json").read_text())
-    assert shifted["dynamic"]["rank1"] >= 0.8 and shifted["dynamic"]["eer"] <= 0.2  # measured 93 %, 11 %
+    assert shifted["dynamic"]["rank1"] >= 0.86 and shifted["dynamic"]["eer"] <= 0.15
 
 
 def test_the_fitted_model_and_gait_parameters_match_the_truth(tracked):

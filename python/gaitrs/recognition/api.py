@@ -25,13 +25,14 @@ import numpy as np
 
 from gaitrs.errors import InvalidInputError
 from gaitrs.posecsv import PoseRow
+from gaitrs.recognition.cohort import NORMALIZATIONS, cohort_normalize
 from gaitrs.recognition.cycles import CYCLE_SAMPLES, GaitParameters
 from gaitrs.recognition.distances import DEFAULT_MAX_SHIFT, euclidean, pairwise, shift_tolerant, static_distances
 from gaitrs.recognition.evaluation import Scores, evaluate
 from gaitrs.recognition.fusion import fuse
 from gaitrs.recognition.passes import DYNAMIC_JOINTS, pass_cycles, split_passes
 
-__all__ = ["DISTANCES", "SequenceGait", "recognize", "recognize_arrays", "sequence_gait"]
+__all__ = ["DISTANCES", "NORMALIZATIONS", "SequenceGait", "recognize", "recognize_arrays", "sequence_gait"]
 
 DISTANCES = ("euclidean", "shift")
 """Dynamic distances: the paper's Euclidean, or the smallest over small circular shifts."""
@@ -104,6 +105,7 @@ def recognize_arrays(
     max_shift: int = DEFAULT_MAX_SHIFT,
     weights: tuple[float, float] = (1.0, 1.0),
     max_rank: int | None = None,
+    normalize: str = "cohort",
 ) -> dict[str, Scores]:
     """Leave-one-out identification and verification of n labelled sequences.
 
@@ -115,6 +117,9 @@ def recognize_arrays(
         max_shift: the shifts ``"shift"`` tries each way, in samples.
         weights: of the dynamic and the static distances in the fusion.
         max_rank: the CMC's last rank (default: the number of subjects).
+        normalize: ``"cohort"`` normalizes each distance matrix by each sequence's distances to
+            the others (:mod:`.cohort`) before evaluation and fusion; ``"none"`` keeps the
+            distances as they are (:data:`NORMALIZATIONS`).
 
     Returns:
         :class:`Scores` under ``"dynamic"``, and with ``static`` under ``"static"`` and ``"fused"``.
@@ -123,12 +128,16 @@ def recognize_arrays(
     if dynamic.ndim != 3 or dynamic.shape[0] != len(labels):
         raise InvalidInputError(f"dynamic features must be n × samples × joints for {len(labels)} labels; "
                                 f"got shape {dynamic.shape}")
-    dynamic_matrix = _dynamic_distances(dynamic, distance, max_shift)
+    if normalize not in NORMALIZATIONS:
+        raise InvalidInputError(f"unknown normalization {normalize!r}; choose one of {', '.join(NORMALIZATIONS)}")
+    normalized = cohort_normalize if normalize == "cohort" else np.asarray
+    dynamic_matrix = normalized(_dynamic_distances(dynamic, distance, max_shift))
     scores = {"dynamic": evaluate(dynamic_matrix, labels, max_rank)}
     if static is not None:
         static_matrix = static_distances(static)
         if static_matrix.shape[0] != len(labels):
             raise InvalidInputError(f"static features must have one row per label; got {static_matrix.shape[0]}")
+        static_matrix = normalized(static_matrix)
         scores["static"] = evaluate(static_matrix, labels, max_rank)
         scores["fused"] = evaluate(fuse([dynamic_matrix, static_matrix], weights), labels, max_rank)
     return scores

@@ -26,7 +26,7 @@ from gaitrs.posecsv import read_pose_csv
 from gaitrs.recognition import plots
 from gaitrs.recognition.distances import DEFAULT_MAX_SHIFT
 from gaitrs.recognition.evaluation import Scores
-from gaitrs.recognition.api import DISTANCES, SequenceGait, recognize, sequence_gait
+from gaitrs.recognition.api import DISTANCES, NORMALIZATIONS, SequenceGait, recognize, sequence_gait
 from gaitrs.recognition.tracks import POSE_FILE, find_track_dirs, read_body_model, read_labels, read_pass_frames
 
 __all__ = ["CMC_FILE", "REPORT_FILE", "ROC_FILE", "add_parser", "execute"]
@@ -47,6 +47,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
                         help="dynamic distance: the paper's euclidean, or shift (tolerates timing differences)")
     parser.add_argument("--max-shift", type=int, default=DEFAULT_MAX_SHIFT,
                         help=f"circular shifts tried each way by --distance shift, samples (default {DEFAULT_MAX_SHIFT})")
+    parser.add_argument("--normalize", choices=NORMALIZATIONS, default="cohort",
+                        help="cohort: each distance measured against the two sequences' distances to the others "
+                        "(default); none: the distances as they are, as in the paper")
     parser.add_argument("--scale", type=float, default=None, metavar="M_PER_PX",
                         help="metres per pixel at the walking plane, for stride lengths in metres")
     return parser
@@ -77,8 +80,10 @@ def _report(arguments: argparse.Namespace) -> tuple[dict, dict[str, Scores]]:
     if len(used) < 2:
         raise InvalidInputError(f"fewer than two sequences hold a whole gait cycle ({len(used)} of {len(gaits)})")
     subjects = [labels[gait.name] for gait in used]
-    scores = recognize(used, subjects, distance=arguments.distance, max_shift=arguments.max_shift)
-    report = {"distance": arguments.distance, **{name: score.to_json() for name, score in scores.items()},
+    scores = recognize(used, subjects, distance=arguments.distance, max_shift=arguments.max_shift,
+                       normalize=arguments.normalize)
+    report = {"distance": arguments.distance, "normalize": arguments.normalize,
+              **{name: score.to_json() for name, score in scores.items()},
               "static_known": "static" in scores,
               "excluded": [{"sequence": g.name, "reason": "no whole gait cycle"} for g in gaits if g.cycles.shape[0] == 0],
               "sequences": [_sequence_entry(gait, labels[gait.name]) for gait in gaits]}

@@ -1,6 +1,7 @@
 """The silhouette baseline on real labels (not a test): the USF gait gallery's 731 samples of 71
-subjects, each sample's mean silhouette compared by Euclidean distance, leave-one-out CMC and EER
-through gaitrs.recognition's evaluation.
+subjects, each sample's mean silhouette compared by Euclidean distance (as it is, and
+cohort-normalized as ``gaitrs recognize`` does by default), leave-one-out CMC and EER through
+gaitrs.recognition's evaluation.
 
     python benchmarks/silhouette_baseline.py [--data ../shared/data]
 """
@@ -21,10 +22,11 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", type=Path, default=default, help="the shared data folder")
     arguments = parser.parse_args()
-    scores = silhouette_baseline(arguments.data / USF_GALLERY, max_rank=max(RANKS))
-    cmc = ", ".join(f"rank {r} {scores.cmc[r - 1]:.1%}" for r in RANKS)
-    print(f"mean silhouette, Euclidean, {scores.probes} probes: {cmc}; EER {scores.eer:.1%} "
-          f"({scores.genuine_pairs} genuine, {scores.impostor_pairs} impostor pairs)")
+    for normalize in ("none", "cohort"):
+        scores = silhouette_baseline(arguments.data / USF_GALLERY, max(RANKS), normalize)
+        cmc = ", ".join(f"rank {r} {scores.cmc[r - 1]:.1%}" for r in RANKS)
+        print(f"mean silhouette, Euclidean, normalization {normalize}, {scores.probes} probes: {cmc}; "
+              f"EER {scores.eer:.1%} ({scores.genuine_pairs} genuine, {scores.impostor_pairs} impostor pairs)")
 
 
 if __name__ == "__main__":

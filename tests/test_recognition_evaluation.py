@@ -203,3 +203,26 @@ def test_recognize_arrays_normalizes_by_cohort_unless_told_not_to():
         recognize_arrays(dynamic, labels, normalize="t-norm")
     with pytest.raises(InvalidInputError, match="n ≥ 3"):
         cohort_normalize(np.zeros((2, 2)))
+
+
+def ranks_reference(distances, labels):
+    """Probe ranks one probe and one subject at a time, ties against the probe."""
+    ranks = []
+    for probe, own_label in enumerate(labels):
+        nearest = {}
+        for other, label in enumerate(labels):
+            if other != probe:
+                nearest[label] = min(nearest.get(label, np.inf), distances[probe][other])
+        if own_label in nearest:
+            ranks.append(1 + sum(d <= nearest[own_label] for s, d in nearest.items() if s != own_label))
+    return ranks
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=st.integers(0, 10_000), n=st.integers(2, 12), subjects=st.integers(1, 5), levels=st.integers(2, 6))
+def test_probe_ranks_match_the_one_at_a_time_reference(seed, n, subjects, levels):
+    rng = np.random.default_rng(seed)
+    labels = [int(k) for k in rng.integers(0, subjects, n)]
+    distances = rng.integers(1, levels, (n, n)).astype(float)  # few levels: many ties
+    distances = np.triu(distances, 1) + np.triu(distances, 1).T
+    assert probe_ranks(distances, labels).tolist() == ranks_reference(distances, labels)

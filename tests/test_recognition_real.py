@@ -35,6 +35,15 @@ def test_the_mean_silhouette_baseline_has_its_measured_figures():
     assert np.all(np.diff(scores.cmc) >= 0)
 
 
+@needs_gallery
+def test_cohort_normalization_helps_on_real_labels_too():
+    scores = silhouette_baseline(GALLERY, normalize="cohort")
+    assert scores.rank1 == pytest.approx(0.6908, abs=5e-4) and scores.cmc[4] == pytest.approx(0.8646, abs=5e-4)
+    assert scores.eer == pytest.approx(0.2935, abs=5e-4)
+    with pytest.raises(InvalidInputError, match="normalization"):
+        silhouette_baseline(GALLERY, normalize="t-norm")
+
+
 def test_mean_silhouettes_average_over_the_frames():
     samples = np.zeros((2, 4, 3, 2))
     samples[1, :2] = 1.0

@@ -7,6 +7,7 @@ One idea per module:
 - :mod:`.slips`: frames where the tracker slipped, found by a periodic fit and bridged.
 - :mod:`.passes`: a tracked sequence (``pose.csv`` rows) split into passes and their cycles.
 - :mod:`.distances`: Euclidean and shift-tolerant distances of mean cycles; static distances.
+- :mod:`.cohort`: each distance measured against the two sequences' distances to the others.
 - :mod:`.fusion`: z-normalized score-level fusion.
 - :mod:`.evaluation`: leave-one-out identification (CMC) and verification (ROC, EER).
 - :mod:`.api`: the Python API, on arrays or on sequences.

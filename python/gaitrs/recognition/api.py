@@ -3,8 +3,9 @@
 :func:`sequence_gait` turns one tracked sequence (rows of ``pose.csv`` and its fitted body
 model) into a :class:`SequenceGait`: its phase-aligned cycles, their mean (the dynamic feature),
 the gait parameters of each pass and the static features (stature, build).
-:func:`recognize_arrays` evaluates dynamic, static and fused features on arrays;
-:func:`recognize` does the same on :class:`SequenceGait` objects.
+:func:`recognize_arrays` evaluates dynamic, static and fused features on arrays, each distance
+matrix cohort-normalized by default (:mod:`.cohort`); :func:`recognize` does the same on
+:class:`SequenceGait` objects.
 
 >>> import numpy as np
 >>> phase = np.arange(64) / 64

@@ -15,6 +15,7 @@ import os
 import numpy as np
 
 from gaitrs.errors import InvalidInputError
+from gaitrs.recognition.cohort import NORMALIZATIONS, cohort_normalize
 from gaitrs.recognition.distances import pairwise
 from gaitrs.recognition.evaluation import Scores, evaluate
 from gaitrs.recognition.matfile import read_mat
@@ -45,7 +46,11 @@ def mean_silhouettes(samples: np.ndarray) -> np.ndarray:
     return samples.mean(axis=1).reshape(samples.shape[0], -1)
 
 
-def silhouette_baseline(path: str | os.PathLike[str], max_rank: int = 20) -> Scores:
-    """Leave-one-out identification and verification of the gallery by mean silhouettes."""
+def silhouette_baseline(path: str | os.PathLike[str], max_rank: int = 20, normalize: str = "none") -> Scores:
+    """Leave-one-out identification and verification of the gallery by mean silhouettes, the
+    Euclidean distances as they are (``"none"``) or cohort-normalized (``"cohort"``, :mod:`.cohort`)."""
+    if normalize not in NORMALIZATIONS:
+        raise InvalidInputError(f"unknown normalization {normalize!r}; choose one of {', '.join(NORMALIZATIONS)}")
     samples, labels = load_usf_gallery(path)
-    return evaluate(pairwise(mean_silhouettes(samples)), labels.tolist(), max_rank)
+    distances = pairwise(mean_silhouettes(samples))
+    return evaluate(cohort_normalize(distances) if normalize == "cohort" else distances, labels.tolist(), max_rank)

@@ -38,25 +38,26 @@ def _check(distances: np.ndarray, labels: Sequence[object]) -> np.ndarray:
 def probe_ranks(distances: np.ndarray, labels: Sequence[object]) -> np.ndarray:
     """Each countable probe's rank (1 = its own subject nearest), leave-one-out over subjects."""
     distances = _check(distances, labels)
-    labels = np.asarray(labels, dtype=object)
-    subjects = list(dict.fromkeys(labels.tolist()))
-    ranks = []
-    for probe in range(len(labels)):
-        gallery = np.arange(len(labels)) != probe
-        nearest = {s: distances[probe, gallery & (labels == s)].min(initial=np.inf) for s in subjects}
-        own = nearest[labels[probe]]
-        if np.isfinite(own):
-            ranks.append(1 + sum(d <= own for s, d in nearest.items() if s != labels[probe]))
-    return np.asarray(ranks, dtype=int)
+    subjects = {label: code for code, label in enumerate(dict.fromkeys(labels))}
+    codes = np.array([subjects[label] for label in labels], dtype=int)
+    gallery = distances + np.diag(np.full(len(labels), np.inf))  # a probe is not its own gallery
+    # nearest[p, s]: the distance from probe p to subject s's nearest gallery sequence
+    nearest = np.stack([gallery[:, codes == s].min(axis=1) for s in range(len(subjects))], axis=1)
+    own = nearest[np.arange(len(labels)), codes]
+    others = np.sum(nearest <= own[:, None], axis=1) - 1  # the own subject counted once by <=
+    countable = np.isfinite(own)
+    return (1 + others[countable]).astype(int)
 
 
 def cmc(distances: np.ndarray, labels: Sequence[object], max_rank: int | None = None) -> np.ndarray:
     """Cumulative match characteristic: element r − 1 is the fraction of probes ranked ≤ r, for
     r = 1 … ``max_rank`` (default: the number of subjects)."""
-    ranks = probe_ranks(distances, labels)
+    return _cmc(probe_ranks(distances, labels), max_rank if max_rank is not None else len(set(labels)))
+
+
+def _cmc(ranks: np.ndarray, top: int) -> np.ndarray:
     if ranks.size == 0:
         raise InvalidInputError("no subject has two or more sequences: leave-one-out identifies nobody")
-    top = max_rank if max_rank is not None else len(set(labels))
     return np.array([np.mean(ranks <= r) for r in range(1, top + 1)])
 
 
@@ -121,7 +122,8 @@ class Scores:
 
 def evaluate(distances: np.ndarray, labels: Sequence[object], max_rank: int | None = None) -> Scores:
     """Leave-one-out identification and verification over ``distances`` between ``labels``."""
-    curve = cmc(distances, labels, max_rank)
+    ranks = probe_ranks(distances, labels)
+    curve = _cmc(ranks, max_rank if max_rank is not None else len(set(labels)))
     genuine, impostor = genuine_impostor(distances, labels)
     return Scores(float(curve[0]), curve, equal_error_rate(genuine, impostor), roc(genuine, impostor),
-                  int(probe_ranks(distances, labels).size), int(genuine.size), int(impostor.size))
+                  int(ranks.size), int(genuine.size), int(impostor.size))

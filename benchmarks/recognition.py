@@ -6,8 +6,9 @@ and distance vary), writes each as a video and runs ``gaitrs track`` on it (the 
 background, segmentation, tracking, the body model fitted), or with ``--observe truth`` observes
 each frame by its true silhouette and the edges of the masked frame (:func:`gaitrs.edges.edge_map`)
 and tracks it with :class:`gaitrs.Tracker` (fitting stature and build itself); then runs
-``gaitrs recognize`` on the folders with the Euclidean and the shift-tolerant distance, each
-cohort-normalized (the default) and not, and prints rank-1, CMC and EER for dynamic, static and
+``gaitrs recognize`` on the folders with the Euclidean and the shift-tolerant distance, each with
+the default cohort normalization and reliability-weighted fusion, with the plain sum rule, and as
+the paper (neither), and prints rank-1, CMC and EER for dynamic, static and
 fused features, with cadence and stride errors against the truth. Track folders already in
 ``-o DIR`` are reused, so a second run only recognizes.
 
@@ -32,6 +33,8 @@ from gaitrs.recognition import gallery
 from gaitrs.recognition.synthetic_tracks import OBSERVATIONS, TRUTH_FILE, track_synthetic
 
 RANKS = (1, 2, 3, 5)
+SETTINGS = (("cohort", "reliability"), ("cohort", "sum"), ("none", "sum"))
+"""(normalization, fusion): gaitrs recognize's default, without the reliability weights, the paper's."""
 
 
 def build(out: Path, subjects: int, sequences: int, seed: int, observe: str) -> Path:
@@ -74,14 +77,15 @@ def main() -> None:
     tracks = build(out, arguments.subjects, arguments.sequences, arguments.seed, arguments.observe)
     print(f"{arguments.subjects} subjects × {arguments.sequences} sequences, observed by {arguments.observe}, "
           f"tracked into {tracks}")
-    for normalize, distance in itertools.product(("cohort", "none"), ("euclidean", "shift")):
-        result = out / f"recognized-{distance}-{normalize}"
+    for (normalize, fusion), distance in itertools.product(SETTINGS, ("euclidean", "shift")):
+        result = out / f"recognized-{distance}-{normalize}-{fusion}"
         status = gaitrs(["recognize", str(tracks), "--labels", str(out / "labels.csv"), "-o", str(result),
-                         "--distance", distance, "--normalize", normalize])
+                         "--distance", distance, "--normalize", normalize, "--fusion", fusion])
         if status not in (0, 3):  # 3: warnings, printed
             raise SystemExit(status)
         report = json.loads((result / "report.json").read_text())
-        print(f"\ndynamic distance {distance}, normalization {normalize}, {report['fused']['probes']} probes:")
+        print(f"\ndynamic distance {distance}, normalization {normalize}, fusion {fusion}, "
+              f"{report['fused']['probes']} probes:")
         for name in ("dynamic", "static", "fused"):
             figures = report[name]
             cmc = ", ".join(f"rank {r} {figures['cmc'][r - 1]:.1%}" for r in RANKS)

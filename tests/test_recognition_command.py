@@ -163,10 +163,11 @@ def write_constant_track(folder, cycle, stature):
 
 
 def test_the_report_has_the_known_answer_where_each_feature_confuses_two_subjects(tmp_path):
-    # The paper's plain distances (--normalize none). a and b walk alike but differ in stature; c and d differ in gait but not in stature. Each
-    # feature alone ties two subjects, and a tie counts against the probe: rank-1 4/8, the CMC
-    # (0.5, 1, 1, 1); the genuine pairs and 4 of the 24 impostor pairs lie at distance 0, so the
-    # ROC runs from (FAR 0, FRR 1) to (1/6, 0) and the EER is 1/7. Fused, every probe is right.
+    # The paper's plain distances and sum rule (--normalize none --fusion sum). a and b walk
+    # alike but differ in stature; c and d differ in gait but not in stature. Each feature alone
+    # ties two subjects, and a tie counts against the probe: rank-1 4/8, the CMC (0.5, 1, 1, 1);
+    # the genuine pairs and 4 of the 24 impostor pairs lie at distance 0, so the ROC runs from
+    # (FAR 0, FRR 1) to (1/6, 0) and the EER is 1/7. Fused, every probe is right.
     same, one, other = (subject.cycle for subject in SUBJECTS[:3])
     bodies = {"a": (same, 160.0), "b": (same, 180.0), "c": (one, 170.0), "d": (other, 170.0)}
     names = [f"{subject}_{i}" for subject in bodies for i in range(2)]
@@ -174,10 +175,10 @@ def test_the_report_has_the_known_answer_where_each_feature_confuses_two_subject
         write_constant_track(tmp_path / "tracks" / name, *bodies[name[0]])
     write_labels(tmp_path / "labels.csv", names)
     result = run(tmp_path / "tracks", "--labels", tmp_path / "labels.csv", "-o", "out", "--normalize", "none",
-                 cwd=tmp_path)
+                 "--fusion", "sum", cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     report = json.loads((tmp_path / "out" / "report.json").read_text())
-    assert report["normalize"] == "none"
+    assert (report["normalize"], report["fusion"]) == ("none", "sum")
     for name in ("dynamic", "static"):
         assert report[name]["rank1"] == 0.5 and report[name]["cmc"] == [0.5, 1.0, 1.0, 1.0], name
         assert report[name]["eer"] == pytest.approx(1 / 7, abs=1e-12), name

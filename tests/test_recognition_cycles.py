@@ -124,3 +124,30 @@ def test_clean_tracking_has_no_slips(cycle_s, noise, seed):
     curves = np.stack(hips(times, cycle_s, noise=noise, seed=seed), axis=1)
     assert not slipped_frames(times, curves, cycle_s).any()
     assert bridge(times, curves, np.zeros(100, bool), cycle_s) == pytest.approx(curves)
+
+
+def test_the_period_of_several_curves_outvotes_one_that_misleads():
+    # three curves at the walker's period 1.4 s; the fourth, a joint confused for a while, swings
+    # twice as fast (period 0.7 s, which also peaks at 1.4 s): alone it gives 0.7, together 1.4
+    times = np.arange(150) / 25.0
+    arg = 2 * np.pi * times / 1.4
+    curves = np.stack([20 * np.sin(arg), 30 * np.sin(arg + 1) + 10 * np.sin(2 * arg), 20 * np.sin(arg + np.pi),
+                       25 * np.sin(2 * arg)], axis=1)
+    assert period(times, curves[:, 3]) == pytest.approx(0.7, rel=0.02)
+    assert period(times, curves) == pytest.approx(1.4, rel=0.02)
+    assert period(times, curves[:, :1]) == pytest.approx(period(times, curves[:, 0]))
+
+
+def test_a_pass_is_cut_at_the_period_of_all_its_curves(tmp_path):
+    from gaitrs.recognition.passes import pass_cycles, pass_period
+
+    times = np.arange(140) / 25.0
+    hip_l, hip_r = hips(times, 1.2)
+    knee_l, knee_r = 30 + 25 * np.sin(2 * np.pi * times / 1.2 + 2), 30 + 25 * np.sin(2 * np.pi * times / 1.2 + 5)
+    rows = [PoseRow(i, t, Pose(x=100.0 + 80 * t, y=50.0, hip_l=a, knee_l=b, hip_r=c, knee_r=d), None, "tracked")
+            for i, (t, a, b, c, d) in enumerate(zip(times, hip_l, knee_l, hip_r, knee_r))]
+    (walk,) = split_passes(rows)
+    assert pass_period(walk) == pytest.approx(1.2, rel=0.01)
+    cycles, found = pass_cycles(walk)
+    assert cycles.shape == (found.cycles, 64, 4) and found.cycles >= 3
+    assert found.cycle_s == pytest.approx(1.2, abs=0.01) and found.stride_px == pytest.approx(96.0, rel=0.01)

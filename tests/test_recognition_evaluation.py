@@ -10,7 +10,7 @@ from gaitrs.recognition import cmc, equal_error_rate, evaluate, recognize_arrays
 from gaitrs.recognition.cohort import cohort_normalize
 from gaitrs.recognition.distances import euclidean, pairwise, shift_tolerant, static_distances
 from gaitrs.recognition.evaluation import genuine_impostor, probe_ranks
-from gaitrs.recognition.fusion import fuse, z_normalize
+from gaitrs.recognition.fusion import fuse, pair_reliability, reliability, z_normalize
 
 
 def symmetric(upper):
@@ -226,3 +226,55 @@ def test_probe_ranks_match_the_one_at_a_time_reference(seed, n, subjects, levels
     distances = rng.integers(1, levels, (n, n)).astype(float)  # few levels: many ties
     distances = np.triu(distances, 1) + np.triu(distances, 1).T
     assert probe_ranks(distances, labels).tolist() == ranks_reference(distances, labels)
+
+
+def test_reliability_rates_a_sequence_by_its_nearest_neighbour():
+    # nearest distances 1, 1, 2, 4, 1: median 1, so the fourth sequence weighs 1/4, the third 1/2
+    distances = symmetric([
+        [0, 1, 3, 5, 6],
+        [0, 0, 3, 5, 1],
+        [0, 0, 0, 4, 2],
+        [0, 0, 0, 0, 4],
+        [0, 0, 0, 0, 0],
+    ])
+    assert reliability(distances).tolist() == [1.0, 1.0, 0.5, 0.25, 1.0]
+    pairs = pair_reliability(distances)
+    assert pairs[2, 3] == 0.25 and pairs[0, 2] == 0.5 and pairs[0, 1] == 1.0 and np.allclose(pairs, pairs.T)
+    assert reliability(np.zeros((3, 3))).tolist() == [1.0, 1.0, 1.0]  # all tied: all reliable
+
+
+def test_a_lost_sequence_is_judged_by_its_static_features():
+    # two subjects × three sequences; the dynamic distances are right but for a1, which lies 30
+    # from everything (lost). Summed, a1's genuine pairs lie beyond the other impostor pairs
+    # (z-scores (1.43 − 1.22) / 2 against (−0.69 + 0.82) / 2); weighted by reliability (1/30 for
+    # a1's pairs) they fall back on the static features, which tell the subjects apart
+    labels = ["a", "a", "a", "b", "b", "b"]
+    same = np.equal.outer(labels, labels)
+    dynamic = np.where(same, 1.0, 2.0)
+    dynamic[0, 1:] = dynamic[1:, 0] = 30.0
+    np.fill_diagonal(dynamic, 0)
+    static = np.where(same, 0.5, 3.0)
+    np.fill_diagonal(static, 0)
+    assert reliability(dynamic).tolist() == pytest.approx([1 / 30, 1, 1, 1, 1, 1])
+    plain, weighted = fuse([dynamic, static]), fuse([dynamic, static], [pair_reliability(dynamic), 1.0])
+    assert evaluate(plain, labels).eer > 0 and evaluate(weighted, labels).eer == 0.0
+    expected = (z_normalize(dynamic)[0, 1] / 30 + z_normalize(static)[0, 1]) / (1 / 30 + 1)
+    assert weighted[0, 1] == pytest.approx(expected)
+    with pytest.raises(InvalidInputError, match="not all 0"):
+        fuse([dynamic, static], [np.zeros((6, 6)), 0.0])
+
+
+def test_recognize_arrays_fuses_by_reliability_unless_told_not_to():
+    rng = np.random.default_rng(8)
+    labels = [s for s in "abcde" for _ in range(3)]
+    dynamic = rng.normal(size=(15, 8, 2)) + np.repeat(rng.normal(scale=2, size=(5, 8, 2)), 3, axis=0)
+    dynamic[4] += 6.0  # one sequence lost
+    static = rng.normal(size=(15, 2)) + np.repeat(rng.normal(scale=3, size=(5, 2)), 3, axis=0)
+    plain_d, plain_s = pairwise(dynamic), static_distances(static)
+    d, s = cohort_normalize(plain_d), cohort_normalize(plain_s)
+    scores = recognize_arrays(dynamic, labels, static)
+    assert scores["fused"].eer == evaluate(fuse([d, s], [pair_reliability(plain_d), 1.0]), labels).eer
+    summed = recognize_arrays(dynamic, labels, static, fusion="sum")
+    assert summed["fused"].eer == evaluate(fuse([d, s]), labels).eer
+    with pytest.raises(InvalidInputError, match="fusion"):
+        recognize_arrays(dynamic, labels, static, fusion="max")

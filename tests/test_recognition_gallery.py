@@ -14,6 +14,7 @@ from gaitrs.cli import main
 
 SUBJECTS, SEQUENCES, FRAMES = 5, 3, 80
 PX_PER_M, SIZE = 64.0, (420, 190)  # walkers about 110 px tall: smaller and faster than the benchmark's
+VIDEO_PX_PER_M, VIDEO_SIZE = 90.0, (540, 250)  # about 160 px: through gaitrs track
 
 
 def test_subjects_are_reproducible_and_within_normal_ranges():
@@ -56,9 +57,9 @@ def test_tracked_sequences_are_recognized(tracked):
     report = json.loads((tracked / "out" / "report.json").read_text())
     assert report["excluded"] == [] and report["static_known"]
     assert all(entry["cycles"] >= 1 for entry in report["sequences"])
-    # chance is a rank-1 rate of 1/5 and an EER of 1/2; measured (cohort-normalized): dynamic
-    # 93 % and 17 %, static 100 % and 0 %, fused 100 % and 1.1 %; with --distance shift, dynamic
-    # 100 % and 6.7 %. The bounds leave one or two of the 15 probes' worth of margin.
+    # chance is a rank-1 rate of 1/5 and an EER of 1/2; measured (the defaults): dynamic 93 % and
+    # 13 %, static 100 % and 0 %, fused 100 % and 0 %; with --distance shift, dynamic 100 % and
+    # 6.7 %. The bounds leave one or two of the 15 probes' worth of margin.
     assert report["normalize"] == "cohort"
     assert report["dynamic"]["rank1"] >= 0.8 and report["dynamic"]["eer"] <= 0.25
     assert report["fused"]["rank1"] >= 0.93 and report["fused"]["eer"] <= 0.06
@@ -82,13 +83,16 @@ def test_the_fitted_model_and_gait_parameters_match_the_truth(tracked):
 
 @pytest.fixture(scope="module")
 def through_gaitrs_track(tmp_path_factory):
-    """Two subjects × two sequences written as videos and tracked by ``gaitrs track``."""
+    """Two subjects × two sequences written as videos and tracked by ``gaitrs track``; the
+    walkers about 160 px tall (at 110 px the tracker, through segmentation, confuses the legs of
+    these short passes too often for a check per sequence)."""
     from gaitrs import synth
 
     root = tmp_path_factory.mktemp("videos")
     lines, truths = ["sequence,subject"], {}
     for subject in gallery.make_subjects(2, seed=11):
-        pairs = gallery.sequences_of(subject, 2, seed=700 + int(subject.name[1:]), px_per_m=PX_PER_M, size=SIZE)
+        pairs = gallery.sequences_of(subject, 2, seed=700 + int(subject.name[1:]), px_per_m=VIDEO_PX_PER_M,
+                                     size=VIDEO_SIZE)
         for i, (walker, scene) in enumerate(pairs):
             name = f"{subject.name}_{i}"
             files = synth.write_sequence(root / "videos" / name, walker, scene, FRAMES)
@@ -102,7 +106,7 @@ def through_gaitrs_track(tmp_path_factory):
 def test_the_folders_of_gaitrs_track_are_recognized_by_gaitrs_recognize(through_gaitrs_track):
     root, truths = through_gaitrs_track
     result = subprocess.run([sys.executable, "-m", "gaitrs", "recognize", "tracks", "--labels", "labels.csv",
-                             "-o", "out", "--scale", str(1 / PX_PER_M)], cwd=root, capture_output=True, text=True,
+                             "-o", "out", "--scale", str(1 / VIDEO_PX_PER_M)], cwd=root, capture_output=True, text=True,
                             timeout=120)
     assert result.returncode == 0, result.stderr
     report = json.loads((root / "out" / "report.json").read_text())
@@ -110,16 +114,19 @@ def test_the_folders_of_gaitrs_track_are_recognized_by_gaitrs_recognize(through_
     assert [entry["sequence"] for entry in report["sequences"]] == sorted(truths)
     for entry in report["sequences"]:
         walker = truths[entry["sequence"]]
-        assert entry["stature"] == pytest.approx(walker.stature, rel=0.05)  # measured within 1.7 %
+        assert entry["stature"] == pytest.approx(walker.stature, rel=0.04)  # measured within 1.3 %
         (found,) = entry["passes"]  # one crossing, one pass
-        # one or two cycles in 80 frames: an event one frame off moves a 30-frame cycle by 3 %
-        # (measured: cadence within 6.4 %, stride within 6.9 %, both worst on the one-cycle pass)
+        # one or two cycles in 80 frames: an event one frame off moves a 28-frame cycle by 3.6 %
+        # (measured: cadence within 3.7 %, stride within 1.8 %, both worst on a one-cycle pass)
         assert found["cycles"] >= 1
-        assert found["cadence"] == pytest.approx(120 * walker.cycles_per_second(), rel=0.1)
+        assert found["cadence"] == pytest.approx(120 * walker.cycles_per_second(), rel=0.07)
         stride = walker.speed() / walker.cycles_per_second()
-        assert found["stride_px"] == pytest.approx(stride, rel=0.1)
-        assert found["stride_m"] == pytest.approx(found["stride_px"] / PX_PER_M, rel=1e-9)
+        assert found["stride_px"] == pytest.approx(stride, rel=0.07)
+        assert found["stride_m"] == pytest.approx(found["stride_px"] / VIDEO_PX_PER_M, rel=1e-9)
     for name in ("dynamic", "static", "fused"):
         assert report[name]["probes"] == 4 and report[name]["genuine_pairs"] == 2, name
-    # the two subjects' builds differ by 0.15 and are fitted within 0.04 of each other (measured)
+    # the two subjects' builds are fitted 1.27–1.28 and 1.11–1.15 (measured): told apart; their
+    # gaits, from one or two cycles each, are not (dynamic rank-1 1/2, EER 1/2). Fused by
+    # reliability the build decides (rank-1 1, EER 0); the plain sum rule gave 1/2 and 1/2.
     assert report["static"]["rank1"] == 1.0 and report["static"]["eer"] == 0.0
+    assert report["fused"]["rank1"] == 1.0 and report["fused"]["eer"] == 0.0

@@ -4,8 +4,9 @@
 model) into a :class:`SequenceGait`: its phase-aligned cycles, their mean (the dynamic feature),
 the gait parameters of each pass and the static features (stature, build).
 :func:`recognize_arrays` evaluates dynamic, static and fused features on arrays, each distance
-matrix cohort-normalized by default (:mod:`.cohort`); :func:`recognize` does the same on
-:class:`SequenceGait` objects.
+matrix cohort-normalized by default (:mod:`.cohort`) and the dynamic distances weighted in the
+fusion by how reliable each pair's tracking looks (:mod:`.fusion`); :func:`recognize` does the
+same on :class:`SequenceGait` objects.
 
 >>> import numpy as np
 >>> phase = np.arange(64) / 64
@@ -30,10 +31,10 @@ from gaitrs.recognition.cohort import NORMALIZATIONS, cohort_normalize
 from gaitrs.recognition.cycles import CYCLE_SAMPLES, GaitParameters
 from gaitrs.recognition.distances import DEFAULT_MAX_SHIFT, euclidean, pairwise, shift_tolerant, static_distances
 from gaitrs.recognition.evaluation import Scores, evaluate
-from gaitrs.recognition.fusion import fuse
+from gaitrs.recognition.fusion import FUSIONS, fuse, pair_reliability
 from gaitrs.recognition.passes import DYNAMIC_JOINTS, pass_cycles, split_passes
 
-__all__ = ["DISTANCES", "NORMALIZATIONS", "SequenceGait", "recognize", "recognize_arrays", "sequence_gait"]
+__all__ = ["DISTANCES", "FUSIONS", "NORMALIZATIONS", "SequenceGait", "recognize", "recognize_arrays", "sequence_gait"]
 
 DISTANCES = ("euclidean", "shift")
 """Dynamic distances: the paper's Euclidean, or the smallest over small circular shifts."""
@@ -107,6 +108,7 @@ def recognize_arrays(
     weights: tuple[float, float] = (1.0, 1.0),
     max_rank: int | None = None,
     normalize: str = "cohort",
+    fusion: str = "reliability",
 ) -> dict[str, Scores]:
     """Leave-one-out identification and verification of n labelled sequences.
 
@@ -121,6 +123,9 @@ def recognize_arrays(
         normalize: ``"cohort"`` normalizes each distance matrix by each sequence's distances to
             the others (:mod:`.cohort`) before evaluation and fusion; ``"none"`` keeps the
             distances as they are (:data:`NORMALIZATIONS`).
+        fusion: ``"reliability"`` weighs each pair's dynamic distance by its
+            :func:`~gaitrs.recognition.fusion.pair_reliability` (from the plain dynamic distances);
+            ``"sum"`` is the plain sum rule (:data:`~gaitrs.recognition.fusion.FUSIONS`).
 
     Returns:
         :class:`Scores` under ``"dynamic"``, and with ``static`` under ``"static"`` and ``"fused"``.
@@ -131,8 +136,11 @@ def recognize_arrays(
                                 f"got shape {dynamic.shape}")
     if normalize not in NORMALIZATIONS:
         raise InvalidInputError(f"unknown normalization {normalize!r}; choose one of {', '.join(NORMALIZATIONS)}")
+    if fusion not in FUSIONS:
+        raise InvalidInputError(f"unknown fusion {fusion!r}; choose one of {', '.join(FUSIONS)}")
     normalized = cohort_normalize if normalize == "cohort" else np.asarray
-    dynamic_matrix = normalized(_dynamic_distances(dynamic, distance, max_shift))
+    plain = _dynamic_distances(dynamic, distance, max_shift)
+    dynamic_matrix = normalized(plain)
     scores = {"dynamic": evaluate(dynamic_matrix, labels, max_rank)}
     if static is not None:
         static_matrix = static_distances(static)
@@ -140,7 +148,9 @@ def recognize_arrays(
             raise InvalidInputError(f"static features must have one row per label; got {static_matrix.shape[0]}")
         static_matrix = normalized(static_matrix)
         scores["static"] = evaluate(static_matrix, labels, max_rank)
-        scores["fused"] = evaluate(fuse([dynamic_matrix, static_matrix], weights), labels, max_rank)
+        dynamic_weight = weights[0] * (pair_reliability(plain) if fusion == "reliability" else 1.0)
+        fused = fuse([dynamic_matrix, static_matrix], [dynamic_weight, weights[1]])
+        scores["fused"] = evaluate(fused, labels, max_rank)
     return scores
 
 

@@ -30,7 +30,8 @@ def cohort_normalize(distances: np.ndarray) -> np.ndarray:
     distances = np.asarray(distances, float)
     n = distances.shape[0]
     if distances.shape != (n, n) or n < 3 or not np.all(np.isfinite(distances)):
-        raise InvalidInputError(f"cohort normalization needs a finite n × n matrix with n ≥ 3; got shape {distances.shape}")
+        raise InvalidInputError(f"cohort normalization needs a finite n × n matrix with n ≥ 3; "
+                                f"got shape {distances.shape}")
     off = np.where(np.eye(n, dtype=bool), 0.0, distances)
     cohort = n - 2
     mean = (off.sum(axis=1)[:, None] - off) / cohort  # mean[i, j]: i's cohort mean without j

@@ -25,6 +25,7 @@ from gaitrs.errors import InvalidInputError
 from gaitrs.posecsv import read_pose_csv
 from gaitrs.recognition import plots
 from gaitrs.recognition.distances import DEFAULT_MAX_SHIFT
+from gaitrs.recognition.fusion import FUSIONS
 from gaitrs.recognition.evaluation import Scores
 from gaitrs.recognition.api import DISTANCES, NORMALIZATIONS, SequenceGait, recognize, sequence_gait
 from gaitrs.recognition.tracks import POSE_FILE, find_track_dirs, read_body_model, read_labels, read_pass_frames
@@ -50,6 +51,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     parser.add_argument("--normalize", choices=NORMALIZATIONS, default="cohort",
                         help="cohort: each distance measured against the two sequences' distances to the others "
                         "(default); none: the distances as they are, as in the paper")
+    parser.add_argument("--fusion", choices=FUSIONS, default="reliability",
+                        help="reliability: a pair's dynamic distance weighs less where a sequence lies far from all "
+                        "others, its tracking lost (default); sum: the plain sum rule")
     parser.add_argument("--scale", type=float, default=None, metavar="M_PER_PX",
                         help="metres per pixel at the walking plane, for stride lengths in metres")
     return parser
@@ -81,8 +85,8 @@ def _report(arguments: argparse.Namespace) -> tuple[dict, dict[str, Scores]]:
         raise InvalidInputError(f"fewer than two sequences hold a whole gait cycle ({len(used)} of {len(gaits)})")
     subjects = [labels[gait.name] for gait in used]
     scores = recognize(used, subjects, distance=arguments.distance, max_shift=arguments.max_shift,
-                       normalize=arguments.normalize)
-    report = {"distance": arguments.distance, "normalize": arguments.normalize,
+                       normalize=arguments.normalize, fusion=arguments.fusion)
+    report = {"distance": arguments.distance, "normalize": arguments.normalize, "fusion": arguments.fusion,
               **{name: score.to_json() for name, score in scores.items()},
               "static_known": "static" in scores,
               "excluded": [{"sequence": g.name, "reason": "no whole gait cycle"} for g in gaits if g.cycles.shape[0] == 0],

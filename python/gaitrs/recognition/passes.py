@@ -26,7 +26,7 @@ from gaitrs.recognition.cycles import (
 )
 from gaitrs.recognition.slips import bridge, slipped_frames
 
-__all__ = ["DYNAMIC_JOINTS", "Pass", "bridged_angles", "pass_cycles", "split_passes"]
+__all__ = ["DYNAMIC_JOINTS", "Pass", "bridged_angles", "pass_cycles", "pass_period", "split_passes"]
 
 DYNAMIC_JOINTS: tuple[str, ...] = ("hip_l", "knee_l", "hip_r", "knee_r")
 """The joint angles whose cycles are the dynamic features: thigh and knee, both sides (Sec. 6.4)."""
@@ -74,16 +74,18 @@ def split_passes(rows: Sequence[PoseRow], frames: Sequence[tuple[int, int]] | No
     return [walk for walk in map(_pass, spans) if walk is not None]
 
 
-def bridged_angles(walk: Pass) -> np.ndarray:
-    """The pass's angles with the frames where the tracker slipped bridged (:mod:`.slips`)."""
-    estimate = period(walk.times, _hip_difference(walk.angles))
+def pass_period(walk: Pass) -> float | None:
+    """The pass's gait period (s), from all its :data:`DYNAMIC_JOINTS` curves together."""
+    return period(walk.times, walk.angles)
+
+
+def bridged_angles(walk: Pass, period_s: float | None = None) -> np.ndarray:
+    """The pass's angles with the frames where the tracker slipped bridged (:mod:`.slips`);
+    ``period_s`` defaults to :func:`pass_period`."""
+    estimate = pass_period(walk) if period_s is None else period_s
     if estimate is None:
         return walk.angles
     return bridge(walk.times, walk.angles, slipped_frames(walk.times, walk.angles, estimate), estimate)
-
-
-def _hip_difference(angles: np.ndarray) -> np.ndarray:
-    return angles[:, DYNAMIC_JOINTS.index("hip_r")] - angles[:, DYNAMIC_JOINTS.index("hip_l")]
 
 
 def pass_cycles(
@@ -91,8 +93,9 @@ def pass_cycles(
 ) -> tuple[np.ndarray, GaitParameters | None]:
     """One pass's cycles (cycles × samples × joints, phase-aligned, slips bridged) and its gait
     parameters (``None`` when it holds no whole cycle)."""
-    angles = bridged_angles(walk)
+    estimate = pass_period(walk)
+    angles = bridged_angles(walk, estimate)
     hip_l, hip_r = angles[:, DYNAMIC_JOINTS.index("hip_l")], angles[:, DYNAMIC_JOINTS.index("hip_r")]
-    events = cycle_events(walk.times, hip_l, hip_r)
+    events = cycle_events(walk.times, hip_l, hip_r, estimate) if estimate is not None else np.empty(0)
     cycles = resample_cycles(walk.times, angles, events, samples)
     return cycles, gait_parameters(walk.times, walk.x, events, scale_m_per_px)

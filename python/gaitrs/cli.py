@@ -5,18 +5,21 @@ of silhouettes and writes pose.csv, summary.json, an overlay video, angles.png a
 (:mod:`gaitrs.pipeline`). ``gaitrs demo`` runs the whole pipeline on an embedded default: it
 renders a synthetic walker (real walking motion on the project's body model), tracks it and
 says how far the angles are from the truth. ``gaitrs synth`` renders a synthetic sequence with
-the walker and scene you choose.
+the walker and scene you choose. ``gaitrs recognize TRACK_DIR … --labels LABELS.csv -o OUTDIR``
+identifies and verifies walkers from the folders ``gaitrs track`` wrote and writes report.json,
+cmc.png and roc.png (:mod:`gaitrs.recognition.command`).
 
 Exit status: 0 done; 3 done with a warning (a truncated video, whose frames that decode were
 tracked; a folder with a frame of another size or one that does not read, tracked up to it; no
-person in any frame): every file was written and one line per warning went to stderr; 2 an
-error (no such input, not a video, no frames, a person too small to fit, a bad argument, an
-output folder that cannot be written, no room on the disk, a bug): one line on stderr and
-nothing written; 130 interrupted (Ctrl-C): nothing written. No file is ever left half-written.
-FFmpeg's and OpenCV's own messages about a damaged file or a failed write are silenced, as the
-line gaitrs prints says what happened; set ``OPENCV_FFMPEG_LOGLEVEL`` (e.g. to 16) or
-``OPENCV_LOG_LEVEL`` (e.g. to ``WARNING``) to see them, and ``GAITRS_TRACEBACK=1`` for the
-traceback of a bug.
+person in any frame; a sequence without a whole gait cycle left out of recognition, or no body
+model to give static features): every file was written and one line per warning went to stderr;
+2 an error (no such input, not a video, no frames, a person too small to fit, no labels file or
+a sequence without a label, a bad argument, an output folder that cannot be written, no room on
+the disk, a bug): one line on stderr and nothing written; 130 interrupted (Ctrl-C): nothing
+written. No file is ever left half-written. FFmpeg's and OpenCV's own messages about a damaged
+file or a failed write are silenced, as the line gaitrs prints says what happened; set
+``OPENCV_FFMPEG_LOGLEVEL`` (e.g. to 16) or ``OPENCV_LOG_LEVEL`` (e.g. to ``WARNING``) to see
+them, and ``GAITRS_TRACEBACK=1`` for the traceback of a bug.
 """
 
 from __future__ import annotations
@@ -36,6 +39,7 @@ from gaitrs.frames import KINDS
 from gaitrs.observe import DEFAULT_RESIZE
 from gaitrs.pipeline import TrackOptions, TrackResult, track_video
 from gaitrs.posecsv import read_pose_csv
+from gaitrs.recognition import command as recognition
 
 __all__ = ["EXIT_ERROR", "EXIT_INTERRUPTED", "EXIT_WARNING", "main"]
 
@@ -92,6 +96,7 @@ def _parser() -> argparse.ArgumentParser:
     made.add_argument("-o", "--output", type=Path, required=True, help="output folder")
     _synth_arguments(made)
     batch.add_parser(commands)
+    recognition.add_parser(commands)
     return parser
 
 
@@ -170,7 +175,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     if "OPENCV_LOG_LEVEL" not in os.environ:
         cv2.utils.logging.setLogLevel(cv2.utils.logging.LOG_LEVEL_SILENT)
     arguments = _parser().parse_args(argv)
-    run = {"track": _run_track, "demo": _run_demo, "synth": _run_synth, "batch": batch.run}[arguments.command]
+    run = {"track": _run_track, "demo": _run_demo, "synth": _run_synth, "batch": batch.run,
+           "recognize": recognition.execute}[arguments.command]
     try:
         warnings = run(arguments)
     except (GaitrsError, OSError) as error:

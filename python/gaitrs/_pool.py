@@ -31,6 +31,7 @@ from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from pathlib import Path
 
+from gaitrs._quiet import silence_opencv
 from gaitrs.errors import GaitrsError
 from gaitrs.pipeline import TrackOptions, track_video
 
@@ -76,7 +77,7 @@ def _one_line(error: BaseException, about: Path | None = None) -> str:
 def track_one(job: Job) -> Outcome:
     """Track ``job.input`` into ``job.output``: ``done`` with the frames, the seconds and the
     warnings; ``failed`` with the error; ``interrupted`` after Ctrl-C (nothing kept)."""
-    os.environ.setdefault("OPENCV_FFMPEG_LOGLEVEL", "-8")  # as gaitrs track: the error says what happened
+    silence_opencv()  # as gaitrs track, also on a Dask worker: the error says what happened
     began = time.perf_counter()
     try:
         result = track_video(job.input, job.output, job.options)

@@ -30,9 +30,8 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-import cv2
-
 from gaitrs import __version__, batch, gait_cycles, synth
+from gaitrs._quiet import silence_opencv
 from gaitrs.accuracy import joint_errors
 from gaitrs.errors import GaitrsError
 from gaitrs.frames import KINDS
@@ -171,9 +170,7 @@ def _message(error: Exception) -> str:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``gaitrs`` command; returns the exit status."""
-    os.environ.setdefault("OPENCV_FFMPEG_LOGLEVEL", "-8")  # FFmpeg's own messages: see the module doc
-    if "OPENCV_LOG_LEVEL" not in os.environ:
-        cv2.utils.logging.setLogLevel(cv2.utils.logging.LOG_LEVEL_SILENT)
+    silence_opencv()  # see the module doc
     arguments = _parser().parse_args(argv)
     run = {"track": _run_track, "demo": _run_demo, "synth": _run_synth, "batch": batch.run,
            "recognize": recognition.execute}[arguments.command]

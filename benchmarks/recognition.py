@@ -14,7 +14,7 @@ fused features, with cadence and stride errors against the truth. Track folders 
 
     python benchmarks/recognition.py [--subjects 20] [--sequences 4] [--seed 0] [--observe truth] [-o DIR]
 
-20 × 4 takes about four minutes on one core either way.
+20 × 4 takes 5–6 minutes of CPU through video (about 3 on true silhouettes), most of it tracking.
 """
 
 from __future__ import annotations

@@ -30,7 +30,10 @@ def test_the_events_are_one_period_apart_and_the_period_is_found(cycle_s, fps, p
     assert period(times, hip_r - hip_l) == pytest.approx(cycle_s, rel=0.03)
     events = cycle_events(times, hip_l, hip_r)
     assert len(events) in (4, 5)
-    assert np.diff(events) == pytest.approx(np.full(len(events) - 1, cycle_s), abs=0.25 / fps + 0.02)
+    # a crossing moves by the noise of hip_r − hip_l (√2 × noise) over its slope (2π × 44° per
+    # cycle): a cycle's duration, the difference of two crossings, by 2 × noise / slope (SD)
+    jitter = 2 * noise / (2 * np.pi * 44 / cycle_s)
+    assert np.diff(events) == pytest.approx(np.full(len(events) - 1, cycle_s), abs=0.25 / fps + 0.02 + 5 * jitter)
 
 
 def test_every_cycle_starts_at_the_same_phase():

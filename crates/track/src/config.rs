@@ -43,13 +43,13 @@ pub struct TrackConfig {
     /// K: Algorithm 1 stops after this many iterations. Ours: 8.
     pub max_iterations: u32,
     /// The polish of each joint but the far arm's after Algorithm 1 ([`crate::polish`]): its
-    /// first step, degrees, halved each round. Ours: 2°, so that two rounds reach ±3° at 1°
-    /// (the V-fit of [`crate::polish`] places the least between the samples).
+    /// first step, degrees, halved each round. Ours: 2°, so that three rounds reach ±3.5° at 0.5°.
     pub polish_step: f64,
-    /// Rounds of the polish; 0 leaves Algorithm 1's angles as they are. Ours: 2. On
-    /// benchmarks/track_accuracy.py's 24 walkers 3 rounds gave the same mean error over the ten
-    /// joints (2.96° against 2.97°; near ankle 2.85 → 2.66°, far hip 1.60 → 1.95°) at 655 PEF
-    /// evaluations per frame against 565.
+    /// Rounds of the polish; 0 leaves Algorithm 1's angles as they are. Ours: 3. On
+    /// benchmarks/track_accuracy.py's 24 walkers 2 rounds gave the same mean error over the ten
+    /// joints (2.97° against 2.96°) at 565 PEF evaluations per frame against 655, but on
+    /// segmented silhouettes the pelvis 1.17 px against 0.94 and the legs 0.1–0.3° worse, and
+    /// more frames past the failure threshold, whose recoveries swap the legs of short passes.
     pub polish_rounds: u32,
     /// The far arm follows the walker's rhythm ([`crate::rhythm`]) instead of its own, mostly
     /// hidden, outline. Ours: on.
@@ -105,7 +105,7 @@ impl Default for TrackConfig {
             delta: 0.005,
             max_iterations: 8,
             polish_step: 2.0,
-            polish_rounds: 2,
+            polish_rounds: 3,
             mirror_far_arm: true,
             passes: PASSES_DEFAULT,
             arm_passes: 1,

@@ -216,9 +216,11 @@ impl ProjectedCone {
                 if let Some(interval) = disc_span(&self.b, self.rb, y) {
                     widen(interval);
                 }
-                for edge in edges.iter().filter(|edge| edge.y0 <= y && y <= edge.y1) {
-                    let x = edge.x0 + (y - edge.y0) * edge.slope;
-                    widen((x, x));
+                for edge in edges {
+                    if edge.y0 <= y && y <= edge.y1 {
+                        let x = edge.x0 + (y - edge.y0) * edge.slope;
+                        widen((x, x));
+                    }
                 }
                 (span.0 <= span.1).then_some(span)
             }

@@ -5,6 +5,7 @@
 use crate::joint_zones::JointZones;
 use crate::part::{PART_COUNT, Part};
 use crate::projection::Projection;
+use crate::raster::Spans;
 
 /// A run of a row, within a disc about a joint (of infinite radius for a nearer part): pixel
 /// `x` is hidden when `x0 ≤ x ≤ x1` and `(x − centre)² + dy² ≤ radius²`.
@@ -81,33 +82,34 @@ impl RowHiders {
 
 /// What may hide pixels of one part's outline: the nearer parts whose boxes overlap its box,
 /// and its joint zones.
-pub(crate) struct Hiders {
-    /// `(part, (first row, last row))`.
-    nearer: [(Part, (i64, i64)); PART_COUNT],
+pub(crate) struct Hiders<'a> {
+    /// `(region, (first row, last row))`.
+    nearer: [(&'a Spans, (i64, i64)); PART_COUNT],
     count: usize,
     zones: JointZones,
 }
 
-impl Hiders {
+impl<'a> Hiders<'a> {
     /// What may hide pixels of `part`, whose region has bounds `bounds`.
     pub(crate) fn of(
-        projection: &Projection,
+        projection: &'a Projection,
         part: Part,
         ((top, bottom), (left, right)): ((i64, i64), (i64, i64)),
-    ) -> Hiders {
+    ) -> Hiders<'a> {
         let mut hiders = Hiders {
-            nearer: [(part, (0, -1)); PART_COUNT],
+            nearer: [(projection.part(part).region(), (0, -1)); PART_COUNT],
             count: 0,
             zones: JointZones::of(projection, part),
         };
         for &other in projection.nearer(part) {
-            if let Some(((t, b), (l, r))) = projection.part(other).region().bounds()
+            let region = projection.part(other).region();
+            if let Some(((t, b), (l, r))) = region.bounds()
                 && t <= bottom
                 && b >= top
                 && l <= right
                 && r >= left
             {
-                hiders.nearer[hiders.count] = (other, (t, b));
+                hiders.nearer[hiders.count] = (region, (t, b));
                 hiders.count += 1;
             }
         }
@@ -117,9 +119,9 @@ impl Hiders {
     /// Those that reach the pieces of row `y` that `row` was started with, into `row`.
     #[inline]
     pub(crate) fn fill_row(&self, projection: &Projection, y: i64, row: &mut RowHiders) {
-        for &(other, (t, b)) in &self.nearer[..self.count] {
+        for &(region, (t, b)) in &self.nearer[..self.count] {
             if t <= y && y <= b {
-                row.add_nearer(projection.part(other).region().run(y));
+                row.add_nearer(region.run(y));
             }
         }
         row.add_zones(&self.zones, projection, y);

@@ -58,7 +58,9 @@ fn push_visible(
     out: &mut Vec<BoundaryPixel>,
 ) {
     for &(x0, x1) in pieces {
-        for x in x0..=x1 {
+        // Pieces lie within the image's columns: `x1 + 1` does not overflow, and a half-open
+        // range loops tighter than an inclusive one.
+        for x in x0..x1 + 1 {
             if !row.hides(x) {
                 let direction = cone.outward_direction(&Point2::new(x as f64, y as f64));
                 out.push(BoundaryPixel { x: x as u32, y: y as u32, direction });

@@ -164,14 +164,8 @@ impl Projection {
         let (width, height) = (self.camera.width(), self.camera.height());
         let projection = &mut self.parts[part.index()];
         projection.region.rasterize(&cone, height);
-        // Integer sums (twice Σx, to stay whole): exact, as sums of these f64 terms are too.
-        let (mut area, mut twice_sum_x, mut sum_y) = (0u64, 0u64, 0u64);
-        for (y, left, right) in projection.region.clipped(width, height) {
-            let count = (right - left + 1) as u64;
-            area += count;
-            twice_sum_x += (left + right) as u64 * count;
-            sum_y += y as u64 * count;
-        }
+        // Integer sums: exact, as sums of these f64 terms are too.
+        let (area, twice_sum_x, sum_y) = projection.region.moments(width, height);
         projection.centroid = if area > 0 {
             Point2::new(twice_sum_x as f64 / 2.0 / area as f64, sum_y as f64 / area as f64)
         } else {

@@ -89,6 +89,23 @@ impl Spans {
         })
     }
 
+    /// The pixels inside an image of `width × height`: their number, twice the sum of their x
+    /// (to stay whole) and the sum of their y.
+    pub(crate) fn moments(&self, width: usize, height: usize) -> (u64, u64, u64) {
+        let (rows, last_column) = (self.image_rows(height), width as i64 - 1);
+        let (mut area, mut twice_sum_x, mut sum_y) = (0u64, 0u64, 0u64);
+        for (y, &(x0, x1)) in (self.row_at(rows.start)..).zip(&self.runs[rows]) {
+            let (x0, x1) = (x0.max(0), x1.min(last_column));
+            if x0 <= x1 {
+                let count = (x1 - x0 + 1) as u64;
+                area += count;
+                twice_sum_x += (x0 + x1) as u64 * count;
+                sum_y += y as u64 * count;
+            }
+        }
+        (area, twice_sum_x, sum_y)
+    }
+
     /// The indices into the runs of the rows inside an image `height` rows high.
     #[inline]
     pub(crate) fn image_rows(&self, height: usize) -> Range<usize> {

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from gaitrs._numbers import real
 from gaitrs.errors import InvalidInputError
 
 __all__ = ["Blob", "fill_holes", "select_walker"]
@@ -54,6 +55,10 @@ def select_walker(mask: np.ndarray, previous: tuple[float, float] | None = None)
     """The walker's blob in a binary mask (uint8 ``H × W``, nonzero = changed); ``None`` when
     empty. Raises :class:`gaitrs.InvalidInputError` for any other array."""
     _check_mask(mask)
+    if previous is not None:
+        if len(previous) != 2:
+            raise InvalidInputError(f"the walker's last position is (x, y); got {previous!r}")
+        previous = (real(previous[0]), real(previous[1]))
     left, top, width, height = cv2.boundingRect(mask)
     if width == 0:
         return None
@@ -85,6 +90,7 @@ def fill_holes(mask: np.ndarray, max_area: float) -> np.ndarray:
     most ``max_area`` pixels filled (8-connected blob, so 4-connected holes). Raises
     :class:`gaitrs.InvalidInputError` for any other array."""
     _check_mask(mask)
+    max_area = real(max_area)
     x, y, w, h = cv2.boundingRect(mask)
     if w == 0:
         return mask

@@ -12,6 +12,7 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
+from gaitrs._numbers import real
 from gaitrs.errors import InvalidInputError
 
 __all__ = ["EDGE_THRESHOLD", "edge_map"]
@@ -47,6 +48,7 @@ def edge_map(mask: np.ndarray, image: np.ndarray | None = None, threshold: float
         and (image.ndim == 2 or (image.ndim == 3 and image.shape[2] in (3, 4)))
     ):
         raise InvalidInputError(f"image must be uint8 grey or BGR(A) of the mask's size {mask.shape}; got {_describe(image)}")
+    threshold = real(threshold)
     if not threshold >= 0:  # also refuses NaN
         raise InvalidInputError(f"the edge threshold must be a number >= 0; got {threshold}")
     edges = np.zeros_like(mask)

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from gaitrs._numbers import real
 from gaitrs.errors import InvalidInputError
 
 __all__ = ["EXTRACTION_TABLE", "extraction", "extraction_image", "unchanged_range"]
@@ -50,6 +51,7 @@ def extraction_image(image: np.ndarray, background: np.ndarray) -> np.ndarray:
 def unchanged_range(threshold: float) -> tuple[np.ndarray, np.ndarray]:
     """For each background level ``b``, the levels ``a`` with ``f(a, b) ≤ threshold`` form the
     interval ``[low[b], high[b]]``: two uint8 arrays of 256 (``b`` itself always inside)."""
+    threshold = real(threshold)
     if not (np.isfinite(threshold) and threshold >= 0):
         raise InvalidInputError(f"the extraction threshold must be >= 0; got {threshold}")
     inside = EXTRACTION_TABLE <= threshold

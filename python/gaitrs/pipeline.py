@@ -57,6 +57,7 @@ import numpy as np
 from tqdm import tqdm
 
 from gaitrs._native import BodyModel, Camera, Pose, TrackConfig, __version__
+from gaitrs._numbers import real
 from gaitrs._staging import staged_folder
 from gaitrs._threads import Sink, prefetch
 from gaitrs.errors import InvalidInputError
@@ -105,7 +106,7 @@ class TrackOptions:
     config: TrackConfig | None = None
 
     def __post_init__(self) -> None:
-        if self.stature is not None and not (math.isfinite(self.stature) and self.stature > 0):
+        if self.stature is not None and not (math.isfinite(real(self.stature)) and self.stature > 0):
             raise InvalidInputError(f"the stature must be a positive number of pixels; got {self.stature}")
         if self.resize is not None and self.resize < 0:
             raise InvalidInputError(f"resize must be a width in pixels, or 0 to keep the size; got {self.resize}")

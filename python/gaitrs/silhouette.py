@@ -36,6 +36,7 @@ import numpy as np
 from gaitrs.background import DEFAULT_SAMPLES, background_from_frames, sample_frames
 from gaitrs.blobs import Blob, fill_holes, select_walker
 from gaitrs.edges import EDGE_THRESHOLD, edge_map
+from gaitrs._numbers import real
 from gaitrs.errors import InvalidInputError
 from gaitrs.extraction import unchanged_range
 from gaitrs.frames import FrameSource
@@ -78,11 +79,11 @@ class SegmentConfig:
         sizes = (self.open_size, self.close_size)
         if not all(isinstance(size, (int, np.integer)) and 0 <= size <= MAX_KERNEL for size in sizes):
             raise InvalidInputError(f"open_size and close_size must be whole numbers of pixels, 0 to {MAX_KERNEL}; got {sizes}")
-        if not (0 <= self.max_hole <= 1 and 0 <= self.shadow_band <= 1):
+        if not (0 <= real(self.max_hole) <= 1 and 0 <= real(self.shadow_band) <= 1):
             raise InvalidInputError(f"max_hole and shadow_band must lie in [0, 1]; got {self.max_hole}, {self.shadow_band}")
-        if not (0 < self.noise_multiple <= MAX_NOISE_MULTIPLE):
+        if not (0 < real(self.noise_multiple) <= MAX_NOISE_MULTIPLE):
             raise InvalidInputError(f"noise_multiple must lie in (0, {MAX_NOISE_MULTIPLE:g}]; got {self.noise_multiple}")
-        if not (0 <= self.edge_threshold < math.inf):
+        if not (0 <= real(self.edge_threshold) < math.inf):
             raise InvalidInputError(f"edge_threshold must be a finite number >= 0; got {self.edge_threshold}")
 
 
@@ -106,16 +107,15 @@ class Segmenter:
 
     def __init__(self, background: np.ndarray, threshold: float, config: SegmentConfig = SegmentConfig()) -> None:
         background = np.asarray(background)
-        real = np.issubdtype(background.dtype, np.integer) or np.issubdtype(background.dtype, np.floating)
-        if not (real and background.ndim == 3 and background.shape[2] == 3 and background.size
+        numeric = np.issubdtype(background.dtype, np.integer) or np.issubdtype(background.dtype, np.floating)
+        if not (numeric and background.ndim == 3 and background.shape[2] == 3 and background.size
                 and np.all(np.isfinite(background))):
             raise InvalidInputError(
                 f"the background must be a finite, non-empty H×W×3 BGR image; got {background.dtype} {background.shape}"
             )
-        if not isinstance(threshold, (int, float, np.integer, np.floating)):
-            raise TypeError(f"the threshold must be a number; got {type(threshold).__name__}")
+        threshold = real(threshold)
         self.background = np.clip(np.rint(background), 0, 255).astype(np.uint8)
-        self.threshold, self.config = float(threshold), config
+        self.threshold, self.config = threshold, config
         low, high = unchanged_range(threshold)
         self._low, self._high = low[self.background], high[self.background]
         self._open, self._close = _kernel(config.open_size), _kernel(config.close_size)

@@ -23,6 +23,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from gaitrs._numbers import real
 from gaitrs.errors import InvalidInputError
 from gaitrs.extraction import extraction, extraction_image
 
@@ -56,6 +57,7 @@ def noise_level(images: Sequence[np.ndarray], background: np.ndarray) -> float:
 
 def automatic_threshold(images: Sequence[np.ndarray], background: np.ndarray, multiple: float = NOISE_MULTIPLE) -> float:
     """``T = max(MIN_THRESHOLD, multiple² · noise_level(images, background))``."""
+    multiple = real(multiple)
     if not (0 < multiple <= MAX_NOISE_MULTIPLE):
         raise InvalidInputError(f"the noise multiple must lie in (0, {MAX_NOISE_MULTIPLE:g}]; got {multiple}")
     return max(MIN_THRESHOLD, multiple**2 * noise_level(images, background))

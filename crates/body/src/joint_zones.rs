@@ -32,6 +32,18 @@ impl JointZones {
         JointZones { zones, count }
     }
 
+    /// Only the zones of the parts not in `parts`.
+    pub(crate) fn without(mut self, parts: &[Part]) -> JointZones {
+        let mut kept = 0;
+        for k in 0..self.count {
+            if !parts.contains(&self.zones[k].0) {
+                (self.zones[kept], kept) = (self.zones[k], kept + 1);
+            }
+        }
+        self.count = kept;
+        self
+    }
+
     /// True when pixel `(x, y)` lies within the disc about the joint shared with `other`
     /// (whether or not inside `other`'s region); false when the two are not jointed.
     pub fn near(&self, other: Part, x: i64, y: i64) -> bool {

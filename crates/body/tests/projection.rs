@@ -246,12 +246,36 @@ fn a_body_partly_outside_the_image_renders_what_is_inside() {
 }
 
 mod outlines {
-    use gaitrs_body::{BodyModel, Camera, Direction, Facing, Joint, JointZones, Part, Pose, Projection};
+    use gaitrs_body::{
+        BodyModel, Camera, Direction, Facing, Joint, JointZones, Outlines, Part, Pose, Projection,
+    };
     use nalgebra::Point2;
     use proptest::prelude::*;
 
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(64))]
+
+        /// All outlines at once, from a label image, equal each part's from its covering runs.
+        #[test]
+        fn outlines_at_once_equal_outlines_part_by_part(
+            x in -60.0..440.0f64, y in 40.0..250.0f64, stature in 60.0..260.0f64,
+            angles in proptest::collection::vec(-25.0..60.0f64, 10), left in any::<bool>(),
+        ) {
+            let camera = Camera::new(384, 288).unwrap();
+            let model = BodyModel::new(stature, 1.0).unwrap();
+            let mut pose = Pose::standing(x, y);
+            for (joint, angle) in Joint::ALL.iter().zip(angles) {
+                pose.set(*joint, angle);
+            }
+            let facing = if left { Facing::Left } else { Facing::Right };
+            let projection = Projection::render(&model, &pose, &camera, facing);
+            let mut outlines = Outlines::new();
+            outlines.extract(&projection);
+            for part in Part::ALL {
+                let expected = projection.boundary(part);
+                prop_assert_eq!(outlines.part(part), expected.as_slice(), "{}", part.name());
+            }
+        }
 
         /// A visible outline is, pixel by pixel, what its definition says.
         #[test]

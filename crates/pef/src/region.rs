@@ -135,28 +135,35 @@ pub fn union_runs(regions: &[&Spans], out: &mut Vec<(i64, i64, i64)>) {
     waiting[..pending].sort_unstable_by_key(|&(top, _, _)| Reverse(top));
     // Active regions `(bottom, index, run on the row)`, kept sorted by where their runs start:
     // from one row to the next that order barely changes, so sorting them again costs little.
-    let (mut active, mut live) = ([(0i64, 0usize, (0i64, -1i64)); PART_COUNT], 0);
-    let mut y = 0;
+    let (mut active, mut live) = ([(0i64, 0usize, EMPTY); PART_COUNT], 0);
+    let (mut y, mut next_end) = (0, i64::MAX);
     while pending + live > 0 {
         if live == 0 {
             y = waiting[pending - 1].0;
         }
         while pending > 0 && waiting[pending - 1].0 <= y {
             let (_, bottom, i) = waiting[pending - 1];
-            (active[live], live, pending) = ((bottom, i, (0, -1)), live + 1, pending - 1);
+            (active[live], live, pending) = ((bottom, i, EMPTY), live + 1, pending - 1);
+            next_end = next_end.min(bottom);
         }
         for (_, i, run) in &mut active[..live] {
             *run = regions[*i].run(y);
         }
         insertion_sort_by_start(&mut active[..live]);
         merge_row(y, active[..live].iter().map(|&(_, _, run)| run), out);
-        let mut kept = 0;
-        for k in 0..live {
-            if active[k].0 > y {
-                (active[kept], kept) = (active[k], kept + 1);
+        // Regions leave at the first row past the nearest bottom.
+        if y == next_end {
+            let mut kept = 0;
+            next_end = i64::MAX;
+            for k in 0..live {
+                if active[k].0 > y {
+                    (active[kept], kept) = (active[k], kept + 1);
+                    next_end = next_end.min(active[k].0);
+                }
             }
+            live = kept;
         }
-        (live, y) = (kept, y + 1);
+        y += 1;
     }
 }
 
@@ -189,6 +196,9 @@ fn merge_row(y: i64, runs: impl Iterator<Item = (i64, i64)>, out: &mut Vec<(i64,
         out.push((y, c0, c1));
     }
 }
+
+/// The empty run.
+const EMPTY: (i64, i64) = (0, -1);
 
 #[cfg(test)]
 mod tests {

@@ -499,6 +499,7 @@ def assert_mask(image, shape):
 
 @examples(80)
 @given(arrays(max_side=16), floats_near(0.0, 1.0), st.lists(arrays(max_side=16), min_size=1, max_size=3))
+@example(np.zeros((1, 1, 3), np.uint8), 3.4028235677973366e38, [np.zeros((1, 1, 3), np.uint8)])  # past float32
 def test_a_segmenter_gives_binary_masks_or_refuses(background, threshold, frames):
     segmenter = outcome(lambda: Segmenter(background, threshold, SegmentConfig(open_size=1, close_size=3)))
     if segmenter is None:

@@ -54,7 +54,7 @@ def unchanged_range(threshold: float) -> tuple[np.ndarray, np.ndarray]:
     threshold = real(threshold)
     if not (np.isfinite(threshold) and threshold >= 0):
         raise InvalidInputError(f"the extraction threshold must be >= 0; got {threshold}")
-    inside = EXTRACTION_TABLE <= threshold
+    inside = EXTRACTION_TABLE <= min(threshold, 1.0)  # f < 1; and a float32 table overflows past 3.4e38
     levels = np.arange(256)
     low = np.where(inside, levels[:, None], 255).min(axis=0)
     high = np.where(inside, levels[:, None], 0).max(axis=0)

@@ -74,11 +74,10 @@ def period(times: np.ndarray, signal: np.ndarray) -> float | None:
 
     ``signal`` may be several curves (frames × curves) of one walk: their autocorrelations, each
     divided by its value at lag 0, are summed, so a joint the tracker confused for a while (whose
-    own peak moves) is outvoted by the others. Lags go up to half the signal, so that each is
-    averaged over at least as many frames as it spans (up to all but two frames, a pass of 3.2 s
-    had its period found at twice the truth): a pass shorter than two periods has none. On 320 passes of synthetic galleries
-    (240 tracked by ``gaitrs track``, 80 on true silhouettes), the hip difference alone missed
-    the true period by more than 5 % in 9, the four thigh and knee curves together in 1.
+    own peak moves) is outvoted by the others (:func:`.passes.pass_period` says which curves).
+    Lags go up to half the signal, so that each is averaged over at least as many frames as it
+    spans (up to all but two frames, a pass of 3.2 s had its period found at twice the truth): a
+    pass shorter than two periods has none.
     """
     times, signal = np.asarray(times, float), np.asarray(signal, float)
     _check_curve(times, signal)

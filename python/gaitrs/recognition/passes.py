@@ -75,8 +75,16 @@ def split_passes(rows: Sequence[PoseRow], frames: Sequence[tuple[int, int]] | No
 
 
 def pass_period(walk: Pass) -> float | None:
-    """The pass's gait period (s), from all its :data:`DYNAMIC_JOINTS` curves together."""
-    return period(walk.times, walk.angles)
+    """The pass's gait period (s), from its :data:`DYNAMIC_JOINTS` curves and the right-minus-left
+    differences of hip and knee together (:func:`.cycles.period`). A knee's double bump puts a
+    peak at half the period in its autocorrelation; a difference of the two legs, half a cycle
+    apart, holds only odd harmonics and is anticorrelated there, which offsets it. On 400 passes
+    of synthetic galleries (320 through ``gaitrs track``), these six curves missed the period by
+    more than 5 % once, the hip difference alone 11 times; the four curves alone also once, but
+    found half the period of a short pass whose thighs the tracker had lost."""
+    right = [DYNAMIC_JOINTS.index(name) for name in ("hip_r", "knee_r")]
+    left = [DYNAMIC_JOINTS.index(name) for name in ("hip_l", "knee_l")]
+    return period(walk.times, np.hstack([walk.angles, walk.angles[:, right] - walk.angles[:, left]]))
 
 
 def bridged_angles(walk: Pass, period_s: float | None = None) -> np.ndarray:

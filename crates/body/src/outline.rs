@@ -120,8 +120,12 @@ impl Outlines {
             return;
         };
         let stride = (right - left + 1) as usize;
-        self.labels.clear();
-        self.labels.resize(stride * (bottom - top + 1) as usize, BACKGROUND);
+        // Not cleared: a part's outline pixels lie in its own region, painted below, and no
+        // other pixel is read.
+        let size = stride * (bottom - top + 1) as usize;
+        if self.labels.len() < size {
+            self.labels.resize(size, BACKGROUND);
+        }
         let order = &PAINTER_ORDERS[projection.facing() as usize];
         for &part in order {
             let label = part.index() as u8 + 1;

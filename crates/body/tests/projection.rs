@@ -246,6 +246,7 @@ fn a_body_partly_outside_the_image_renders_what_is_inside() {
 }
 
 mod outlines {
+    use super::walking_pose;
     use gaitrs_body::{
         BodyModel, Camera, Direction, Facing, Joint, JointZones, Outlines, Part, Pose, Projection,
     };
@@ -269,7 +270,9 @@ mod outlines {
             }
             let facing = if left { Facing::Left } else { Facing::Right };
             let projection = Projection::render(&model, &pose, &camera, facing);
+            // Extracted before from another pose, as the evaluator's are, scratch and all.
             let mut outlines = Outlines::new();
+            outlines.extract(&Projection::render(&model, &walking_pose(192.0, 140.0), &camera, Facing::Left));
             outlines.extract(&projection);
             for part in Part::ALL {
                 let expected = projection.boundary(part);

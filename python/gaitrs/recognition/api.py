@@ -99,6 +99,11 @@ def _dynamic_distances(dynamic: np.ndarray, distance: str, max_shift: int) -> np
     return pairwise(dynamic, metric)
 
 
+def _check_choice(what: str, value: str, choices: Sequence[str]) -> None:
+    if value not in choices:
+        raise InvalidInputError(f"unknown {what} {value!r}; choose one of {', '.join(choices)}")
+
+
 def recognize_arrays(
     dynamic: np.ndarray,
     labels: Sequence[object],
@@ -134,10 +139,8 @@ def recognize_arrays(
     if dynamic.ndim != 3 or dynamic.shape[0] != len(labels):
         raise InvalidInputError(f"dynamic features must be n × samples × joints for {len(labels)} labels; "
                                 f"got shape {dynamic.shape}")
-    if normalize not in NORMALIZATIONS:
-        raise InvalidInputError(f"unknown normalization {normalize!r}; choose one of {', '.join(NORMALIZATIONS)}")
-    if fusion not in FUSIONS:
-        raise InvalidInputError(f"unknown fusion {fusion!r}; choose one of {', '.join(FUSIONS)}")
+    _check_choice("normalization", normalize, NORMALIZATIONS)
+    _check_choice("fusion", fusion, FUSIONS)
     normalized = cohort_normalize if normalize == "cohort" else np.asarray
     plain = _dynamic_distances(dynamic, distance, max_shift)
     dynamic_matrix = normalized(plain)

@@ -58,8 +58,8 @@ def test_tracked_sequences_are_recognized(tracked):
     assert report["excluded"] == [] and report["static_known"]
     assert all(entry["cycles"] >= 1 for entry in report["sequences"])
     # chance is a rank-1 rate of 1/5 and an EER of 1/2; measured (the defaults): dynamic 87 % and
-    # 18 %, static 100 % and 0 %, fused 100 % and 6.7 %; with --distance shift, dynamic 100 % and
-    # 6.7 % (with the tracker of commit b6ef3ce: dynamic 93 % and 13 %, fused 100 % and 0 %).
+    # 13 %, static 100 % and 0 %, fused 100 % and 3.3 %; with --distance shift, dynamic 100 % and
+    # 6.7 % (with the tracker of commit f5e9ed3 dynamic 87 % and 18 %, fused 100 % and 6.7 %).
     # The bounds leave one or two of the 15 probes' worth of margin.
     assert report["normalize"] == "cohort"
     assert report["dynamic"]["rank1"] >= 0.66 and report["dynamic"]["eer"] <= 0.27
@@ -118,7 +118,7 @@ def test_the_folders_of_gaitrs_track_are_recognized_by_gaitrs_recognize(through_
         assert entry["stature"] == pytest.approx(walker.stature, rel=0.04)  # measured within 1.3 %
         (found,) = entry["passes"]  # one crossing, one pass
         # one or two cycles in 80 frames: an event one frame off moves a 28-frame cycle by 3.6 %
-        # (measured: cadence and stride within 0.8 %)
+        # (measured: cadence within 4.0 %, stride within 2.3 %, both worst on the one-cycle pass)
         assert found["cycles"] >= 1
         assert found["cadence"] == pytest.approx(120 * walker.cycles_per_second(), rel=0.07)
         stride = walker.speed() / walker.cycles_per_second()
@@ -126,7 +126,7 @@ def test_the_folders_of_gaitrs_track_are_recognized_by_gaitrs_recognize(through_
         assert found["stride_m"] == pytest.approx(found["stride_px"] / VIDEO_PX_PER_M, rel=1e-9)
     for name in ("dynamic", "static", "fused"):
         assert report[name]["probes"] == 4 and report[name]["genuine_pairs"] == 2, name
-    # the two subjects' builds are fitted 1.27–1.28 and 1.11–1.14 (measured): told apart; their
+    # the two subjects' builds are fitted 1.27–1.28 and 1.11–1.15 (measured): told apart; their
     # gaits, from one or two cycles each, are not (dynamic rank-1 1/2, EER 1/2); fused, the build
     # decides (rank-1 1, EER 0)
     assert report["static"]["rank1"] == 1.0 and report["static"]["eer"] == 0.0

@@ -4,10 +4,10 @@ Renders ``--videos`` synthetic walks (384×288, 25 frames/s, walkers 150–200 p
 real gaits, both directions, textured scene, blur and noise) of ``--frames`` frames each into a
 tree, then runs ``gaitrs batch TREE -o OUT --workers N --quiet`` as a user does (a fresh output
 folder each time, so nothing is skipped), alternating one and two workers, ``--repeats`` times
-each. Prints every run's wall-clock seconds and the 1-minute load average before it, the best
-and the median per worker count, the speed-up (best over best, median over median), and checks
-that every run wrote the same pose.csv files, byte for byte. The machine may be shared: read
-the load figures beside the times.
+each. Prints every run's wall-clock seconds, with the 1-minute load average and the cores free
+before it (two processes spin for half a second of CPU each: the shares of a core they got), the best and the median per worker count, the speed-up (best over best, median over
+median), and checks that every run wrote the same pose.csv files, byte for byte. The machine may
+be shared: a speed-up means something only where about two cores were free.
 
     python benchmarks/batch_speed.py [--videos 8] [--frames 150] [--repeats 3]
 """
@@ -34,6 +34,22 @@ def render_tree(root: Path, videos: int, frames: int) -> None:
                               direction=1 if number % 2 == 0 else -1, phase=0.17 * number)
         synth.write_sequence(root / f"group{number // 2}", walker, synth.Scene(seed=number), frames,
                              video_name=f"walk{number}.mp4")
+
+
+_SPIN = """
+import time
+wall, cpu = time.perf_counter(), time.process_time()
+while time.process_time() < cpu + 0.5:
+    pass
+print((time.process_time() - cpu) / (time.perf_counter() - wall))
+"""
+
+
+def free_cores() -> float:
+    """About how many cores are free: two processes spin for 0.5 s of CPU each at once; the sum
+    of the shares of a core they got (2 on an idle machine of two cores)."""
+    spinners = [subprocess.Popen([sys.executable, "-c", _SPIN], stdout=subprocess.PIPE, text=True) for _ in range(2)]
+    return sum(float(spinner.communicate()[0]) for spinner in spinners)
 
 
 def run_batch(tree: Path, out: Path, workers: int) -> float:
@@ -64,7 +80,7 @@ def main() -> None:
         reference = None
         for repeat in range(args.repeats):
             for workers in (1, 2):
-                load = os.getloadavg()[0]
+                load, free = os.getloadavg()[0], free_cores()
                 out = Path(folder) / f"out-{workers}-{repeat}"
                 seconds = run_batch(tree, out, workers)
                 times[workers].append(seconds)
@@ -72,7 +88,7 @@ def main() -> None:
                 reference = reference or files
                 same = "same pose.csv" if files == reference else "DIFFERENT pose.csv"
                 print(f"run {repeat + 1}, {workers} worker{'s' if workers > 1 else ' '}: {seconds:6.2f} s "
-                      f"(load {load:.2f} before; {same})", flush=True)
+                      f"(load {load:.2f}, {free:.1f} cores free before; {same})", flush=True)
     total = args.videos * args.frames
     print(f"{args.videos} videos × {args.frames} frames (384×288) = {total} frames, {os.cpu_count()} cores")
     for workers, runs in times.items():

@@ -42,7 +42,8 @@ def poses(out: Path) -> dict[str, bytes]:
 
 
 def leftovers(out: Path) -> list[Path]:
-    return [path for path in out.rglob(".*")]
+    """Hidden files and folders below ``out``: staging folders, temporary files."""
+    return list(out.rglob(".*"))
 
 
 @pytest.fixture(scope="module")

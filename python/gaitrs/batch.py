@@ -58,6 +58,7 @@ INDEX_COLUMNS = ("input", "output", "status", "frames", "seconds", "message")
 failure's error or a finished input's warnings (one line, ``; `` between warnings)."""
 
 INDEX_NAME = "index.csv"
+"""The index's file name in ``OUTPUT_DIR``."""
 
 
 @dataclass(frozen=True)

@@ -34,8 +34,10 @@ when the job has succeeded (:mod:`gaitrs._staging`), so an error or Ctrl-C leave
 half-written and the output folder as it was.
 
 Errors (:class:`gaitrs.InvalidInputError`): no such input, not a video, no frame in the range,
-a person under :data:`MIN_STATURE` pixels tall. Warnings, with every file still written
-(:attr:`TrackResult.warnings`): a truncated video (the frames that decode are tracked), no
+a person under :data:`MIN_STATURE` pixels tall; :class:`gaitrs.OutputError`: an output folder
+that cannot be written (found before the work), no room for the files (after it). Warnings, with
+every file still written (:attr:`TrackResult.warnings`): a truncated video (the frames that
+decode are tracked; a folder's frames up to one of another size or that does not read), no
 person in any frame.
 """
 
@@ -55,6 +57,7 @@ import numpy as np
 from tqdm import tqdm
 
 from gaitrs._native import BodyModel, Camera, Pose, TrackConfig, __version__
+from gaitrs._numbers import real
 from gaitrs._staging import staged_folder
 from gaitrs._threads import Sink, prefetch
 from gaitrs.errors import InvalidInputError
@@ -103,7 +106,7 @@ class TrackOptions:
     config: TrackConfig | None = None
 
     def __post_init__(self) -> None:
-        if self.stature is not None and not (math.isfinite(self.stature) and self.stature > 0):
+        if self.stature is not None and not (math.isfinite(real(self.stature)) and self.stature > 0):
             raise InvalidInputError(f"the stature must be a positive number of pixels; got {self.stature}")
         if self.resize is not None and self.resize < 0:
             raise InvalidInputError(f"resize must be a width in pixels, or 0 to keep the size; got {self.resize}")
@@ -267,7 +270,8 @@ def _summary(source: FrameSource, observer: Observer, options: TrackOptions, mod
 def track_video(path: str | os.PathLike[str], out_dir: str | os.PathLike[str],
                 options: TrackOptions = TrackOptions()) -> TrackResult:
     """Track the person in ``path`` and write every output into ``out_dir`` (see the module
-    doc). Raises :class:`gaitrs.InvalidInputError` for input that cannot be tracked."""
+    doc). Raises :class:`gaitrs.InvalidInputError` for input that cannot be tracked and
+    :class:`gaitrs.OutputError` for outputs that cannot be written."""
     began = time.perf_counter()
     timings = dict.fromkeys(STAGES, 0.0)
     source = open_frames(path, options.kind, options.start, options.end, options.fps)
@@ -283,12 +287,13 @@ def track_video(path: str | os.PathLike[str], out_dir: str | os.PathLike[str],
             records, model = _track(observer, stature, given, overlay, options, timings)
         finally:
             overlay.close()
+        overlay.verify()
         writing = time.perf_counter()
         warnings = _warnings(source, records)
         passes = find_passes(records, source.fps, model.stature / observer.scale) if model is not None else []
         files = {"pose": stage / "pose.csv", "summary": stage / "summary.json", "overlay": overlay.path,
                  "angles": stage / "angles.png", "mot": stage / "pose.mot"}
-        write_pose_csv(files["pose"], [record.row() for record in records])
+        write_pose_csv(files["pose"], (record.row() for record in records))
         write_mot(files["mot"], records, name=source.path.stem)
         plot_angles(files["angles"], records, passes, source.fps, f"{source.path.name}: joint angles")
         timings["writing"] += time.perf_counter() - writing

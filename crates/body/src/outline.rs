@@ -3,67 +3,43 @@
 //! parts are one piece of body, and neither's outline is an edge of it; elsewhere an arm's
 //! outline over the torso is a true occluding edge and counts).
 //!
-//! Two ways to the same pixels. [`Projection::visible_outline`] tests one part's outline
-//! against the runs of the parts that may cover it, so it stays right after a partial redraw;
-//! [`Outlines::extract`] does every part at once from a label image of the drawn pose, which is
-//! cheaper when all of them are wanted. A test holds the two equal.
+//! Two ways to the same pixels. [`Projection::visible_outline`] tests one part's outline row by
+//! row against the runs of the parts that may hide it, so it stays right after a partial
+//! redraw; [`Outlines::extract`] does every part at once from a label image of the drawn pose.
+//! A test holds the two equal.
 
 use nalgebra::Point2;
 
+use crate::cone::ProjectedCone;
+use crate::hiders::{Hiders, RowHiders};
+use crate::joint_zones::JointZones;
 use crate::part::{PART_COUNT, Part};
 use crate::projection::{BACKGROUND, BoundaryPixel, PAINTER_ORDERS, Projection};
 
 impl Projection {
     /// Writes `part`'s visible outline into `out` (cleared first): the pixels of its region
     /// with a 4-neighbour outside it, less those hidden by a nearer part and those in the
-    /// overlap with a jointed part around their joint (see [`JointZones`]), each with the
-    /// outward normal of the outline.
+    /// overlap with a jointed part around their joint (see [`crate::JointZones`]), each with the
+    /// grid direction nearest the outward normal of the outline.
     pub fn visible_outline(&self, part: Part, out: &mut Vec<BoundaryPixel>) {
         out.clear();
         let (width, height) = (self.camera().width(), self.camera().height());
-        let projection = self.part(part);
-        let Some(((top, bottom), (left, right))) = projection.region().bounds() else {
+        let image = self.part(part);
+        let region = image.region();
+        let Some(bounds) = region.bounds() else {
             return;
         };
-        // The nearer parts that may cover some of this one: those overlapping its box.
-        let mut candidates = [(Part::Head, (0, -1)); PART_COUNT];
-        let mut count = 0;
-        for &other in self.nearer(part) {
-            if let Some(((t, b), (l, r))) = self.part(other).region().bounds()
-                && t <= bottom
-                && b >= top
-                && l <= right
-                && r >= left
-            {
-                candidates[count] = (other, (t, b));
-                count += 1;
+        let hiders = Hiders::of(self, part, bounds);
+        let mut row = RowHiders::new();
+        for i in region.image_rows(height) {
+            let pieces = region.outline_pieces(i, width);
+            if pieces.iter().any(|(x0, x1)| x0 <= x1) {
+                let y = region.row_at(i);
+                row.start(pieces);
+                hiders.fill_row(self, y, &mut row);
+                push_visible(image.cone(), y, &pieces, &row, out);
             }
         }
-        let candidates = &candidates[..count];
-        let zones = JointZones::of(self, part);
-        let cone = projection.cone();
-        projection.region().for_each_outline_row(width, height, |y, runs| {
-            let mut covered = [(0i64, -1i64); PART_COUNT];
-            let mut n = 0;
-            for &(other, (t, b)) in candidates {
-                if t <= y && y <= b {
-                    covered[n] = self.part(other).region().run(y);
-                    n += 1;
-                }
-            }
-            let covered = &mut covered[..n];
-            covered.sort_unstable_by_key(|run| run.0);
-            for &(x0, x1) in runs {
-                for_each_uncovered(x0, x1, covered, |from, to| {
-                    for x in from..=to {
-                        if !zones.covers(self, x, y) {
-                            let outward = cone.outward(&Point2::new(x as f64, y as f64));
-                            out.push(BoundaryPixel { x: x as u32, y: y as u32, outward });
-                        }
-                    }
-                });
-            }
-        });
     }
 
     /// `part`'s visible outline in a new buffer (see [`Projection::visible_outline`]).
@@ -74,12 +50,42 @@ impl Projection {
     }
 }
 
-/// Every part's visible outline, extracted at once.
-#[derive(Debug, Clone, Default)]
+/// Appends the pixels of `pieces` of row `y` of `cone`'s outline that nothing in `row` hides
+/// to `out`, each with its outward direction.
+#[inline]
+fn push_visible(
+    cone: &ProjectedCone,
+    y: i64,
+    pieces: &[(i64, i64); 2],
+    row: &RowHiders,
+    out: &mut Vec<BoundaryPixel>,
+) {
+    for &(x0, x1) in pieces {
+        // Pieces lie within the image's columns: `x1 + 1` does not overflow, and a half-open
+        // range loops tighter than an inclusive one.
+        for x in x0..x1 + 1 {
+            if !row.hides(x) {
+                let direction = cone.outward_direction(&Point2::new(x as f64, y as f64));
+                out.push(BoundaryPixel { x: x as u32, y: y as u32, direction });
+            }
+        }
+    }
+}
+
+/// Every part's visible outline.
+#[derive(Debug, Clone)]
 pub struct Outlines {
-    /// Label image of the drawn body's bounding box.
-    labels: Vec<u8>,
     parts: [Vec<BoundaryPixel>; PART_COUNT],
+    /// Scratch: a label image of the drawn body's bounding box.
+    labels: Vec<u8>,
+    /// Scratch: a row's hiders.
+    row: RowHiders,
+}
+
+impl Default for Outlines {
+    fn default() -> Self {
+        Outlines { parts: Default::default(), labels: Vec::new(), row: RowHiders::new() }
+    }
 }
 
 impl Outlines {
@@ -93,8 +99,18 @@ impl Outlines {
         &self.parts[part.index()]
     }
 
+    /// Takes the visible outlines of `parts` of `projection` anew, part by part (see
+    /// [`Projection::visible_outline`]): after those parts alone were redrawn.
+    pub fn update(&mut self, projection: &Projection, parts: &[Part]) {
+        for &part in parts {
+            projection.visible_outline(part, &mut self.parts[part.index()]);
+        }
+    }
+
     /// Extracts every part's visible outline of `projection`, the same pixels as
-    /// [`Projection::visible_outline`] gives part by part.
+    /// [`Projection::visible_outline`] gives part by part, from a label image of the drawn
+    /// body: a pixel is hidden where a nearer part's label covers it. Cheaper when all of them
+    /// are wanted: a label read per pixel, not a search of the nearer parts' runs per row.
     pub fn extract(&mut self, projection: &Projection) {
         for outline in &mut self.parts {
             outline.clear();
@@ -104,35 +120,43 @@ impl Outlines {
             return;
         };
         let stride = (right - left + 1) as usize;
-        self.labels.clear();
-        self.labels.resize(stride * (bottom - top + 1) as usize, BACKGROUND);
+        // Not cleared: a part's outline pixels lie in its own region, painted below, and no
+        // other pixel is read.
+        let size = stride * (bottom - top + 1) as usize;
+        if self.labels.len() < size {
+            self.labels.resize(size, BACKGROUND);
+        }
         let order = &PAINTER_ORDERS[projection.facing() as usize];
         for &part in order {
             let label = part.index() as u8 + 1;
             for (y, x0, x1) in projection.part(part).region().clipped(width, height) {
                 let row = (y as i64 - top) as usize * stride;
                 let (a, b) = ((x0 as i64 - left) as usize, (x1 as i64 - left) as usize);
-                self.labels[row + a..=row + b].fill(label);
+                fill(&mut self.labels[row + a..=row + b], label);
             }
         }
+        let row = &mut self.row;
         for &part in order {
-            let zones = JointZones::of(projection, part);
+            // A zone of a nearer part hides only what that part's label does already.
+            let zones = JointZones::of(projection, part).without(projection.nearer(part));
             let label = part.index() as u8 + 1;
             let (labels, out) = (&self.labels, &mut self.parts[part.index()]);
             let image = projection.part(part);
             let region = image.region();
             for i in region.image_rows(height) {
                 let pieces = region.outline_pieces(i, width);
-                if pieces.iter().all(|(x0, x1)| x0 > x1) {
-                    continue;
-                }
-                let y = region.row_at(i);
-                let row = &labels[(y - top) as usize * stride..];
-                for (x0, x1) in pieces {
-                    for x in x0..=x1 {
-                        if row[(x - left) as usize] == label && !zones.covers(projection, x, y) {
-                            let outward = image.cone().outward(&Point2::new(x as f64, y as f64));
-                            out.push(BoundaryPixel { x: x as u32, y: y as u32, outward });
+                if pieces.iter().any(|(x0, x1)| x0 <= x1) {
+                    let y = region.row_at(i);
+                    let labels = &labels[(y - top) as usize * stride..];
+                    row.start(pieces);
+                    row.add_zones(&zones, projection, y);
+                    for (x0, x1) in pieces {
+                        for x in x0..x1 + 1 {
+                            if labels[(x - left) as usize] == label && !row.hides(x) {
+                                let direction =
+                                    image.cone().outward_direction(&Point2::new(x as f64, y as f64));
+                                out.push(BoundaryPixel { x: x as u32, y: y as u32, direction });
+                            }
                         }
                     }
                 }
@@ -141,47 +165,23 @@ impl Outlines {
     }
 }
 
-/// Where a part overlaps the parts it is jointed to around their common joints: for each, the
-/// disc about the joint's image of radius 1.5 r + 1 px, r the smaller of the two parts' radii
-/// there (the child's proximal one, the parent's distal one), within the other part's region.
-#[derive(Debug, Clone, Copy)]
-pub struct JointZones {
-    zones: [(Part, Point2<f64>, f64); 4],
-    count: usize,
-}
-
-impl JointZones {
-    /// The joint zones of `part` in `projection`.
-    pub fn of(projection: &Projection, part: Part) -> JointZones {
-        let mut zones = [(part, Point2::origin(), 0.0); 4];
-        let mut count = 0;
-        for &other in part.jointed() {
-            let (child, parent) = if other.parent() == Some(part) { (other, part) } else { (part, other) };
-            let (child_image, parent_image) = (projection.part(child), projection.part(parent));
-            let radius = child_image.cone().radii().0.min(parent_image.cone().radii().1);
-            let reach = 1.5 * radius + 1.0;
-            zones[count] = (other, child_image.joint(), reach * reach);
-            count += 1;
+/// Sets every byte of `bytes` to `label` by whole words: a call to `memset` costs more than
+/// the few words of a part's run.
+#[inline]
+fn fill(bytes: &mut [u8], label: u8) {
+    let word = [label; 8];
+    let n = bytes.len();
+    // Overlapping stores: the ends are written twice over, with the same label.
+    if n >= 8 {
+        for start in (0..n - 8).step_by(8) {
+            bytes[start..start + 8].copy_from_slice(&word);
         }
-        JointZones { zones, count }
-    }
-
-    /// True when pixel `(x, y)` lies within the disc about the joint shared with `other`
-    /// (whether or not inside `other`'s region); false when the two are not jointed.
-    pub fn near(&self, other: Part, x: i64, y: i64) -> bool {
-        self.zones[..self.count].iter().any(|(part, joint, reach_squared)| {
-            let (dx, dy) = (x as f64 - joint.x, y as f64 - joint.y);
-            *part == other && dx * dx + dy * dy <= *reach_squared
-        })
-    }
-
-    /// True when pixel `(x, y)` lies in one of the zones.
-    #[inline]
-    pub fn covers(&self, projection: &Projection, x: i64, y: i64) -> bool {
-        self.zones[..self.count].iter().any(|(other, joint, reach_squared)| {
-            let (dx, dy) = (x as f64 - joint.x, y as f64 - joint.y);
-            dx * dx + dy * dy <= *reach_squared && projection.part(*other).region().contains(x, y)
-        })
+        bytes[n - 8..].copy_from_slice(&word);
+    } else if n >= 4 {
+        bytes[..4].copy_from_slice(&word[..4]);
+        bytes[n - 4..].copy_from_slice(&word[..4]);
+    } else if n > 0 {
+        (bytes[0], bytes[n / 2], bytes[n - 1]) = (label, label, label);
     }
 }
 
@@ -198,42 +198,18 @@ fn body_bounds(projection: &Projection, width: usize, height: usize) -> Option<(
         })
 }
 
-/// Calls `visit(from, to)` for each maximal run of `x0 ..= x1` outside every run of `covered`
-/// (inclusive runs sorted by start; empty runs have start > end).
-fn for_each_uncovered(x0: i64, x1: i64, covered: &[(i64, i64)], mut visit: impl FnMut(i64, i64)) {
-    let mut next = x0;
-    for &(c0, c1) in covered.iter().filter(|(c0, c1)| c0 <= c1) {
-        if c0 > x1 {
-            break;
-        }
-        if c0 > next {
-            visit(next, c0 - 1);
-        }
-        next = next.max(c1 + 1);
-    }
-    if next <= x1 {
-        visit(next, x1);
-    }
-}
-
 #[cfg(test)]
 mod tests {
-    use super::for_each_uncovered;
-    use proptest::prelude::*;
+    use super::fill;
 
-    proptest! {
-        #[test]
-        fn uncovered_runs_are_the_pixels_no_run_covers(
-            x0 in -5i64..30, len in 0i64..30, covered in proptest::collection::vec((-10i64..40, -3i64..12), 0..6)
-        ) {
-            let mut runs: Vec<(i64, i64)> = covered.into_iter().map(|(start, extent)| (start, start + extent)).collect();
-            runs.sort_unstable_by_key(|run| run.0);
-            let x1 = x0 + len;
-            let mut got = Vec::new();
-            for_each_uncovered(x0, x1, &runs, |from, to| got.extend(from..=to));
-            let expected: Vec<i64> =
-                (x0..=x1).filter(|x| runs.iter().all(|&(c0, c1)| *x < c0 || *x > c1)).collect();
-            prop_assert_eq!(got, expected);
+    #[test]
+    fn fill_sets_every_byte_and_no_other() {
+        for n in 0..40 {
+            let mut bytes = vec![0u8; n + 2];
+            fill(&mut bytes[1..=n], 7);
+            assert_eq!(bytes[0], 0);
+            assert_eq!(bytes[n + 1], 0);
+            assert!(bytes[1..=n].iter().all(|&b| b == 7), "{n}");
         }
     }
 }

@@ -10,6 +10,7 @@ use nalgebra::{Point2, Vector2};
 
 use crate::camera::Camera;
 use crate::cone::ProjectedCone;
+use crate::direction::Direction;
 use crate::kinematics::Skeleton;
 use crate::landmarks::Landmarks;
 use crate::model::BodyModel;
@@ -20,23 +21,16 @@ use crate::raster::Spans;
 /// Label of background pixels in a label image; part `p` is labelled `p.index() + 1`.
 pub const BACKGROUND: u8 = 0;
 
-/// A pixel on a part's visible outline and the outward normal of the outline there.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// A pixel on a part's visible outline and the grid direction nearest the outward normal of
+/// the outline there (see [`ProjectedCone::outward_direction`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct BoundaryPixel {
     /// Column.
     pub x: u32,
     /// Row.
     pub y: u32,
-    /// A vector along the outward normal of the part's outline nearest the pixel centre,
-    /// image axes, not of unit length (see [`ProjectedCone::outward`]).
-    pub outward: Vector2<f64>,
-}
-
-impl BoundaryPixel {
-    /// The outward unit normal.
-    pub fn normal(&self) -> Vector2<f64> {
-        self.outward.normalize()
-    }
+    /// The grid direction nearest the outward normal.
+    pub direction: Direction,
 }
 
 /// One part's image.
@@ -170,14 +164,8 @@ impl Projection {
         let (width, height) = (self.camera.width(), self.camera.height());
         let projection = &mut self.parts[part.index()];
         projection.region.rasterize(&cone, height);
-        // Integer sums (twice Σx, to stay whole): exact, as sums of these f64 terms are too.
-        let (mut area, mut twice_sum_x, mut sum_y) = (0u64, 0u64, 0u64);
-        for (y, left, right) in projection.region.clipped(width, height) {
-            let count = (right - left + 1) as u64;
-            area += count;
-            twice_sum_x += (left + right) as u64 * count;
-            sum_y += y as u64 * count;
-        }
+        // Integer sums: exact, as sums of these f64 terms are too.
+        let (area, twice_sum_x, sum_y) = projection.region.moments(width, height);
         projection.centroid = if area > 0 {
             Point2::new(twice_sum_x as f64 / 2.0 / area as f64, sum_y as f64 / area as f64)
         } else {

@@ -89,6 +89,23 @@ impl Spans {
         })
     }
 
+    /// The pixels inside an image of `width × height`: their number, twice the sum of their x
+    /// (to stay whole) and the sum of their y.
+    pub(crate) fn moments(&self, width: usize, height: usize) -> (u64, u64, u64) {
+        let (rows, last_column) = (self.image_rows(height), width as i64 - 1);
+        let (mut area, mut twice_sum_x, mut sum_y) = (0u64, 0u64, 0u64);
+        for (y, &(x0, x1)) in (self.row_at(rows.start)..).zip(&self.runs[rows]) {
+            let (x0, x1) = (x0.max(0), x1.min(last_column));
+            if x0 <= x1 {
+                let count = (x1 - x0 + 1) as u64;
+                area += count;
+                twice_sum_x += (x0 + x1) as u64 * count;
+                sum_y += y as u64 * count;
+            }
+        }
+        (area, twice_sum_x, sum_y)
+    }
+
     /// The indices into the runs of the rows inside an image `height` rows high.
     #[inline]
     pub(crate) fn image_rows(&self, height: usize) -> Range<usize> {
@@ -106,27 +123,6 @@ impl Spans {
     /// Every rasterized row with its unclipped run (possibly empty).
     pub fn rows(&self) -> impl Iterator<Item = (i64, (i64, i64))> + '_ {
         self.runs.iter().enumerate().map(|(i, run)| (self.y0 + i as i64, *run))
-    }
-
-    /// The shape's outline pixels inside the image: pixels of the shape with a 4-neighbour
-    /// outside it, as runs. Calls `visit(y, runs)` for each row `y` holding outline pixels,
-    /// top to bottom, with its one or two runs of consecutive outline pixels, left to right.
-    pub fn for_each_outline_row(
-        &self,
-        width: usize,
-        height: usize,
-        mut visit: impl FnMut(i64, &[(i64, i64)]),
-    ) {
-        for i in self.image_rows(height) {
-            let [left, right] = self.outline_pieces(i, width);
-            let y = self.row_at(i);
-            match (left.0 <= left.1, right.0 <= right.1) {
-                (true, true) => visit(y, &[left, right]),
-                (true, false) => visit(y, &[left]),
-                (false, true) => visit(y, &[right]),
-                (false, false) => {}
-            }
-        }
     }
 
     /// The outline pixels of `runs[i]` within columns `0 .. width`, as two runs, left to right,
@@ -183,11 +179,11 @@ mod tests {
             let (w, h) = (40usize, 30usize);
             let spans = Spans::of(&ProjectedCone::new(Point2::new(ax, ay), Point2::new(bx, by), ra, rb), h);
             let mut outline = Vec::new();
-            spans.for_each_outline_row(w, h, |y, runs| {
-                for &(x0, x1) in runs {
-                    outline.extend((x0..=x1).map(|x| (x as usize, y as usize)));
+            for i in spans.image_rows(h) {
+                for (x0, x1) in spans.outline_pieces(i, w) {
+                    outline.extend((x0..=x1).map(|x| (x as usize, spans.row_at(i) as usize)));
                 }
-            });
+            }
             let mut expected = Vec::new();
             for y in 0..h as i64 {
                 for x in 0..w as i64 {

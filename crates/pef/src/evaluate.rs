@@ -3,10 +3,10 @@
 
 use std::sync::atomic::{AtomicU64, Ordering};
 
-use gaitrs_body::{BoundaryPixel, Outlines, PART_COUNT, Part, Projection};
+use gaitrs_body::{Outlines, PART_COUNT, Part, Projection};
 use nalgebra::Vector2;
 
-use crate::boundary::{BoundaryMatch, Probe};
+use crate::boundary::{BoundaryMatch, Springs};
 use crate::config::PefConfig;
 use crate::error::PefError;
 use crate::observation::Observation;
@@ -36,12 +36,13 @@ pub struct Score {
 }
 
 impl Score {
-    /// Combines the two matches with weight `alpha` on the region.
+    /// Combines the two matches with weight `alpha` on the region. `S` is kept to [0, 1]: a
+    /// weighted mean of two numbers in it can round a little past 1 (found by `tests/fuzz.rs`).
     pub fn combine(boundary: &BoundaryMatch, region: &RegionMatch, alpha: f64, config: &PefConfig) -> Score {
         let (boundary_error, region_error) = (boundary.error(config), region.error());
         let (boundary_force, region_force) = (boundary.force(), region.force());
         Score {
-            score: (1.0 - alpha) * boundary_error / config.mu + alpha * region_error,
+            score: ((1.0 - alpha) * boundary_error / config.mu + alpha * region_error).clamp(0.0, 1.0),
             boundary_error,
             region_error,
             force: boundary_force * (1.0 - alpha) + region_force * alpha,
@@ -69,12 +70,10 @@ pub struct Evaluation {
 #[derive(Debug)]
 pub struct Evaluator {
     config: PefConfig,
-    /// Scratch for the visible outlines.
+    /// The springs of `config`.
+    springs: Springs,
+    /// Each part's visible outline.
     outlines: Outlines,
-    /// Scratch for one part's visible outline.
-    outline: Vec<BoundaryPixel>,
-    /// Each part's visible outline as probes.
-    probes: [Vec<Probe>; PART_COUNT],
     /// The union of the parts' regions as runs, and whether it is that of the loaded parts.
     union: Vec<(i64, i64, i64)>,
     union_fresh: bool,
@@ -88,9 +87,8 @@ impl Evaluator {
         config.validate()?;
         Ok(Evaluator {
             config,
+            springs: Springs::new(&config),
             outlines: Outlines::new(),
-            outline: Vec::new(),
-            probes: Default::default(),
             union: Vec::new(),
             union_fresh: false,
             evaluations: AtomicU64::new(0),
@@ -110,22 +108,12 @@ impl Evaluator {
     /// Takes the visible outlines of every part of `projection`.
     pub fn load(&mut self, projection: &Projection) {
         self.outlines.extract(projection);
-        for part in Part::ALL {
-            let probes = &mut self.probes[part.index()];
-            probes.clear();
-            probes.extend(self.outlines.part(part).iter().map(Probe::new));
-        }
         self.union_fresh = false;
     }
 
     /// Takes the visible outlines of `parts` of `projection` anew, after those were redrawn.
     pub fn load_parts(&mut self, projection: &Projection, parts: &[Part]) {
-        for &part in parts {
-            projection.visible_outline(part, &mut self.outline);
-            let probes = &mut self.probes[part.index()];
-            probes.clear();
-            probes.extend(self.outline.iter().map(Probe::new));
-        }
+        self.outlines.update(projection, parts);
         self.union_fresh = false;
     }
 
@@ -138,7 +126,7 @@ impl Evaluator {
         shift: (i64, i64),
     ) -> Score {
         self.evaluations.fetch_add(1, Ordering::Relaxed);
-        let boundary = BoundaryMatch::of(observation, &self.probes[part.index()], shift, &self.config);
+        let boundary = BoundaryMatch::of(observation, self.outlines.part(part), shift, &self.springs);
         let region = RegionMatch::of(observation, projection.part(part).region(), shift);
         Score::combine(&boundary, &region, self.config.alpha(part.limb_class()), &self.config)
     }
@@ -149,8 +137,8 @@ impl Evaluator {
     pub fn body(&mut self, observation: &Observation, projection: &Projection, shift: (i64, i64)) -> Score {
         self.evaluations.fetch_add(1, Ordering::Relaxed);
         let mut boundary = BoundaryMatch::default();
-        for probes in &self.probes {
-            boundary.add(observation, probes, shift, &self.config);
+        for part in Part::ALL {
+            boundary.add(observation, self.outlines.part(part), shift, &self.springs);
         }
         if !self.union_fresh {
             let regions = Part::ALL.map(|part| projection.part(part).region());

@@ -142,6 +142,22 @@ def test_a_walker_entering_cut_by_the_side_is_tracked_back_from_where_she_is_who
     assert np.median(errors) < 2.0, errors
 
 
+def test_a_walker_leaving_cut_by_the_side_keeps_her_legs():
+    """She walks out by the image's right side: the leg out of view has nothing to correct its
+    prediction, so each joint is predicted from its last gait cycle (TrackConfig.cut_rhythm),
+    not carried on by a constant velocity (which put a thigh 26° off here)."""
+    walker = synth.Walker(stature=150, direction=1, x0=215.0)
+    shots = list(clean_frames(walker, 60))
+    areas = [int((mask > 0).sum()) for _, (mask, _) in shots]
+    cut = [mask[:, -1].any() for _, (mask, _) in shots]
+    whole = np.median([area for area, side in zip(areas, cut) if area and not side])
+    results = list(Tracker(model=gaitrs.BodyModel(150)).track(observation for _, observation in shots))
+    legs = ("hip_l", "hip_r", "knee_l", "knee_r")
+    errors = [max(abs(getattr(r.pose, j) - getattr(shot.pose, j)) for j in legs)
+              for r, (shot, _), area, side in zip(results, shots, areas, cut) if side and area >= whole / 4]
+    assert len(errors) >= 5 and max(errors) < 8.0, errors
+
+
 def test_a_model_given_overrides_the_estimate():
     walker = synth.Walker(stature=150, width=1.2)
     tracker = Tracker(model=gaitrs.BodyModel(140, 0.9))

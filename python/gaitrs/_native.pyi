@@ -195,6 +195,7 @@ class TrackConfig:
         failure_score: float | None = None,
         failure_ratio: float | None = None,
         arm_rhythm: float | None = None,
+        cut_rhythm: bool | None = None,
         coverage_weight: float | None = None,
         particles: int | None = None,
         particle_layers: int | None = None,
@@ -214,6 +215,7 @@ class TrackConfig:
     failure_score: float
     failure_ratio: float
     arm_rhythm: float
+    cut_rhythm: bool
     coverage_weight: float
     particles: int
     particle_layers: int

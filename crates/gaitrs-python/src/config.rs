@@ -28,7 +28,7 @@ impl PyTrackConfig {
     #[new]
     #[pyo3(signature = (
         *, search_radius = None, gamma = None, epsilon = None, delta = None, max_iterations = None,
-        polish_step = None, polish_rounds = None, mirror_far_arm = None, passes = None, arm_passes = None, failure_score = None, failure_ratio = None, arm_rhythm = None, coverage_weight = None, particles = None, particle_layers = None,
+        polish_step = None, polish_rounds = None, mirror_far_arm = None, passes = None, arm_passes = None, failure_score = None, failure_ratio = None, arm_rhythm = None, cut_rhythm = None, coverage_weight = None, particles = None, particle_layers = None,
         particle_spread = None, pef = None
     ))]
     #[allow(clippy::too_many_arguments)]
@@ -46,6 +46,7 @@ impl PyTrackConfig {
         failure_score: Option<Real>,
         failure_ratio: Option<Real>,
         arm_rhythm: Option<Real>,
+        cut_rhythm: Option<bool>,
         coverage_weight: Option<Real>,
         particles: Option<Int>,
         particle_layers: Option<Int>,
@@ -67,6 +68,7 @@ impl PyTrackConfig {
             failure_score: failure_score.map_or(d.failure_score, |r| r.0),
             failure_ratio: failure_ratio.map_or(d.failure_ratio, |r| r.0),
             arm_rhythm: arm_rhythm.map_or(d.arm_rhythm, |r| r.0),
+            cut_rhythm: cut_rhythm.unwrap_or(d.cut_rhythm),
             coverage_weight: coverage_weight.map_or(d.coverage_weight, |r| r.0),
             particles: count("particles", particles, d.particles)?,
             particle_layers: count("particle_layers", particle_layers, d.particle_layers)?,
@@ -156,6 +158,12 @@ impl PyTrackConfig {
         self.inner.arm_rhythm
     }
 
+    /// While the walker is cut by the image's side, every joint predicted from its last cycle.
+    #[getter]
+    fn cut_rhythm(&self) -> bool {
+        self.inner.cut_rhythm
+    }
+
     /// Where whole poses are compared (key poses, recovery): S plus this times the silhouette's
     /// uncovered fraction (0: S alone).
     #[getter]
@@ -203,6 +211,7 @@ impl PyTrackConfig {
         kwargs.set_item("failure_score", c.failure_score)?;
         kwargs.set_item("failure_ratio", c.failure_ratio)?;
         kwargs.set_item("arm_rhythm", c.arm_rhythm)?;
+        kwargs.set_item("cut_rhythm", c.cut_rhythm)?;
         kwargs.set_item("coverage_weight", c.coverage_weight)?;
         kwargs.set_item("particles", c.particles)?;
         kwargs.set_item("particle_layers", c.particle_layers)?;
@@ -216,7 +225,7 @@ impl PyTrackConfig {
         format!(
             "TrackConfig(search_radius={}, gamma={}, epsilon={}, delta={}, max_iterations={}, polish_step={}, \
              polish_rounds={}, mirror_far_arm={}, passes={}, arm_passes={}, failure_score={}, failure_ratio={}, \
-             arm_rhythm={}, coverage_weight={}, particles={}, particle_layers={}, particle_spread={})",
+             arm_rhythm={}, cut_rhythm={}, coverage_weight={}, particles={}, particle_layers={}, particle_spread={})",
             c.search_radius,
             c.gamma,
             c.epsilon,
@@ -230,6 +239,7 @@ impl PyTrackConfig {
             c.failure_score,
             c.failure_ratio,
             c.arm_rhythm,
+            if c.cut_rhythm { "True" } else { "False" },
             c.coverage_weight,
             c.particles,
             c.particle_layers,

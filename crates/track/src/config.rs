@@ -81,12 +81,14 @@ pub struct TrackConfig {
     /// with both legs drawn over one leg won as often as the right one, and a backward-reaching
     /// swing leg was lost. 0 compares by S alone, as the paper does. Ours: 0.3. Measured on the
     /// real indoor video (processed 600, 640 and 680 px wide, legs judged against the
-    /// silhouette's own stride, README): the wrong foot ahead in 26 of 154 frames with 0, 17
-    /// with 0.3 (0.5 and 1.0 did no better in an earlier setting). On
+    /// silhouette's own stride, README): the wrong foot ahead in 80 of the three sizes' 462
+    /// window frames with 0, 54 with 0.3, 60 with 0.5, 62 with 1.0. On
     /// benchmarks/track_accuracy.py's 24 walkers (true silhouettes) 0 / 0.3 gave the shoulders
-    /// 3.53 / 2.80° near and 4.85 / 4.38° far, the elbows 3.60 / 3.25° and 5.14 / 4.75°, but the
-    /// far hip 1.60 / 1.83°, the far knee 1.95 / 2.10°, the near ankle 2.85 / 3.01°: the
-    /// trade-off of a different key pose now and then, a few sequences apart.
+    /// 3.52 / 2.79° near and 4.85 / 4.37° far, the elbows 3.65 / 3.33° and 5.19 / 4.90°, the hips
+    /// the same, but the knees 1.41 / 1.52° and 1.69 / 1.75°, the ankles 2.29 / 2.35° and
+    /// 2.42 / 2.44°: a different key pose now and then, a few sequences apart (on 72 walkers the
+    /// same trade: near shoulder 3.10 / 2.75°, near knee 1.44 / 1.49°). Larger weights help the
+    /// synthetic arms further (1.0: shoulders 2.04° and 3.80°) but not the real video.
     pub coverage_weight: f64,
     /// How much the near arm's predicted angles are what they were a gait cycle before
     /// ([`crate::rhythm::Rhythm::repeated`]), against Eq. (9)'s constant velocity, once a cycle
@@ -96,6 +98,16 @@ pub struct TrackConfig {
     /// benchmarks/track_accuracy.py's 24 walkers 0 / 0.5 / 1 gave the near elbow 4.06 / 3.62 /
     /// 3.60°, the near shoulder 3.49 / 3.51 / 3.53°, the pelvis 0.65 / 0.60 / 0.55 px.
     pub arm_rhythm: f64,
+    /// While the walker is cut by the image's side, every joint is predicted as it was a gait
+    /// cycle before ([`crate::rhythm::Rhythm::repeated`], once a cycle is known) instead of by
+    /// Eq. (9): a limb out of the image has no outline or region to correct the prediction, so
+    /// Eq. (9)'s constant velocity carried it on unchecked (a leaving walker's near hip ran 8°
+    /// a frame to 77° off in ten frames). Ours: on. On benchmarks/track_accuracy.py's 24
+    /// walkers off / on gave near and far hip 1.26 / 0.73° and 1.53 / 1.00°, knee 2.09 / 1.52°
+    /// and 2.23 / 1.75°, ankle 3.02 / 2.35° and 2.83 / 2.44°, pelvis 0.59 / 0.48 px, the arms
+    /// unchanged; on 72 walkers the same gains (near ankle 2.91 / 2.36°); on the real indoor
+    /// video's stride windows (three sizes, see `coverage_weight`) 56 / 54 frames wrong.
+    pub cut_rhythm: bool,
     /// The refiner: 0 refines by forces, the hierarchical search with Algorithm 1 (the paper's
     /// method, ours); N > 0 by a particle filter of N particles over the whole pose instead
     /// ([`crate::particle`]), to compare the two. A tracker restored from its state starts
@@ -126,6 +138,7 @@ impl Default for TrackConfig {
             failure_score: FAILURE_DEFAULT,
             failure_ratio: 0.0,
             arm_rhythm: 1.0,
+            cut_rhythm: true,
             coverage_weight: 0.3,
             particles: 0,
             particle_layers: 1,

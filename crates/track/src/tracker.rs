@@ -278,6 +278,14 @@ impl Tracker {
                 predicted.set(joint, (history.pose.get(joint) + rate).clamp(min, max));
             }
         }
+        // Cut by the image's side, a limb out of view has nothing to correct Eq. (9) with.
+        if cut && self.config.cut_rhythm {
+            for joint in Joint::ALL {
+                if let Some(repeated) = self.rhythm.repeated(joint, self.facing) {
+                    predicted.set(joint, repeated);
+                }
+            }
+        }
         let weight = self.config.arm_rhythm;
         for joint in near_arm(self.facing) {
             if let Some(repeated) = self.rhythm.repeated(joint, self.facing).filter(|_| weight > 0.0) {

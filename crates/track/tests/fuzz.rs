@@ -84,12 +84,13 @@ fn track_config() -> impl Strategy<Value = TrackConfig> {
         });
     (
         (0..=4u32, real(0.0, 10.0), real(0.0, 10.0), real(0.0, 1.0), 0..=12u32, real(0.0, 45.0), 0..=4u32),
-        (any::<bool>(), 1..=3u32, 0..=3u32, real(0.0, 1.0), real(0.0, 100.0), real(0.0, 1.0)),
+        (any::<bool>(), 1..=3u32, 0..=3u32, real(0.0, 1.0), real(0.0, 100.0), real(0.0, 1.0), any::<bool>()),
         (prop_oneof![3 => Just(0u32), 1 => 1..=24u32], 1..=3u32, real(0.0, 90.0), real(0.0, 10.0), pef),
     )
         .prop_map(|(a, b, c)| {
             let (search_radius, gamma, epsilon, delta, max_iterations, polish_step, polish_rounds) = a;
-            let (mirror_far_arm, passes, arm_passes, failure_score, failure_ratio, arm_rhythm) = b;
+            let (mirror_far_arm, passes, arm_passes, failure_score, failure_ratio, arm_rhythm, cut_rhythm) =
+                b;
             let (particles, particle_layers, particle_spread, coverage_weight, pef) = c;
             TrackConfig {
                 search_radius,
@@ -105,6 +106,7 @@ fn track_config() -> impl Strategy<Value = TrackConfig> {
                 failure_score,
                 failure_ratio,
                 arm_rhythm,
+                cut_rhythm,
                 coverage_weight,
                 particles,
                 particle_layers,

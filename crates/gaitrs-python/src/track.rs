@@ -57,6 +57,8 @@ pub struct PyTracker {
     model: Option<BodyModel>,
     camera: Option<Camera>,
     tracker: Option<Tracker>,
+    /// The last frame's observation, whose memory the next frame's reuses.
+    observation: Option<Observation>,
     status: &'static str,
     score: Option<f64>,
 }
@@ -87,6 +89,7 @@ impl PyTracker {
             model: model.map(|m| m.inner.clone()),
             camera: camera.map(|c| c.inner),
             tracker: None,
+            observation: None,
             status: "not started",
             score: None,
         })
@@ -121,11 +124,17 @@ impl PyTracker {
             None => Camera::new(width, height).map_err(body_error)?,
         };
         self.camera = Some(camera);
-        let (tracker, key_poses, model, config) =
-            (&mut self.tracker, &self.key_poses, &mut self.model, self.config);
+        let (tracker, key_poses, model, config, reused) =
+            (&mut self.tracker, &self.key_poses, &mut self.model, self.config, &mut self.observation);
         let result = detach(py, move || -> Result<_, String> {
-            let observation = Observation::new(&mask, &edges, width, height, config.pef.mu)
-                .map_err(|e| pef_error(e).to_string())?;
+            let built = match reused {
+                Some(observation) => observation.update(&mask, &edges, width, height, config.pef.mu),
+                None => {
+                    Observation::new(&mask, &edges, width, height, config.pef.mu).map(|o| *reused = Some(o))
+                }
+            };
+            built.map_err(|e| pef_error(e).to_string())?;
+            let observation = reused.as_ref().expect("built above");
             if tracker.is_none() {
                 let Some((top, bottom)) = observation.foreground_rows() else { return Ok(None) };
                 let height = (bottom - top + 1) as f64;
@@ -139,7 +148,7 @@ impl PyTracker {
                 *tracker =
                     Some(Tracker::new(model, &camera, config, key_poses.clone()).map_err(|e| e.to_string())?);
             }
-            Ok(Some(tracker.as_mut().expect("set above").step(&observation)))
+            Ok(Some(tracker.as_mut().expect("set above").step(observation)))
         });
         let step = match result {
             Ok(step) => step.map_err(invalid)?,

@@ -42,7 +42,10 @@ fn evaluate(c: &mut Criterion) {
     c.bench_function("observation: prefix sums and 8 edge step maps, 384x288", |b| {
         b.iter(|| Observation::new(black_box(&mask), black_box(&edges), W, H, config.mu).unwrap())
     });
-    let observation = Observation::new(&mask, &edges, W, H, config.mu).unwrap();
+    let mut observation = Observation::new(&mask, &edges, W, H, config.mu).unwrap();
+    c.bench_function("observation: the same, updated in place (a tracker's frame)", |b| {
+        b.iter(|| observation.update(black_box(&mask), black_box(&edges), W, H, config.mu).unwrap())
+    });
     let mut evaluator = Evaluator::new(config).unwrap();
     let mut pose = walking_pose();
     pose.x += 2.0;

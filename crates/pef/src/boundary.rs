@@ -101,8 +101,11 @@ impl BoundaryMatch {
             (self.error_sum, self.force_sum.x, self.force_sum.y, self.matched);
         for pixel in pixels {
             let out = pixel.direction;
-            let steps = observation.half_steps_at(i64::from(pixel.x) + shift.0, i64::from(pixel.y) + shift.1);
-            let (ahead, behind) = (steps[out as usize], steps[out.opposite() as usize]);
+            let (ahead, behind) = observation.half_steps_both_ways(
+                i64::from(pixel.x) + shift.0,
+                i64::from(pixel.y) + shift.1,
+                out,
+            );
             let behind_nearer = behind < ahead;
             let spring = springs.get(out, ahead.min(behind));
             let pull = spring.pull[usize::from(behind_nearer)];

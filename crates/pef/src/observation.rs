@@ -37,17 +37,20 @@ struct Window {
 impl Window {
     /// The bounding box of the nonzero pixels of `image`, grown by `margin` and clipped to it.
     fn around(image: &[u8], width: usize, margin: usize) -> Window {
-        let height = image.len() / width;
-        let rows: Vec<usize> =
-            (0..height).filter(|&y| image[y * width..(y + 1) * width].iter().any(|&v| v != 0)).collect();
-        let (Some(&top), Some(&bottom)) = (rows.first(), rows.last()) else {
+        // Whole rows and columns OR-ed together, without an early exit, so that it vectorizes.
+        let any = |pixels: &[u8]| pixels.iter().fold(0, |a, &v| a | v) != 0;
+        let rows = image.chunks_exact(width);
+        let Some(top) = rows.clone().position(any) else {
             return Window::default();
         };
-        let columns = rows.iter().filter_map(|&y| {
-            let row = &image[y * width..(y + 1) * width];
-            Some((row.iter().position(|&v| v != 0)?, row.iter().rposition(|&v| v != 0)?))
-        });
-        let (left, right) = columns.fold((width, 0), |(l, r), (a, b)| (l.min(a), r.max(b)));
+        let bottom = rows.clone().rposition(any).unwrap_or(top);
+        let mut columns = vec![0u8; width];
+        for row in rows.skip(top).take(bottom - top + 1) {
+            columns.iter_mut().zip(row).for_each(|(c, &v)| *c |= v);
+        }
+        let left = columns.iter().position(|&v| v != 0).unwrap_or(0);
+        let right = columns.iter().rposition(|&v| v != 0).unwrap_or(left);
+        let height = image.len() / width;
         let (x0, y0) = (left.saturating_sub(margin), top.saturating_sub(margin));
         let (x1, y1) = ((right + margin + 1).min(width), (bottom + margin + 1).min(height));
         Window { x0, y0, width: x1 - x0, height: y1 - y0 }
@@ -66,10 +69,15 @@ pub struct Observation {
     prefix: Vec<[u32; 2]>,
     /// The edges' bounding box grown by the search range.
     searched: Window,
-    /// Per pixel of `searched` with a one-pixel border, per direction (by `Direction as
-    /// usize`): half steps to the nearest edge. A pixel's eight share a cache line, so the
-    /// search both ways along a normal reads memory once.
-    half_steps: Vec<[u8; 8]>,
+    /// Per direction (by `Direction as usize`), a plane of the pixels of `searched` with a
+    /// one-pixel border: half steps to the nearest edge. A plane is swept a row at a time, each
+    /// row from the one a step ahead, a few instructions for many pixels.
+    half_steps: Vec<u8>,
+    /// Pixels in one plane.
+    plane: usize,
+    /// The edge pixels of `searched` as 0/1 in the planes' layout, what they were swept from:
+    /// kept so that [`Observation::update`] allocates nothing.
+    padded: Vec<u8>,
     /// Foreground pixels, and the sums of their x and y.
     area: u64,
     sum: (f64, f64),
@@ -86,6 +94,32 @@ impl Observation {
         height: usize,
         max_distance: f64,
     ) -> Result<Observation, PefError> {
+        let mut observation = Observation {
+            width: 0,
+            height: 0,
+            foreground: Window::default(),
+            prefix: Vec::new(),
+            searched: Window::default(),
+            half_steps: Vec::new(),
+            plane: 0,
+            padded: Vec::new(),
+            area: 0,
+            sum: (0.0, 0.0),
+        };
+        observation.update(mask, edges, width, height, max_distance)?;
+        Ok(observation)
+    }
+
+    /// Prepares the next frame in this observation's memory, as [`Observation::new`] does: a
+    /// tracker's frames cost no allocation. On an error the observation is left as it was.
+    pub fn update(
+        &mut self,
+        mask: &[u8],
+        edges: &[u8],
+        width: usize,
+        height: usize,
+        max_distance: f64,
+    ) -> Result<(), PefError> {
         if width == 0 || height == 0 || width > MAX_SIDE || height > MAX_SIDE {
             return Err(PefError::BadImageSize { width, height, max: MAX_SIDE });
         }
@@ -99,22 +133,26 @@ impl Observation {
         }
         let max_steps = max_distance.ceil().clamp(1.0, f64::from(NONE / 2 - 1));
         let max_half_steps = 2 * max_steps as u8;
-        let foreground = Window::around(mask, width, 0);
-        let prefix = prefix_sums(mask, width, foreground);
-        let searched = Window::around(edges, width, max_steps as usize + 1);
-        let padded = padded_edges(edges, width, searched);
-        let mut half_steps = vec![[NONE; 8]; padded.len()];
-        for direction in Direction::ALL {
-            half_steps_to_edge(&padded, searched, direction, max_half_steps, &mut half_steps);
+        (self.width, self.height) = (width, height);
+        self.foreground = Window::around(mask, width, 0);
+        prefix_sums(mask, width, self.foreground, &mut self.prefix);
+        self.searched = Window::around(edges, width, max_steps as usize + 1);
+        padded_edges(edges, width, self.searched, &mut self.padded);
+        self.plane = self.padded.len();
+        self.half_steps.resize(8 * self.plane, NONE);
+        for (direction, steps) in Direction::ALL.into_iter().zip(self.half_steps.chunks_exact_mut(self.plane))
+        {
+            half_steps_to_edge(&self.padded, self.searched, direction, max_half_steps, steps);
         }
         let (mut area, mut sum) = (0u64, (0.0, 0.0));
-        let stride = foreground.width + 1;
+        let (foreground, stride) = (self.foreground, self.foreground.width + 1);
         for row in 0..foreground.height {
-            let [n, sx] = prefix[row * stride + foreground.width];
+            let [n, sx] = self.prefix[row * stride + foreground.width];
             area += u64::from(n);
             sum = (sum.0 + f64::from(sx), sum.1 + f64::from(n) * (foreground.y0 + row) as f64);
         }
-        Ok(Observation { width, height, foreground, prefix, searched, half_steps, area, sum })
+        (self.area, self.sum) = (area, sum);
+        Ok(())
     }
 
     /// Image width in pixels.
@@ -165,17 +203,19 @@ impl Observation {
     /// pixel itself is an edge, odd for a pixel beside a diagonal step); `None` beyond the
     /// search range or the image.
     pub fn half_steps_to_edge(&self, x: usize, y: usize, direction: Direction) -> Option<u8> {
-        let steps = self.half_steps[self.searched_index(x, y)?][direction as usize];
+        let steps = self.half_steps[direction as usize * self.plane + self.searched_index(x, y)?];
         (steps != NONE).then_some(steps)
     }
 
-    /// The half steps from pixel `(x, y)` to the nearest edge pixel in each direction (by
-    /// `Direction as usize`), [`NONE`] beyond the search range: all [`NONE`] outside the
+    /// The half steps from pixel `(x, y)` to the nearest edge pixel in `direction` and in the
+    /// opposite direction, [`NONE`] beyond the search range: both [`NONE`] outside the
     /// searched window and the image.
     #[inline]
-    pub(crate) fn half_steps_at(&self, x: i64, y: i64) -> &[u8; 8] {
-        // Outside, the window's border: its first pixel is a corner, all NONE.
-        &self.half_steps[self.searched_index(x as usize, y as usize).unwrap_or(0)]
+    pub(crate) fn half_steps_both_ways(&self, x: i64, y: i64, direction: Direction) -> (u8, u8) {
+        // Outside, the window's border: its first pixel is a corner, NONE in every plane.
+        let i = self.searched_index(x as usize, y as usize).unwrap_or(0);
+        let (ahead, behind) = (direction as usize, direction.opposite() as usize);
+        (self.half_steps[ahead * self.plane + i], self.half_steps[behind * self.plane + i])
     }
 
     /// Where pixel `(x, y)` is in the step maps; `None` outside the searched window (within
@@ -190,25 +230,30 @@ impl Observation {
 }
 
 /// Per row of `window`, prefix counts and prefix sums of x of the foreground, side by side.
-fn prefix_sums(mask: &[u8], width: usize, window: Window) -> Vec<[u32; 2]> {
+fn prefix_sums(mask: &[u8], width: usize, window: Window, prefix: &mut Vec<[u32; 2]>) {
     let stride = window.width + 1;
-    let mut prefix = vec![[0u32; 2]; window.height * stride];
+    prefix.resize(window.height * stride, [0; 2]);
     for row in 0..window.height {
+        prefix[row * stride] = [0; 2];
         let start = (window.y0 + row) * width + window.x0;
-        let sums = &mut prefix[row * stride..(row + 1) * stride];
-        for (i, &m) in mask[start..start + window.width].iter().enumerate() {
+        let sums = &mut prefix[row * stride + 1..(row + 1) * stride];
+        // Running sums in registers: reading back the element just stored would wait on it.
+        let (mut n, mut x) = (0u32, 0u32);
+        for ((sum, &m), column) in
+            sums.iter_mut().zip(&mask[start..start + window.width]).zip(window.x0 as u32..)
+        {
             let on = u32::from(m != 0);
-            let [n, x] = sums[i];
-            sums[i + 1] = [n + on, x + on * (window.x0 + i) as u32];
+            (n, x) = (n + on, x + on * column);
+            *sum = [n, x];
         }
     }
-    prefix
 }
 
-/// The edge pixels of `window` as 0/1 with a border of one zero pixel all round.
-fn padded_edges(edges: &[u8], width: usize, window: Window) -> Vec<u8> {
+/// The edge pixels of `window` as 0/1 with a border of one zero pixel all round, into `padded`.
+fn padded_edges(edges: &[u8], width: usize, window: Window, padded: &mut Vec<u8>) {
     let stride = window.width + 2;
-    let mut padded = vec![0u8; stride * (window.height + 2)];
+    padded.clear();
+    padded.resize(stride * (window.height + 2), 0);
     for row in 0..window.height {
         let start = (window.y0 + row) * width + window.x0;
         let out = &mut padded[(row + 1) * stride + 1..(row + 1) * stride + 1 + window.width];
@@ -216,45 +261,93 @@ fn padded_edges(edges: &[u8], width: usize, window: Window) -> Vec<u8> {
             *o = u8::from(e != 0);
         }
     }
-    padded
 }
 
 /// For every pixel of `window`, the half steps to the nearest edge pixel going in `direction`,
-/// up to `max_half_steps`, else [`NONE`], into that direction's slot of `steps`: one sweep,
-/// each pixel taking the count of the pixel a step ahead plus two, unless it, or for a diagonal
-/// a pixel beside the step, is an edge. The map has the padded layout of `padded` (its border
-/// left [`NONE`]): a walk that leaves the window never comes back to it, and no edge lies
-/// outside it within reach.
+/// up to `max_half_steps`, else [`NONE`], into `steps`: each pixel takes the count of the pixel
+/// a step ahead plus two, unless it, or for a diagonal a pixel beside the step, is an edge.
+/// The map has the padded layout of `padded` (its border left [`NONE`]): a walk that leaves the
+/// window never comes back to it, and no edge lies outside it within reach. A direction with a
+/// vertical step is swept a row at a time, each row from the row ahead; a horizontal one by
+/// passes over each row, each doubling the distance reached.
 fn half_steps_to_edge(
     padded: &[u8],
     window: Window,
     direction: Direction,
     max_half_steps: u8,
-    steps: &mut [[u8; 8]],
+    steps: &mut [u8],
 ) {
     let (dx, dy) = direction.step();
-    let diagonal = dx != 0 && dy != 0;
-    let stride = window.width + 2;
-    let slot = direction as usize;
-    let ahead = dy * stride as i64 + dx;
-    let (beside_x, beside_y) = (dx, dy * stride as i64);
-    let mut visit = |i: usize| {
-        let at = |offset: i64| (i as i64 + offset) as usize;
-        steps[i][slot] = if padded[i] != 0 {
-            0
-        } else if diagonal && (padded[at(beside_x)] != 0 || padded[at(beside_y)] != 0) {
-            1
-        } else {
-            let next = steps[at(ahead)][slot];
-            if next <= max_half_steps - 2 { next + 2 } else { NONE }
-        };
-    };
-    // Visit each pixel after the one a step ahead of it: rows against dy, then columns against dx.
+    let (stride, width) = (window.width + 2, window.width);
+    // The border, which the buffer's last frame may have left otherwise.
+    let rows = window.height + 2;
+    steps[..stride].fill(NONE);
+    steps[(rows - 1) * stride..rows * stride].fill(NONE);
+    for row in steps[..rows * stride].chunks_exact_mut(stride) {
+        (row[0], row[stride - 1]) = (NONE, NONE);
+    }
+    if dy == 0 {
+        // Along a row by doubling: with `d` the half steps to the nearest edge up to m − 1
+        // pixels ahead, `min(d[x], d[x ± m] + 2m)` is that up to 2m − 1 ahead; a few passes
+        // over the row, each many pixels to an instruction, and no pixel waiting on the one
+        // before it. Beyond the window no edge lies.
+        let reach = usize::from(max_half_steps / 2);
+        let (mut near, mut far) = (vec![0u8; width], vec![0u8; width]);
+        let rows = padded.chunks_exact(stride).zip(steps.chunks_exact_mut(stride));
+        for (edges, steps) in rows.skip(1).take(window.height) {
+            // 0 on an edge pixel (1), NONE elsewhere (0).
+            near.iter_mut().zip(&edges[1..=width]).for_each(|(d, &e)| *d = e.wrapping_sub(1));
+            let mut m = 1;
+            while m - 1 < reach && m < width {
+                let add = u8::try_from(2 * m).unwrap_or(NONE);
+                let (kept, moved) = if dx > 0 { (0..width - m, m..width) } else { (m..width, 0..width - m) };
+                far.copy_from_slice(&near);
+                for (d, &ahead) in far[kept].iter_mut().zip(&near[moved]) {
+                    *d = (*d).min(ahead.saturating_add(add));
+                }
+                std::mem::swap(&mut near, &mut far);
+                m *= 2;
+            }
+            for (out, &d) in steps[1..=width].iter_mut().zip(&near) {
+                *out = if d > max_half_steps { NONE } else { d };
+            }
+        }
+        return;
+    }
+    let diagonal = dx != 0;
+    // Rows against dy: each after the row a step ahead of it.
     for r in 0..window.height {
         let row = if dy > 0 { window.height - r } else { r + 1 };
-        for c in 0..window.width {
-            let column = if dx > 0 { window.width - c } else { c + 1 };
-            visit(row * stride + column);
+        let ahead_row = (row as i64 + dy) as usize;
+        let (here, ahead) = (row * stride + 1, ahead_row * stride + 1);
+        let shifted = |start: usize| (start as i64 + dx) as usize;
+        // The row ahead, moved by dx, beside the row being written.
+        let (current, from) = if dy > 0 {
+            let (low, high) = steps.split_at_mut(ahead_row * stride);
+            (&mut low[here..here + width], &high[(1 + dx) as usize..][..width])
+        } else {
+            let (low, high) = steps.split_at_mut(row * stride);
+            (&mut high[1..1 + width], &low[shifted(ahead)..][..width])
+        };
+        let edge = &padded[here..here + width];
+        let beside_x = &padded[shifted(here)..][..width];
+        let beside_y = &padded[ahead..ahead + width];
+        // Branch-free on 0/1 pixels, so that a row is done many pixels to an instruction.
+        let walk = |next: u8| {
+            let walked = next.saturating_add(2);
+            if walked > max_half_steps { NONE } else { walked }
+        };
+        if diagonal {
+            for (((out, &next), &e), (&bx, &by)) in
+                current.iter_mut().zip(from).zip(edge).zip(beside_x.iter().zip(beside_y))
+            {
+                let beside = bx | by;
+                *out = ((walk(next) & !0u8.wrapping_sub(beside)) | beside) & !0u8.wrapping_sub(e);
+            }
+        } else {
+            for ((out, &next), &e) in current.iter_mut().zip(from).zip(edge) {
+                *out = walk(next) & !0u8.wrapping_sub(e);
+            }
         }
     }
 }
@@ -316,6 +409,33 @@ mod tests {
                             walk(&edges, 23, 17, x, y, direction, max),
                             "({}, {}) {:?}", x, y, direction
                         );
+                    }
+                }
+            }
+        }
+
+        #[test]
+        fn an_updated_observation_equals_a_new_one(
+            (width, height) in (8usize..40, 6usize..30),
+            before in image(40, 30, 0.05), after in image(40, 30, 0.02), max in 1u8..12
+        ) {
+            // A larger frame with other edges and μ first, then a smaller one, then back.
+            let mut reused = Observation::new(&before, &after, 40, 30, 11.0).unwrap();
+            let small = (&after[..width * height], &before[..width * height], width, height);
+            for (mask, edges, width, height) in [small, (&before[..], &after[..], 40, 30)] {
+                reused.update(mask, edges, width, height, f64::from(max)).unwrap();
+                let fresh = Observation::new(mask, edges, width, height, f64::from(max)).unwrap();
+                prop_assert_eq!(reused.foreground_area(), fresh.foreground_area());
+                prop_assert_eq!(reused.foreground_centroid(), fresh.foreground_centroid());
+                for y in 0..height {
+                    prop_assert_eq!(reused.foreground_in_run(y, 0, width), fresh.foreground_in_run(y, 0, width));
+                    for x in 0..width {
+                        for direction in Direction::ALL {
+                            prop_assert_eq!(
+                                reused.half_steps_both_ways(x as i64, y as i64, direction),
+                                fresh.half_steps_both_ways(x as i64, y as i64, direction)
+                            );
+                        }
                     }
                 }
             }

@@ -1,5 +1,5 @@
 //! The tracker of gaitrs: the hierarchical search of Ning et al. (2004), Sec. 5 — the global
-//! position first, from the foreground centroid and an exhaustive window search, then each
+//! position first, from the foreground centroid and a search of the window around it, then each
 //! joint angle along each chain from the root by force-driven refinement (Algorithm 1).
 //! Method and decisions: method.md §5.
 

@@ -6,6 +6,7 @@ use gaitrs_body::{BodyModel, Camera, Facing, Joint, Projection};
 use gaitrs_pef::{Evaluator, PefConfig};
 use gaitrs_track::position::search_position;
 
+#[allow(dead_code)] // the key poses are the tracker tests'
 mod common;
 
 use common::{H, W, observe, walk};

@@ -60,8 +60,12 @@ pub fn polish_joint(
         }
         h /= 2.0;
     }
-    if rounds > 0 {
-        score_at(best.0, pose, projection, evaluator);
+    // Left at the last angle tried: back to the best, drawn and loaded, not scored again.
+    let angle = best.0.clamp(min, max);
+    if pose.get(joint) != angle {
+        pose.set(joint, angle);
+        projection.redraw(model, pose, moved);
+        evaluator.load_parts(projection, objective.parts);
     }
     best.1
 }
@@ -104,8 +108,14 @@ pub fn polish_arm(
         }
         h /= 2.0;
     }
-    score_at(best.0, pose);
-    best.1
+    let ((a, b), score) = best;
+    let (a, b) = (a.clamp(a_min, a_max), b.clamp(b_min, b_max));
+    if (pose.get(shoulder), pose.get(elbow)) != (a, b) {
+        (pose.set(shoulder, a), pose.set(elbow, b));
+        projection.redraw(model, pose, moved);
+        evaluator.load_parts(projection, objective.parts);
+    }
+    score
 }
 
 /// The eight neighbours of a point on a square grid, in steps.

@@ -3,7 +3,7 @@
 //! descent to the least S finds the same offset (a test) for a third of the evaluations.
 
 use gaitrs_body::{BodyModel, Facing, Pose, Projection};
-use gaitrs_pef::{Evaluator, Observation, Score};
+use gaitrs_pef::{Evaluator, Observation};
 
 /// Eq. (8): `X_c = C_c − C_p + X_p`, the position moved as the foreground's centroid moved.
 pub fn predict_position(
@@ -21,7 +21,7 @@ pub fn predict_position(
 /// body is projected once, at `pose`, and scored moved by each offset: over r pixels the near
 /// and far limbs would move by slightly different amounts under perspective (by r·d/f, about
 /// 0.1 px for r = 3 at our default lens), which this neglects. Returns the best pose,
-/// projected and loaded into `evaluator`, and its score.
+/// projected and loaded into `evaluator`.
 pub fn search_position(
     model: &BodyModel,
     pose: &Pose,
@@ -30,7 +30,7 @@ pub fn search_position(
     observation: &Observation,
     projection: &mut Projection,
     evaluator: &mut Evaluator,
-) -> (Pose, Score) {
+) -> Pose {
     projection.draw(model, pose, facing);
     evaluator.load(projection);
     let r = i64::from(radius);
@@ -63,8 +63,7 @@ pub fn search_position(
     let moved = Pose { x: pose.x + dx as f64 + fraction_x, y: pose.y + dy as f64 + fraction_y, ..*pose };
     projection.draw(model, &moved, facing);
     evaluator.load(projection);
-    let score = evaluator.body(observation, projection, (0, 0));
-    (moved, score)
+    moved
 }
 
 /// The eight neighbours of a pixel.

@@ -337,7 +337,7 @@ impl Tracker {
             }
         }
         for pass in 0..config.passes {
-            (pose, _) = search_position(
+            pose = search_position(
                 model,
                 &pose,
                 facing,

@@ -37,7 +37,7 @@ fn descent_finds_the_exhaustive_searchs_offset() {
                     .map(|shift| (shift, evaluator.body(&observation, &projection, shift).score))
                     .min_by(|a, b| a.1.total_cmp(&b.1))
                     .unwrap();
-                let (found, _) = search_position(
+                let found = search_position(
                     &model,
                     &start,
                     facing,

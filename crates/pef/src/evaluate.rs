@@ -77,6 +77,8 @@ pub struct Evaluator {
     /// The union of the parts' regions as runs, and whether it is that of the loaded parts.
     union: Vec<(i64, i64, i64)>,
     union_fresh: bool,
+    /// Scratch: the union of some parts' regions.
+    some_union: Vec<(i64, i64, i64)>,
     /// How many part and body scores have been computed.
     evaluations: AtomicU64,
 }
@@ -91,6 +93,7 @@ impl Evaluator {
             outlines: Outlines::new(),
             union: Vec::new(),
             union_fresh: false,
+            some_union: Vec::new(),
             evaluations: AtomicU64::new(0),
         })
     }
@@ -146,6 +149,22 @@ impl Evaluator {
             self.union_fresh = true;
         }
         let region = RegionMatch::of_runs(observation, &self.union, shift);
+        Score::combine(&boundary, &region, self.config.alpha_body, &self.config)
+    }
+
+    /// The PEF of `parts` of the loaded projection taken together as the whole body is: their
+    /// visible outline pixels, and the union of their regions, with α for the body. Over every
+    /// part, the same as [`Evaluator::body`].
+    pub fn body_of(&mut self, observation: &Observation, projection: &Projection, parts: &[Part]) -> Score {
+        self.evaluations.fetch_add(1, Ordering::Relaxed);
+        let mut boundary = BoundaryMatch::default();
+        let mut regions = [projection.part(Part::LowerTorso).region(); PART_COUNT];
+        for (slot, &part) in regions.iter_mut().zip(parts) {
+            boundary.add(observation, self.outlines.part(part), (0, 0), &self.springs);
+            *slot = projection.part(part).region();
+        }
+        union_runs(&regions[..parts.len().min(PART_COUNT)], &mut self.some_union);
+        let region = RegionMatch::of_runs(observation, &self.some_union, (0, 0));
         Score::combine(&boundary, &region, self.config.alpha_body, &self.config)
     }
 

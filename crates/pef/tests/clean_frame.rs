@@ -276,3 +276,23 @@ fn moving_the_trunk_along_its_force_lowers_its_error() {
     }
     assert!(checked >= 24, "only {checked} steps checked");
 }
+
+/// Some parts taken together as the whole body is: over all parts the body's S exactly; with
+/// the far arm misplaced, S over the other parts is that of a true pose, while the body's
+/// counts the arm's misfit.
+#[test]
+fn a_subset_of_parts_is_scored_as_the_body_is() {
+    let mut scene = Scene::new();
+    let mut pose = scene.truth;
+    pose.set(Joint::ShoulderL, 22.0 + 25.0);
+    pose.set(Joint::ElbowL, 30.0 - 20.0);
+    let projection = scene.project(&pose);
+    scene.evaluator.load(&projection);
+    let body = scene.evaluator.body(&scene.observation, &projection, (0, 0));
+    assert_eq!(scene.evaluator.body_of(&scene.observation, &projection, &Part::ALL), body);
+    let fitted: Vec<Part> =
+        Part::ALL.into_iter().filter(|p| ![Part::UpperArmL, Part::ForearmL].contains(p)).collect();
+    let without_arm = scene.evaluator.body_of(&scene.observation, &projection, &fitted);
+    assert!(body.score > 0.02, "the misplaced far arm shows in the body's S: {}", body.score);
+    assert!(without_arm.score < 0.005, "the other parts fit: {}", without_arm.score);
+}

@@ -111,7 +111,8 @@ pub fn polish_arm(
     let ((a, b), score) = best;
     let (a, b) = (a.clamp(a_min, a_max), b.clamp(b_min, b_max));
     if (pose.get(shoulder), pose.get(elbow)) != (a, b) {
-        (pose.set(shoulder, a), pose.set(elbow, b));
+        pose.set(shoulder, a);
+        pose.set(elbow, b);
         projection.redraw(model, pose, moved);
         evaluator.load_parts(projection, objective.parts);
     }

@@ -1,7 +1,7 @@
 //! The hierarchical search frame by frame: predict, search the global position, refine each
 //! joint along each chain from the root (Sec. 5).
 
-use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Joint, LimbClass, Pose, Projection, floor};
+use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Joint, LimbClass, Part, Pose, Projection, floor};
 use gaitrs_pef::{Evaluator, Observation};
 
 use crate::config::{ConfigError, TrackConfig};
@@ -90,6 +90,8 @@ pub struct Tracker {
     filter: ParticleFilter,
     /// Each joint's mean angle over the key poses, both sides.
     arm_means: [f64; JOINT_COUNT],
+    /// The last fit's S over the parts the search fits (see [`Tracker::fitted_parts`]).
+    fitted_score: Option<f64>,
 }
 
 impl Tracker {
@@ -119,6 +121,7 @@ impl Tracker {
             rhythm: Rhythm::default(),
             filter: ParticleFilter::new(0),
             arm_means,
+            fitted_score: None,
         })
     }
 
@@ -213,16 +216,20 @@ impl Tracker {
             return self.initialize_fit(observation);
         };
         let tracked = self.track(history, centroid, observation);
-        if !self.failed(tracked.score) {
+        let tracked_fit = self.fitted_score;
+        if !self.failed(tracked_fit) {
             return tracked;
         }
         let (facing, kept) = (self.facing, self.history);
         let cloud = (self.config.particles > 0).then(|| self.filter.clone());
         let recovered = self.initialize_fit(observation);
+        // The better fit by the whole body's S: by the fitted parts' alone, a pose placed mostly
+        // outside the image scores well on its few parts in view (measured: a walker leaving
+        // the image was taken 110 px above the truth).
         if recovered.score < tracked.score {
             Step { status: Status::Recovered, ..recovered }
         } else {
-            (self.facing, self.history) = (facing, kept);
+            (self.facing, self.history, self.fitted_score) = (facing, kept, tracked_fit);
             if let Some(cloud) = cloud {
                 self.filter = cloud;
             }
@@ -240,9 +247,10 @@ impl Tracker {
         score > self.config.failure_score && (relative <= 0.0 || typical.is_none_or(|t| score > relative * t))
     }
 
-    /// Adds a frame's outcome to the rhythm: its pose and S, or a break without one.
+    /// Adds a frame's outcome to the rhythm: its pose and the S of the parts fitted, or a
+    /// break without one.
     fn remember(&mut self, step: Step) -> Step {
-        match (step.pose, step.score) {
+        match (step.pose, self.fitted_score) {
             (Some(pose), Some(score)) => self.rhythm.push(pose, score, self.facing),
             _ => self.rhythm.clear(),
         }
@@ -272,6 +280,42 @@ impl Tracker {
             }
         }
         self.fit(predicted, centroid, observation, Status::Tracked)
+    }
+
+    /// The parts the search fits: all but the far arm where it follows the rhythm
+    /// ([`TrackConfig::mirror_far_arm`]).
+    fn fitted_parts(&self) -> &'static [Part] {
+        use Part::*;
+        match (self.config.mirror_far_arm, self.facing) {
+            (false, _) => &Part::ALL,
+            (true, Facing::Right) => &[
+                LowerTorso, UpperTorso, Neck, Head, ThighL, ShankL, FootL, ThighR, ShankR, FootR, UpperArmR,
+                ForearmR,
+            ],
+            (true, Facing::Left) => &[
+                LowerTorso, UpperTorso, Neck, Head, ThighL, ShankL, FootL, ThighR, ShankR, FootR, UpperArmL,
+                ForearmL,
+            ],
+        }
+    }
+
+    /// Draws the pose a fit ended at and scores it: returns the whole body's S, and keeps the
+    /// S of the parts fitted ([`Tracker::fitted_parts`]), which says whether the fit failed.
+    /// A far arm the rhythm places is not fitted, and its misfit is no failure of the search
+    /// (measured on clean frames of a 200-px walker: it alone took S past the failure
+    /// threshold in a third of the frames, and initializing again cannot mend it).
+    fn score_fit(&mut self, pose: &Pose, observation: &Observation) -> f64 {
+        self.projection.draw(&self.model, pose, self.facing);
+        self.evaluator.load(&self.projection);
+        let body = self.evaluator.body(observation, &self.projection, (0, 0)).score;
+        let parts = self.fitted_parts();
+        let fitted = if parts.len() == Part::ALL.len() {
+            body
+        } else {
+            self.evaluator.body_of(observation, &self.projection, parts).score
+        };
+        self.fitted_score = Some(fitted);
+        body
     }
 
     /// [`Tracker::fit`] by the particle filter: from the cloud moved as the last frames moved,
@@ -308,9 +352,7 @@ impl Tracker {
             observation,
             (&mut self.projection, &mut self.evaluator),
         );
-        self.projection.draw(&self.model, &pose, self.facing);
-        self.evaluator.load(&self.projection);
-        let score = self.evaluator.body(observation, &self.projection, (0, 0)).score;
+        let score = self.score_fit(&pose, observation);
         let before = self.history.map(|history| history.pose);
         self.history = Some(History { pose, before, centroid });
         Step { pose: Some(pose), score: Some(score), status }
@@ -400,9 +442,7 @@ impl Tracker {
                 }
             }
         }
-        self.projection.draw(model, &pose, facing);
-        self.evaluator.load(&self.projection);
-        let score = self.evaluator.body(observation, &self.projection, (0, 0)).score;
+        let score = self.score_fit(&pose, observation);
         let before = self.history.map(|history| history.pose);
         self.history = Some(History { pose, before, centroid });
         Step { pose: Some(pose), score: Some(score), status }

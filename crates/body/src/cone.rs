@@ -204,6 +204,15 @@ impl ProjectedCone {
         match &self.shape {
             Shape::Disc { centre, radius } => disc_span(centre, *radius, y),
             Shape::Hull { edges, .. } => {
+                // Where both tangents cross the row, they are the row's two boundary points (the
+                // outline is convex; the discs lie within): no square root. Edges 0 and 2 are the
+                // tangents, 1 and 3 the chords of the discs between their tangent points.
+                let ([upper, _, lower, _], y_in) = (edges, |e: &Edge| e.y0 <= y && y <= e.y1);
+                if y_in(upper) && y_in(lower) {
+                    let (a, b) =
+                        (upper.x0 + (y - upper.y0) * upper.slope, lower.x0 + (y - lower.y0) * lower.slope);
+                    return Some(if a < b { (a, b) } else { (b, a) });
+                }
                 let mut span = (f64::INFINITY, f64::NEG_INFINITY);
                 // Comparisons, not `f64::min` and `max`, whose NaN handling costs as much again
                 // (no candidate is NaN).

@@ -23,13 +23,25 @@ pub struct Spans {
 /// The empty run.
 const EMPTY: (i64, i64) = (0, -1);
 
-/// `⌊x⌋` as an integer, saturating; without SSE4.1 `f64::floor` is a call into libm, and
-/// rasterization takes two per row.
+/// 1.5 · 2⁵²: added to an `f64` of magnitude below 2⁵¹, it leaves the nearest integer in the
+/// low bits of the sum's mantissa.
+const ROUNDING: f64 = 6_755_399_441_055_744.0;
+
+/// Beyond this magnitude [`floor`] takes the slow, saturating conversion.
+const FAST_RANGE: f64 = 1e9;
+
+/// `⌊x⌋` as an integer, saturating (0 for NaN). Without SSE4.1 `f64::floor` is a call into
+/// libm, and `as i64` checks its range and NaN (a fifth of rasterizing went there), so the
+/// nearest integer is read off the mantissa of `x + 1.5 · 2⁵²` and stepped down where it lies
+/// above `x`.
 #[inline]
 fn floor(x: f64) -> i64 {
-    let truncated = x as i64;
-    // Branch-free: whether truncation rounded up is as likely as not.
-    truncated - i64::from((truncated as f64) > x)
+    if !(x.abs() < FAST_RANGE) {
+        let truncated = x as i64;
+        return truncated.saturating_sub(i64::from((truncated as f64) > x));
+    }
+    let nearest = i64::from((x + ROUNDING).to_bits() as u32 as i32);
+    nearest - i64::from(nearest as f64 > x)
 }
 
 /// `⌈x⌉` as an integer, saturating.
@@ -149,6 +161,26 @@ impl Spans {
 
 #[cfg(test)]
 mod tests {
+    use super::{ceil, floor};
+    use proptest::prelude::*;
+
+    proptest! {
+        #[test]
+        fn floor_and_ceil_are_those_of_f64(x in prop_oneof![-3e9..3e9f64, -40.0..40.0f64, (-80i32..80).prop_map(|k| f64::from(k) / 2.0)]) {
+            prop_assert_eq!(floor(x), x.floor() as i64);
+            prop_assert_eq!(ceil(x), x.ceil() as i64);
+        }
+    }
+
+    #[test]
+    fn floor_saturates_and_takes_nan_to_zero() {
+        assert_eq!(
+            (floor(f64::NAN), floor(f64::INFINITY), floor(f64::NEG_INFINITY)),
+            (0, i64::MAX, i64::MIN)
+        );
+        assert_eq!((floor(-0.0), floor(1e9 - 0.5), floor(-1e9 + 0.5)), (0, 999_999_999, -1_000_000_000));
+    }
+
     use super::*;
     use nalgebra::Point2;
     use proptest::prelude::*;

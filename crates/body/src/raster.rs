@@ -36,7 +36,8 @@ const FAST_RANGE: f64 = 1e9;
 /// above `x`.
 #[inline]
 fn floor(x: f64) -> i64 {
-    if !(x.abs() < FAST_RANGE) {
+    // Also NaN: the slow conversion takes it to 0.
+    if x.is_nan() || x.abs() >= FAST_RANGE {
         let truncated = x as i64;
         return truncated.saturating_sub(i64::from((truncated as f64) > x));
     }
@@ -161,7 +162,8 @@ impl Spans {
 
 #[cfg(test)]
 mod tests {
-    use super::{ceil, floor};
+    use super::*;
+    use nalgebra::Point2;
     use proptest::prelude::*;
 
     proptest! {
@@ -180,10 +182,6 @@ mod tests {
         );
         assert_eq!((floor(-0.0), floor(1e9 - 0.5), floor(-1e9 + 0.5)), (0, 999_999_999, -1_000_000_000));
     }
-
-    use super::*;
-    use nalgebra::Point2;
-    use proptest::prelude::*;
 
     proptest! {
         #[test]

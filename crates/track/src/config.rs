@@ -79,16 +79,19 @@ pub struct TrackConfig {
     /// silhouette the model leaves unexplained, so on a real walker that the model fits loosely
     /// (S 0.09–0.2, every frame past the failure threshold and initialized again) a key pose
     /// with both legs drawn over one leg won as often as the right one, and a backward-reaching
-    /// swing leg was lost. 0 compares by S alone, as the paper does. Ours: 0.3. Measured on the
+    /// swing leg was lost. 0 compares by S alone, as the paper does. Ours: 0.5. Measured on the
     /// real indoor video (processed 600, 640 and 680 px wide, legs judged against the
     /// silhouette's own stride, README): the wrong foot ahead in 80 of the three sizes' 462
-    /// window frames with 0, 54 with 0.3, 60 with 0.5, 62 with 1.0. On
-    /// benchmarks/track_accuracy.py's 24 walkers (true silhouettes) 0 / 0.3 gave the shoulders
-    /// 3.52 / 2.79° near and 4.85 / 4.37° far, the elbows 3.65 / 3.33° and 5.19 / 4.90°, the hips
-    /// the same, but the knees 1.41 / 1.52° and 1.69 / 1.75°, the ankles 2.29 / 2.35° and
-    /// 2.42 / 2.44°: a different key pose now and then, a few sequences apart (on 72 walkers the
-    /// same trade: near shoulder 3.10 / 2.75°, near knee 1.44 / 1.49°). Larger weights help the
-    /// synthetic arms further (1.0: shoulders 2.04° and 3.80°) but not the real video.
+    /// window frames with 0, 52 with 0.3, 60 with 0.4, 59 with 0.5, 58 with 0.7, 59 with 1.0. On
+    /// benchmarks/track_accuracy.py's 24 walkers (true silhouettes) 0 / 0.3 / 0.5 gave near and
+    /// far shoulders 2.75 / 2.33 / 2.14° and 4.21 / 3.95 / 3.78°, elbows 3.70 / 3.80 / 3.51° and
+    /// 5.41 / 5.57 / 5.30°, knees 1.41 / 1.57 / 1.48° and 1.75 / 1.84 / 1.68°, ankles 2.23 /
+    /// 2.37 / 2.31° and 2.48 / 2.50 / 2.49°, far hip 1.06 / 1.00 / 0.96°: 0.3 cost the elbows,
+    /// knees and ankles 0.02–0.16°, 0.5 only the near knee and ankle 0.07–0.08° (on 72 walkers
+    /// 0 / 0.5: near shoulder 2.87 / 2.44°, near elbow 3.59 / 3.49°, near knee 1.44 / 1.47°,
+    /// near ankle 2.31 / 2.39°); with the fitted model and on segmented silhouettes 0.5 was
+    /// better than 0.3 on 19 of the 22 figures (equal on one, 0.01 px and 0.06° worse on two).
+    /// The trade is of a different key pose now and then, a few sequences apart.
     pub coverage_weight: f64,
     /// How much the near arm's predicted angles are what they were a gait cycle before
     /// ([`crate::rhythm::Rhythm::repeated`]), against Eq. (9)'s constant velocity, once a cycle
@@ -103,10 +106,10 @@ pub struct TrackConfig {
     /// Eq. (9): a limb out of the image has no outline or region to correct the prediction, so
     /// Eq. (9)'s constant velocity carried it on unchecked (a leaving walker's near hip ran 8°
     /// a frame to 77° off in ten frames). Ours: on. On benchmarks/track_accuracy.py's 24
-    /// walkers off / on gave near and far hip 1.26 / 0.73° and 1.53 / 1.00°, knee 2.09 / 1.52°
-    /// and 2.23 / 1.75°, ankle 3.02 / 2.35° and 2.83 / 2.44°, pelvis 0.59 / 0.48 px, the arms
-    /// unchanged; on 72 walkers the same gains (near ankle 2.91 / 2.36°); on the real indoor
-    /// video's stride windows (three sizes, see `coverage_weight`) 56 / 54 frames wrong.
+    /// walkers off / on gave near and far hip 1.29 / 0.72° and 1.52 / 0.96°, knee 1.98 / 1.48°
+    /// and 2.33 / 1.68°, ankle 2.89 / 2.31° and 2.81 / 2.49°, pelvis 0.57 / 0.46 px, the arms
+    /// unchanged; on 72 walkers the same gains (near ankle 2.96 / 2.39°); on the real indoor
+    /// video's stride windows (three sizes, see `coverage_weight`) 56 / 59 frames wrong.
     pub cut_rhythm: bool,
     /// The refiner: 0 refines by forces, the hierarchical search with Algorithm 1 (the paper's
     /// method, ours); N > 0 by a particle filter of N particles over the whole pose instead
@@ -139,7 +142,7 @@ impl Default for TrackConfig {
             failure_ratio: 0.0,
             arm_rhythm: 1.0,
             cut_rhythm: true,
-            coverage_weight: 0.3,
+            coverage_weight: 0.5,
             particles: 0,
             particle_layers: 1,
             particle_spread: 4.0,

@@ -4,20 +4,23 @@ Renders a 384×288 synthetic video (textured scene, blur, sensor noise) of a wal
 crossing the view ``--crossings`` times, alternately right and left, writes it as mp4 (mp4v),
 then runs :func:`gaitrs.pipeline.track_video` on it (every output written: pose.csv,
 summary.json, overlay.mp4, angles.png, pose.mot) ``--repeats`` times and prints, for the
-fastest run, the seconds per stage from ``summary.json``, milliseconds per frame and frames
-per second: end to end, and per frame once the background is made (what a longer video
-approaches), and the CPU time the process used. Decoding and segmentation run in a thread beside tracking and writing, so the
-stages add up to more than the total.
+fastest run, the seconds per stage from ``summary.json``, milliseconds per frame on the clock
+and of CPU (the thread running the stage; the background's is the process's, as it runs
+alone), and frames per second: end to end, and per frame once the background is made (what a
+longer video approaches). Decoding and segmentation run in a thread beside tracking and
+writing, so the stages' wall times add up to more than the total. The CPU times hardly depend
+on other work on the machine, the wall times do: the load average is printed before and after.
+``--keep FOLDER`` keeps the video and each run's outputs there (to compare ``pose.csv``).
 
-    python benchmarks/pipeline_speed.py [--crossings 6] [--repeats 3]
+    python benchmarks/pipeline_speed.py [--crossings 6] [--repeats 3] [--keep FOLDER]
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import tempfile
-import time
 from pathlib import Path
 
 import cv2
@@ -43,27 +46,27 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--crossings", type=int, default=6)
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--keep", type=Path, default=None, help="keep the video and the outputs in this folder")
     args = parser.parse_args()
     load = os.getloadavg()[0]
-    with tempfile.TemporaryDirectory() as folder:
+    with tempfile.TemporaryDirectory() if args.keep is None else contextlib.nullcontext(args.keep) as folder:
+        Path(folder).mkdir(parents=True, exist_ok=True)
         video = Path(folder) / "walks.mp4"
         frames = render_crossings(video, args.crossings, synth.Scene(seed=3))
-        runs = []
-        for repeat in range(args.repeats):
-            cpu = time.process_time()
-            result = track_video(video, Path(folder) / f"out{repeat}", TrackOptions())
-            runs.append((result, time.process_time() - cpu))
-    best, cpu = min(runs, key=lambda run: run[0].summary["seconds"]["total"])
-    seconds = best.summary["seconds"]
+        runs = [track_video(video, Path(folder) / f"out{repeat}", TrackOptions()) for repeat in range(args.repeats)]
+    best = min(runs, key=lambda run: run.summary["seconds"]["total"])
+    seconds, cpu = best.summary["seconds"], best.summary["cpu_seconds"]
     print(f"{frames} frames of 384×288 ({args.crossings} crossings, walker 180 px), best of {args.repeats} runs")
+    print(f"  {'stage':<13} {'wall s':>7}  {'ms/frame':>8}  {'CPU ms/frame':>12}")
     for stage in STAGES:
-        print(f"  {stage:<13} {seconds[stage]:7.3f} s  {seconds[stage] / frames * 1e3:6.2f} ms/frame")
+        print(f"  {stage:<13} {seconds[stage]:7.3f}  {seconds[stage] / frames * 1e3:8.2f}  {cpu[stage] / frames * 1e3:12.2f}")
     total, after = seconds["total"], seconds["total"] - seconds["background"]
-    print(f"  {'total':<13} {total:7.3f} s  {total / frames * 1e3:6.2f} ms/frame = {frames / total:.0f} frames/s end to end")
-    print(f"  {'per frame':<13} {after:7.3f} s  {after / frames * 1e3:6.2f} ms/frame = {frames / after:.0f} frames/s "
+    print(f"  {'total':<13} {total:7.3f}  {total / frames * 1e3:8.2f}  {cpu['total'] / frames * 1e3:12.2f}"
+          f"  = {frames / total:.0f} frames/s end to end (CPU: the process's, both cores together)")
+    print(f"  {'per frame':<13} {after:7.3f}  {after / frames * 1e3:8.2f}  {'':12}  = {frames / after:.0f} frames/s "
           "once the background is made")
-    print(f"  CPU time      {cpu:7.3f} s  {cpu / frames * 1e3:6.2f} ms/frame, both cores together "
-          f"(load average before the runs: {load:.2f}; other work on the machine slows the wall times)")
+    print(f"  load average before the runs {load:.2f}, after {os.getloadavg()[0]:.2f} "
+          "(other work on the machine slows the wall times)")
     print(f"  passes: {[(p.first, p.last, p.motion, p.facing) for p in best.passes]}")
 
 

@@ -228,6 +228,6 @@ def test_identical_input_gives_identical_files_whatever_the_threads(clip, tmp_pa
             assert (tmp_path / name / output).read_bytes() == (first / output).read_bytes(), (name, output)
         summaries = [json.loads((path / "summary.json").read_text()) for path in (first, tmp_path / name)]
         for summary in summaries:
-            del summary["seconds"], summary["input"]
+            del summary["seconds"], summary["cpu_seconds"], summary["input"]
         assert summaries[0] == summaries[1]
 

@@ -81,8 +81,9 @@ def test_summary_json_describes_the_input_the_model_and_the_pass(walk):
     assert walk_pass["frames"] == [0, files.frames - 1] and (walk_pass["motion"], walk_pass["facing"]) == (1, 1)
     assert sum(walk_pass["statuses"].values()) == sum(summary["statuses"].values()) == files.frames
     assert -20 < walk_pass["angle_ranges"]["hip_r"][0] < 0 < 20 < walk_pass["angle_ranges"]["hip_r"][1] < 40
-    assert set(summary["seconds"]) == {"decode", "background", "segmentation", "tracking", "writing", "total"}
-    assert all(value >= 0 for value in summary["seconds"].values())
+    for clock in ("seconds", "cpu_seconds"):
+        assert set(summary[clock]) == {"decode", "background", "segmentation", "tracking", "writing", "total"}
+        assert all(value >= 0 for value in summary[clock].values())
     assert summary["truncated"] is None and summary["warnings"] == []
 
 

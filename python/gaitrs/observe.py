@@ -6,14 +6,14 @@ frames' silhouettes, from which :func:`estimate_stature` measures the person. It
 observer then streams :class:`Observed` frames: the frame downscaled to the processing size
 (frames wider than ``resize`` pixels are shrunk to that width, :data:`DEFAULT_RESIZE`), its
 silhouette and its edges. Ready-made silhouettes skip the background and give the silhouette's
-boundary as edges. The observer adds the seconds it spends to ``timings["decode"]`` (decoding
-and downscaling) and ``timings["segmentation"]`` (silhouette and edges).
+boundary as edges. The observer adds the seconds it spends to ``times``'s (a
+:class:`gaitrs._timing.StageTimes`) ``decode`` (decoding and downscaling) and ``segmentation``
+(silhouette and edges).
 """
 
 from __future__ import annotations
 
 import contextlib
-import time
 from concurrent.futures import ThreadPoolExecutor
 from collections.abc import Iterator
 from dataclasses import dataclass
@@ -26,6 +26,7 @@ from gaitrs.background import DEFAULT_SAMPLES, lmeds, sample_indices
 from gaitrs.edges import edge_map
 from gaitrs.errors import InvalidInputError
 from gaitrs.frames import Frame, FrameSource
+from gaitrs._timing import StageTimes
 from gaitrs.silhouette import SegmentConfig, Segmenter
 from gaitrs.threshold import automatic_threshold
 from gaitrs.tracking import silhouette_height
@@ -95,18 +96,18 @@ class Observer:
     """Streams :class:`Observed` frames of ``source``; made by :meth:`prepare`."""
 
     def __init__(self, source: FrameSource, size: tuple[int, int], scale: float, segmenter: Segmenter | None,
-                 timings: dict[str, float]) -> None:
+                 times: StageTimes) -> None:
         self.source, self.size, self.scale = source, size, scale
-        self.segmenter, self.timings = segmenter, timings
+        self.segmenter, self.times = segmenter, times
 
     @classmethod
-    def prepare(cls, source: FrameSource, resize: int | None, timings: dict[str, float], progress: bool = False,
+    def prepare(cls, source: FrameSource, resize: int | None, times: StageTimes, progress: bool = False,
                 config: SegmentConfig = SegmentConfig()) -> tuple[Observer, list[np.ndarray]]:
         """An observer of ``source`` and the silhouettes of some frames it sampled (for the
         stature, every :data:`STATURE_STRIDE`-th). One pass over the input, with a progress
         bar if ``progress``."""
         size, scale = processing_size(source.size, resize)
-        observer = cls(source, size, scale, None, timings)
+        observer = cls(source, size, scale, None, times)
         samples = observer._samples(progress)
         if source.kind == "silhouettes":
             return observer, [observer._silhouette(image) for image in samples]
@@ -145,17 +146,14 @@ class Observer:
 
     def _next(self, frames: Iterator[Frame]) -> Observed | None:
         """The next frame observed, timed; ``None`` at the end."""
-        clock = time.perf_counter
-        start = clock()
-        frame = next(frames, None)
-        if frame is None:
-            return None
-        image = self._resized(frame.image) if self.segmenter is not None else self._silhouette(frame.image)
-        segmented = clock()
-        self.timings["decode"] += segmented - start
-        if self.segmenter is not None:
-            mask, edges = self.segmenter(image)
-        else:
-            mask, edges, image = image, edge_map(image), cv2.cvtColor(image, cv2.COLOR_GRAY2BGR)
-        self.timings["segmentation"] += clock() - segmented
+        with self.times.timing("decode"):
+            frame = next(frames, None)
+            if frame is None:
+                return None
+            image = self._resized(frame.image) if self.segmenter is not None else self._silhouette(frame.image)
+        with self.times.timing("segmentation"):
+            if self.segmenter is not None:
+                mask, edges = self.segmenter(image)
+            else:
+                mask, edges, image = image, edge_map(image), cv2.cvtColor(image, cv2.COLOR_GRAY2BGR)
         return Observed(frame.index, frame.time_s, image, mask, edges)

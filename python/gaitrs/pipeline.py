@@ -19,9 +19,10 @@
    ``summary.json``
        the input, frames, fps, size, the body model fitted, each walking pass
        (:mod:`gaitrs.passes`: frames, motion, facing, statuses, angle ranges), frames per
-       status, warnings, the truncation if any, and seconds per stage (:data:`STAGES`;
-       decode and segmentation run beside tracking and writing, so the stages may add up to
-       more than ``total``).
+       status, warnings, the truncation if any, and seconds per stage (:data:`STAGES`):
+       ``seconds`` on the clock (decode and segmentation run beside tracking and writing, so
+       the stages may add up to more than ``total``) and ``cpu_seconds``, the CPU time of the
+       thread running each (:mod:`gaitrs._timing`; ``total`` the whole process's).
    ``overlay.mp4`` (``overlay.avi`` where mp4 cannot be written)
        every frame at the processing size with the model drawn over it (:mod:`gaitrs.overlay`).
    ``angles.png``
@@ -60,6 +61,7 @@ from gaitrs._native import BodyModel, Camera, Pose, TrackConfig, __version__
 from gaitrs._numbers import real
 from gaitrs._staging import staged_folder
 from gaitrs._threads import Sink, prefetch
+from gaitrs._timing import StageTimes
 from gaitrs.errors import InvalidInputError
 from gaitrs.frames import FrameSource, open_frames
 from gaitrs.mot import write_mot
@@ -168,21 +170,20 @@ class _Gate:
     """The observed frames as the tracker gets them: a frame whose silhouette cannot be a whole
     person (:func:`_empty_status`) goes in empty. Remembers each frame until its result comes
     back (:meth:`Tracker.track` reads a few frames ahead), and the seconds spent waiting for
-    frames, which are not the tracker's."""
+    frames, which are not the tracker's (``waiting``, a stage of its own)."""
 
     def __init__(self, observer: Observer, stature: float | None) -> None:
         self.observer, self.stature = observer, stature
         self.pending: deque[tuple[Observed, str | None]] = deque()
-        self.waiting = 0.0
+        self.waiting = StageTimes(("frames",))
 
     def __iter__(self) -> Iterator[tuple[np.ndarray, np.ndarray]]:
         empty = np.zeros(self.observer.size[::-1], np.uint8)
         frames = iter(prefetch(self.observer))
         with contextlib.closing(frames):
             while True:
-                start = time.perf_counter()
-                seen = next(frames, None)
-                self.waiting += time.perf_counter() - start
+                with self.waiting.timing("frames"):
+                    seen = next(frames, None)
                 if seen is None:
                     return
                 status = _empty_status(seen.mask, self.stature)
@@ -191,27 +192,26 @@ class _Gate:
 
 
 def _track(observer: Observer, stature: float | None, model: BodyModel | None, overlay: OverlayWriter,
-           options: TrackOptions, timings: dict[str, float]) -> tuple[list[FrameRecord], BodyModel | None]:
+           options: TrackOptions, times: StageTimes) -> tuple[list[FrameRecord], BodyModel | None]:
     """Track every frame with ``model`` (``None``: fitted by :meth:`Tracker.track` to the first
     frames), drawing each into ``overlay`` in a thread behind; the records and the model used."""
     camera = Camera(*observer.size)
     tracker = Tracker(model, camera, options.config)
     gate = _Gate(observer, stature)
     records: list[FrameRecord] = []
-    clock = time.perf_counter
 
     def draw(frame: tuple) -> None:
-        start = clock()
-        overlay.write(*frame)
-        timings["writing"] += clock() - start
+        with times.timing("writing"):
+            overlay.write(*frame)
 
     bar = tqdm(total=observer.source.expected, desc="tracking", unit="frame", leave=False, disable=not options.progress)
     results = tracker.track(gate)
     with bar, Sink(draw) as drawing, contextlib.closing(results):
         while True:
-            start, waited = clock(), gate.waiting
-            result = next(results, None)
-            timings["tracking"] += clock() - start - (gate.waiting - waited)
+            waited = gate.waiting.wall["frames"], gate.waiting.cpu["frames"]
+            with times.timing("tracking"):
+                result = next(results, None)
+            times.add("tracking", waited[0] - gate.waiting.wall["frames"], waited[1] - gate.waiting.cpu["frames"])
             if result is None:
                 break
             if stature is None and tracker.model is not None:
@@ -240,7 +240,7 @@ def _warnings(source: FrameSource, records: list[FrameRecord]) -> list[str]:
 
 def _summary(source: FrameSource, observer: Observer, options: TrackOptions, model: BodyModel | None,
              records: list[FrameRecord], passes: list[WalkingPass], warnings: list[str], files: dict[str, Path],
-             seconds: dict[str, float]) -> dict:
+             seconds: dict[str, float], cpu_seconds: dict[str, float]) -> dict:
     """``summary.json``'s content."""
     truncation = source.truncation
     return {
@@ -262,6 +262,7 @@ def _summary(source: FrameSource, observer: Observer, options: TrackOptions, mod
         "truncated": None if truncation is None else {"stopped_at": truncation.stopped_at, "expected": truncation.expected},
         "warnings": warnings,
         "seconds": {name: round(value, 4) for name, value in seconds.items()},
+        "cpu_seconds": {name: round(value, 4) for name, value in cpu_seconds.items()},
         "files": {role: path.name for role, path in files.items()},
     }
 
@@ -271,32 +272,32 @@ def track_video(path: str | os.PathLike[str], out_dir: str | os.PathLike[str],
     """Track the person in ``path`` and write every output into ``out_dir`` (see the module
     doc). Raises :class:`gaitrs.InvalidInputError` for input that cannot be tracked and
     :class:`gaitrs.OutputError` for outputs that cannot be written."""
-    began = time.perf_counter()
-    timings = dict.fromkeys(STAGES, 0.0)
+    began, cpu = time.perf_counter(), time.process_time()
+    times = StageTimes(STAGES)
     source = open_frames(path, options.kind, options.start, options.end, options.fps)
     out = Path(out_dir)
     with staged_folder(out, last=("summary.json",)) as stage:
-        sampling = time.perf_counter()
-        observer, samples = Observer.prepare(source, options.resize, timings, options.progress)
-        timings["background"] = time.perf_counter() - sampling
+        with times.timing("background", process=True):  # its LMedS runs in a pool of threads
+            observer, samples = Observer.prepare(source, options.resize, times, options.progress)
         stature = _stature(options, observer, samples)
         overlay = OverlayWriter(stage, observer.size, source.fps)
         try:
             given = BodyModel(stature) if options.stature is not None else None
-            records, model = _track(observer, stature, given, overlay, options, timings)
+            records, model = _track(observer, stature, given, overlay, options, times)
         finally:
-            overlay.close()
-        overlay.verify()
-        writing = time.perf_counter()
-        warnings = _warnings(source, records)
-        passes = find_passes(records, source.fps, model.stature / observer.scale) if model is not None else []
-        files = {"pose": stage / "pose.csv", "summary": stage / "summary.json", "overlay": overlay.path,
-                 "angles": stage / "angles.png", "mot": stage / "pose.mot"}
-        write_pose_csv(files["pose"], (record.row() for record in records))
-        write_mot(files["mot"], records, name=source.path.stem)
-        plot_angles(files["angles"], records, passes, source.fps, f"{source.path.name}: joint angles")
-        timings["writing"] += time.perf_counter() - writing
-        seconds = timings | {"total": time.perf_counter() - began}
-        summary = _summary(source, observer, options, model, records, passes, warnings, files, seconds)
+            with times.timing("writing"):
+                overlay.close()
+        with times.timing("writing"):
+            overlay.verify()
+            warnings = _warnings(source, records)
+            passes = find_passes(records, source.fps, model.stature / observer.scale) if model is not None else []
+            files = {"pose": stage / "pose.csv", "summary": stage / "summary.json", "overlay": overlay.path,
+                     "angles": stage / "angles.png", "mot": stage / "pose.mot"}
+            write_pose_csv(files["pose"], (record.row() for record in records))
+            write_mot(files["mot"], records, name=source.path.stem)
+            plot_angles(files["angles"], records, passes, source.fps, f"{source.path.name}: joint angles")
+        seconds = times.wall | {"total": time.perf_counter() - began}
+        cpu_seconds = times.cpu | {"total": time.process_time() - cpu}
+        summary = _summary(source, observer, options, model, records, passes, warnings, files, seconds, cpu_seconds)
         files["summary"].write_text(json.dumps(summary, indent=2, ensure_ascii=False) + "\n")
     return TrackResult(out, {role: out / p.name for role, p in files.items()}, records, passes, warnings, summary)

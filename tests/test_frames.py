@@ -60,6 +60,24 @@ def test_a_range_keeps_the_frames_own_indices(walk, start, end):
     np.testing.assert_array_equal(frames[0].image, whole[start].image)
 
 
+@pytest.mark.parametrize("start", [0, 2])
+def test_frames_at_some_positions_are_those_of_a_whole_pass(walk, tmp_path, start):
+    files, folder = walk
+    data = files.video.read_bytes()
+    cut = tmp_path / "cut.avi"
+    cut.write_bytes(data[: len(data) // 2])
+    for path in (files.video, folder, cut):
+        source = open_frames(path, start=start)
+        whole = list(source)
+        stopped = source.truncation
+        wanted = {0, 3, 4, FRAMES - 1 - start}
+        picked = list(source.frames_at(wanted))
+        assert [f.index for f in picked] == [f.index for p, f in enumerate(whole) if p in wanted]
+        for frame in picked:
+            np.testing.assert_array_equal(frame.image, whole[frame.index - start].image)
+        assert (source.truncation is None) == (stopped is None), path
+
+
 def test_silhouettes_are_recognized_and_read_as_masks(walk):
     files, _ = walk
     source = open_frames(files.masks)

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 import gaitrs
 from gaitrs import InvalidInputError, synth
-from gaitrs.background import background_from_frames, lmeds, sample_indices
+from gaitrs.background import background_from_frames, lmeds, sample_indices, sorting_network
 from gaitrs.blobs import fill_holes, select_walker
 from gaitrs.edges import edge_map
 from gaitrs.extraction import EXTRACTION_TABLE, extraction, extraction_image, unchanged_range
@@ -52,6 +52,17 @@ def test_lmeds_is_the_brute_force_least_median_of_squares(pixels):
         column = samples[:, pixel]
         objectives = np.array([median_of_squares(column, b) for b in candidates])
         assert median_of_squares(column, float(location[pixel])) == objectives.min()
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(1, 80), st.integers(0, 2**32 - 1), st.sampled_from([2, 4, 256]))
+def test_the_sorting_network_sorts_and_lmeds_of_uint8_is_that_of_a_sort_per_pixel(n, seed, levels):
+    samples = np.random.default_rng(seed).integers(0, levels, (n, 64), dtype=np.uint8)  # few levels: ties
+    ordered = samples.copy()
+    for i, j in sorting_network(n):
+        ordered[[i, j]] = np.sort(ordered[[i, j]], axis=0)
+    assert np.array_equal(ordered, np.sort(samples, axis=0))
+    assert np.array_equal(lmeds(samples), lmeds(samples.astype(np.int16)))  # the network, and a sort per pixel
 
 
 def test_lmeds_ignores_a_walker_in_fewer_than_half_the_samples():

@@ -36,7 +36,7 @@ from __future__ import annotations
 import math
 import os
 import re
-from collections.abc import Iterator
+from collections.abc import Collection, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -145,7 +145,18 @@ class FrameSource:
         self.truncation: Truncation | None = None
 
     def __iter__(self) -> Iterator[Frame]:
-        frames = self._folder() if self._files is not None else self._video()
+        return self._frames(self._folder() if self._files is not None else self._video())
+
+    def frames_at(self, positions: Collection[int]) -> Iterator[Frame]:
+        """One pass over the range yielding only the frames at ``positions`` (0 is the range's
+        first frame), in order. A video's other frames are decoded but not converted to images
+        (a third of the cost); a folder's are still read, so that the pass stops (and sets
+        :attr:`truncation`) where a whole pass would."""
+        if self._files is not None:
+            return (frame for position, frame in enumerate(self) if position in positions)
+        return self._frames(self._video(positions))
+
+    def _frames(self, frames: Iterator[tuple[int, np.ndarray]]) -> Iterator[Frame]:
         for index, image in frames:
             image = _as_silhouette(image) if self.kind == "silhouettes" else image
             yield Frame(index, index / self.fps, image)
@@ -176,7 +187,9 @@ class FrameSource:
                 return
             yield index, image
 
-    def _video(self) -> Iterator[tuple[int, np.ndarray]]:
+    def _video(self, positions: Collection[int] | None = None) -> Iterator[tuple[int, np.ndarray]]:
+        """The video's frames in the range, or only those at ``positions`` in it (the others
+        grabbed: decoded, not converted)."""
         self.truncation = None
         capture = video_capture(self.path)
         try:
@@ -184,10 +197,13 @@ class FrameSource:
             while index < self.start and capture.grab():
                 index += 1
             while (self.end is None or index < self.end) and index >= self.start:
-                ok, image = capture.read()
-                if not ok:
+                if positions is None or index - self.start in positions:
+                    ok, image = capture.read()
+                    if not ok:
+                        break
+                    yield index, image
+                elif not capture.grab():
                     break
-                yield index, image
                 index += 1
             if self._total is not None and index < (self._total if self.end is None else min(self.end, self._total)):
                 self.truncation = Truncation(self.path, index, self._total)

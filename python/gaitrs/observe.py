@@ -14,7 +14,6 @@ boundary as edges. The observer adds the seconds it spends to ``times``'s (a
 from __future__ import annotations
 
 import contextlib
-from concurrent.futures import ThreadPoolExecutor
 from collections.abc import Iterator
 from dataclasses import dataclass
 
@@ -22,13 +21,12 @@ import cv2
 import numpy as np
 from tqdm import tqdm
 
-from gaitrs.background import DEFAULT_SAMPLES, lmeds, sample_indices
+from gaitrs.background import DEFAULT_SAMPLES, sample_indices
 from gaitrs.edges import edge_map
 from gaitrs.errors import InvalidInputError
 from gaitrs.frames import Frame, FrameSource
 from gaitrs._timing import StageTimes
 from gaitrs.silhouette import SegmentConfig, Segmenter
-from gaitrs.threshold import automatic_threshold
 from gaitrs.tracking import silhouette_height
 
 __all__ = ["DEFAULT_RESIZE", "STATURE_STRIDE", "Observed", "Observer", "estimate_stature", "processing_size"]
@@ -42,21 +40,6 @@ quarter as much."""
 STATURE_STRIDE = 2
 """Every this many of the background's sampled frames is segmented to measure the stature
 (21 of 41: the median height hardly changes, and each costs a frame's segmentation)."""
-
-
-def _background(images: list[np.ndarray]) -> np.ndarray:
-    """:func:`gaitrs.background.background_from_frames`, its rows split over two threads
-    (numpy's sort releases the GIL: twice as fast on two cores, and the same result)."""
-    stack = np.stack(images)
-    halves = (slice(0, stack.shape[1] // 2), slice(stack.shape[1] // 2, stack.shape[1]))
-    with ThreadPoolExecutor(len(halves)) as pool:
-        return np.concatenate(list(pool.map(lambda rows: lmeds(stack[:, rows]), halves)), axis=0)
-
-
-def _segmenter(images: list[np.ndarray], config: SegmentConfig) -> Segmenter:
-    """:meth:`gaitrs.Segmenter.from_frames` with the background made by :func:`_background`."""
-    levels = np.clip(np.rint(_background(images)), 0, 255).astype(np.uint8)
-    return Segmenter(levels, automatic_threshold(images, levels, config.noise_multiple), config)
 
 
 @dataclass(frozen=True)
@@ -111,7 +94,7 @@ class Observer:
         samples = observer._samples(progress)
         if source.kind == "silhouettes":
             return observer, [observer._silhouette(image) for image in samples]
-        observer.segmenter = _segmenter(samples, config)
+        observer.segmenter = Segmenter.from_frames(samples, config)
         masks = [observer.segmenter(image)[0] for image in samples[::STATURE_STRIDE]]
         observer.segmenter.reset()
         return observer, masks
@@ -131,10 +114,9 @@ class Observer:
         wanted = set(sample_indices(count, DEFAULT_SAMPLES))
         images = []
         with tqdm(total=count, desc="background", unit="frame", leave=False, disable=not progress) as bar:
-            for position, frame in enumerate(self.source):
-                if position in wanted:
-                    images.append(self._resized(frame.image))
-                bar.update()
+            for frame in self.source.frames_at(wanted):
+                images.append(self._resized(frame.image))
+                bar.update(frame.index - self.source.start + 1 - bar.n)
         if not images:
             raise InvalidInputError(f"{self.source.path}: no frame decodes from frame {self.source.start} on")
         return images

@@ -19,7 +19,7 @@ import numpy as np
 from gaitrs._numbers import real
 from gaitrs.errors import InvalidInputError
 
-__all__ = ["Blob", "fill_holes", "select_walker"]
+__all__ = ["Blob", "fill_holes", "select_walker", "walker_in_box"]
 
 MIN_PIECE = 0.02
 """Pieces smaller than this fraction of the walker's main component are dropped."""
@@ -51,6 +51,16 @@ def _describe(value: object) -> str:
     return f"{value.dtype} {value.shape}" if isinstance(value, np.ndarray) else type(value).__name__
 
 
+def _components(binary: np.ndarray, connectivity: int) -> tuple[int, np.ndarray, np.ndarray, np.ndarray]:
+    """``cv2.connectedComponentsWithStats``, with 16-bit labels where as many as the image can
+    hold fit: OpenCV readies its statistics for every label the image could hold, and 16-bit
+    ones take half the time (60 against 120 µs for a walker's 180 × 90 box)."""
+    height, width = binary.shape
+    most = ((height + 1) // 2) * ((width + 1) // 2) if connectivity == 8 else (height * width + 1) // 2
+    ltype = cv2.CV_16U if most < np.iinfo(np.uint16).max else cv2.CV_32S
+    return cv2.connectedComponentsWithStats(binary, connectivity=connectivity, ltype=ltype)
+
+
 def select_walker(mask: np.ndarray, previous: tuple[float, float] | None = None) -> Blob | None:
     """The walker's blob in a binary mask (uint8 ``H × W``, nonzero = changed); ``None`` when
     empty. Raises :class:`gaitrs.InvalidInputError` for any other array."""
@@ -59,47 +69,89 @@ def select_walker(mask: np.ndarray, previous: tuple[float, float] | None = None)
         if len(previous) != 2:
             raise InvalidInputError(f"the walker's last position is (x, y); got {previous!r}")
         previous = (real(previous[0]), real(previous[1]))
-    left, top, width, height = cv2.boundingRect(mask)
-    if width == 0:
-        return None
-    crop = mask[top : top + height, left : left + width]
-    _, labels, stats, centroids = cv2.connectedComponentsWithStats(crop, connectivity=8)
-    areas, centroids = stats[1:, cv2.CC_STAT_AREA], centroids[1:] + (left, top)
-    main = int(np.argmax(areas))
+    box = cv2.boundingRect(mask)
+    return walker_in_box(mask, box, previous) if box[2] else None
+
+
+def walker_in_box(mask: np.ndarray, box: tuple[int, int, int, int], previous: tuple[float, float] | None) -> Blob:
+    """:func:`select_walker` of ``mask`` (checked) whose nonzero pixels' bounding box, not
+    empty, is ``box`` (``cv2.boundingRect``); only that box is looked at. A frame has a few
+    components, chosen among in plain Python (numpy's overhead per call exceeds the work),
+    the same sums in the same order."""
+    left, top, width, height = box
+    _, labels, stats, centroids = _components(mask[top : top + height, left : left + width], 8)
+    areas = stats[1:, cv2.CC_STAT_AREA].tolist()
+    xs, ys = (centroids[1:, 0] + left).tolist(), (centroids[1:, 1] + top).tolist()
+    main = areas.index(max(areas))
     if previous is not None:
-        rivals = np.flatnonzero(areas >= RIVAL * areas[main])
-        main = int(rivals[np.argmin(np.hypot(*(centroids[rivals] - previous).T))])
-    first = left + stats[1 + main, cv2.CC_STAT_LEFT]
-    last = first + stats[1 + main, cv2.CC_STAT_WIDTH]
-    reach = PIECE_REACH * stats[1 + main, cv2.CC_STAT_HEIGHT]
-    high = top + stats[1 + main, cv2.CC_STAT_TOP] - reach
-    low = top + stats[1 + main, cv2.CC_STAT_TOP] + stats[1 + main, cv2.CC_STAT_HEIGHT] + reach
-    keep = (areas >= MIN_PIECE * areas[main]) & (areas < areas[main])
-    keep &= (centroids[:, 0] >= first) & (centroids[:, 0] < last) & (centroids[:, 1] >= high) & (centroids[:, 1] < low)
-    keep[main] = True
-    chosen = np.flatnonzero(keep)
+        rivals = [i for i, area in enumerate(areas) if area >= RIVAL * areas[main]]
+        if len(rivals) > 1:
+            near = np.hypot(np.array(xs)[rivals] - previous[0], np.array(ys)[rivals] - previous[1])
+            main = rivals[int(np.argmin(near))]
+    x, y, w, h = stats[1 + main, :4].tolist()
+    first, last = left + x, left + x + w
+    high, low = top + y - PIECE_REACH * h, top + y + h + PIECE_REACH * h
+    chosen = [i for i, area in enumerate(areas) if i == main or (
+        MIN_PIECE * areas[main] <= area < areas[main] and first <= xs[i] < last and high <= ys[i] < low)]
     walker = np.zeros(mask.shape, np.uint8)
-    walker[top : top + height, left : left + width][np.isin(labels, chosen + 1)] = 255
-    weights = areas[chosen]
-    centroid = tuple(float(c) for c in (centroids[chosen] * weights[:, None]).sum(axis=0) / weights.sum())
-    return Blob(walker, cv2.boundingRect(walker), centroid)
+    walker[top : top + height, left : left + width] = _painted(labels, np.array(chosen) + 1)
+    centroid = _weighted_mean([(xs[i], ys[i]) for i in chosen], [areas[i] for i in chosen])
+    return Blob(walker, _union(stats[np.array(chosen) + 1], left, top), centroid)
 
 
-def fill_holes(mask: np.ndarray, max_area: float) -> np.ndarray:
+def _weighted_mean(points: list[tuple[float, float]], weights: list[int]) -> tuple[float, float]:
+    """The mean of ``points`` weighted, summed in order (as numpy sums an array's rows)."""
+    sum_x = sum_y = 0.0
+    for (x, y), weight in zip(points, weights):
+        sum_x, sum_y = sum_x + x * weight, sum_y + y * weight
+    total = sum(weights)
+    return sum_x / total, sum_y / total
+
+
+def _painted(labels: np.ndarray, chosen: np.ndarray) -> np.ndarray:
+    """255 where ``labels`` is one of ``chosen``, else 0 (uint8): a comparison for one label
+    (most frames), a table look-up for more."""
+    if len(chosen) == 1 and labels.size > 4:  # (OpenCV takes a 1 × 1 array for a scalar)
+        return cv2.compare(labels, int(chosen[0]), cv2.CMP_EQ)
+    painted = np.zeros(int(labels.max()) + 1, np.uint8)
+    painted[chosen] = 255
+    return painted.take(labels)
+
+
+def _union(stats: np.ndarray, left: int, top: int) -> tuple[int, int, int, int]:
+    """The bounding box ``(x, y, width, height)`` of components with these statistics, in a
+    crop at ``(left, top)``."""
+    x0, y0 = stats[:, cv2.CC_STAT_LEFT].min(), stats[:, cv2.CC_STAT_TOP].min()
+    x1 = (stats[:, cv2.CC_STAT_LEFT] + stats[:, cv2.CC_STAT_WIDTH]).max()
+    y1 = (stats[:, cv2.CC_STAT_TOP] + stats[:, cv2.CC_STAT_HEIGHT]).max()
+    return int(left + x0), int(top + y0), int(x1 - x0), int(y1 - y0)
+
+
+def fill_holes(mask: np.ndarray, max_area: float, box: tuple[int, int, int, int] | None = None) -> np.ndarray:
     """``mask`` (uint8 ``H × W``, 255 on the blob) with every enclosed background region of at
-    most ``max_area`` pixels filled (8-connected blob, so 4-connected holes). Raises
-    :class:`gaitrs.InvalidInputError` for any other array."""
+    most ``max_area`` pixels filled (8-connected blob, so 4-connected holes). ``box``, when
+    given, is the blob's bounding box (``cv2.boundingRect``), found here otherwise. Raises
+    :class:`gaitrs.InvalidInputError` for any other array.
+
+    The background 4-connected to the box's surroundings is flooded away; what is left is the
+    holes, all filled at once when together they are small enough, else each by its area."""
     _check_mask(mask)
     max_area = real(max_area)
-    x, y, w, h = cv2.boundingRect(mask)
+    x, y, w, h = cv2.boundingRect(mask) if box is None else box
     if w == 0:
         return mask
-    crop = np.pad(mask[y : y + h, x : x + w] == 0, 1, constant_values=True).astype(np.uint8)
-    count, labels, stats, _ = cv2.connectedComponentsWithStats(crop, connectivity=4)
-    outside = labels[0, 0]
-    holes = [i for i in range(1, count) if i != outside and stats[i, cv2.CC_STAT_AREA] <= max_area]
-    if not holes:
+    empty = cv2.threshold(mask[y : y + h, x : x + w], 0, 255, cv2.THRESH_BINARY_INV)[1]  # 255 where 0
+    background = cv2.copyMakeBorder(empty, 1, 1, 1, 1, cv2.BORDER_CONSTANT, value=255)
+    cv2.floodFill(background, None, (0, 0), 0, flags=4)
+    holes = background[1:-1, 1:-1]
+    area = cv2.countNonZero(holes)
+    if area == 0:
         return mask
+    if not area <= max_area:  # (NaN: none is small)
+        _, labels, stats, _ = _components(holes, 4)
+        small = np.flatnonzero(stats[1:, cv2.CC_STAT_AREA] <= max_area) + 1
+        holes = _painted(labels, small) if small.size else np.zeros_like(holes)
     filled = mask.copy()
-    filled[y : y + h, x : x + w][np.isin(labels[1:-1, 1:-1], holes)] = 255
+    region = filled[y : y + h, x : x + w]
+    np.bitwise_or(region, holes, out=region)
     return filled

@@ -28,7 +28,8 @@ def _describe(value: object) -> str:
     return f"{value.dtype} {value.shape}" if isinstance(value, np.ndarray) else type(value).__name__
 
 
-def edge_map(mask: np.ndarray, image: np.ndarray | None = None, threshold: float = EDGE_THRESHOLD) -> np.ndarray:
+def edge_map(mask: np.ndarray, image: np.ndarray | None = None, threshold: float = EDGE_THRESHOLD,
+             box: tuple[int, int, int, int] | None = None) -> np.ndarray:
     """The edges of the walker: uint8 ``H × W``, 255 on an edge pixel.
 
     Args:
@@ -36,6 +37,7 @@ def edge_map(mask: np.ndarray, image: np.ndarray | None = None, threshold: float
         image: the frame (uint8 ``H × W`` grey or ``H × W × 3`` BGR); ``None`` (ready-made
             silhouettes) gives the silhouette's boundary alone.
         threshold: the Sobel gradient that counts as edge, a number ≥ 0.
+        box: the silhouette's bounding box (``cv2.boundingRect(mask)``), found here if ``None``.
 
     Raises:
         InvalidInputError: a mask or image of another type, dtype, shape or channel count, or
@@ -51,13 +53,14 @@ def edge_map(mask: np.ndarray, image: np.ndarray | None = None, threshold: float
     threshold = real(threshold)
     if not threshold >= 0:  # also refuses NaN
         raise InvalidInputError(f"the edge threshold must be a number >= 0; got {threshold}")
-    edges = np.zeros_like(mask)
-    x, y, w, h = cv2.boundingRect(mask)
+    edges = np.zeros(mask.shape, np.uint8)  # C order, as the crops OpenCV writes into need
+    x, y, w, h = cv2.boundingRect(mask) if box is None else box
     if w == 0:
         return edges
     x0, y0, x1, y1 = max(x - 1, 0), max(y - 1, 0), min(x + w + 1, mask.shape[1]), min(y + h + 1, mask.shape[0])
-    inside = np.where(mask[y0:y1, x0:x1] > 0, 255, 0).astype(np.uint8)
-    crop = cv2.subtract(inside, cv2.erode(inside, _CROSS))
+    inside = cv2.threshold(mask[y0:y1, x0:x1], 0, 255, cv2.THRESH_BINARY)[1]  # 255 where > 0
+    crop = edges[y0:y1, x0:x1]
+    cv2.subtract(inside, cv2.erode(inside, _CROSS), dst=crop)
     if image is not None:
         grey = image[y0:y1, x0:x1]
         grey = cv2.cvtColor(grey, cv2.COLOR_BGR2GRAY) if grey.ndim == 3 else grey
@@ -66,6 +69,8 @@ def edge_map(mask: np.ndarray, image: np.ndarray | None = None, threshold: float
             cv2.convertScaleAbs(cv2.Sobel(masked, cv2.CV_16S, 1, 0)),
             cv2.convertScaleAbs(cv2.Sobel(masked, cv2.CV_16S, 0, 1)),
         )
-        crop = cv2.bitwise_or(crop, np.where(gradient > threshold, 255, 0).astype(np.uint8))
-    edges[y0:y1, x0:x1] = crop
+        # gradient > threshold: OpenCV compares 8-bit pixels with the threshold's floor, the same
+        # for whole-number pixels; past 255 nothing counts, as the floor must stay in range
+        steps = cv2.threshold(gradient, min(threshold, 255.0), 255, cv2.THRESH_BINARY)[1]
+        cv2.bitwise_or(crop, steps, dst=crop)
     return edges

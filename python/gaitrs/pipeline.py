@@ -54,6 +54,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
+import cv2
 import numpy as np
 from tqdm import tqdm
 
@@ -147,19 +148,21 @@ def _stature(options: TrackOptions, observer: Observer, samples: list[np.ndarray
     return stature
 
 
-def _empty_status(mask: np.ndarray, stature: float | None) -> str | None:
-    """Why the frame has no person (``no person``, ``too small``), ``None`` if it may have one."""
-    rows = np.flatnonzero(mask.any(axis=1))
-    if rows.size == 0:
+def _empty_status(box: tuple[int, int, int, int], stature: float | None) -> str | None:
+    """Why the frame whose silhouette has this bounding box has no person (``no person``,
+    ``too small``), ``None`` if it may have one."""
+    if box[2] == 0:
         return "no person"
-    if stature is not None and rows[-1] - rows[0] + 1 < stature / 2:
+    if stature is not None and box[3] < stature / 2:
         return "too small"
     return None
 
 
-def _touches_border(mask: np.ndarray) -> bool:
-    """Whether the silhouette reaches the image's border (the person partly out of view)."""
-    return bool(mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any())
+def _touches_border(box: tuple[int, int, int, int], shape: tuple[int, ...]) -> bool:
+    """Whether a silhouette with this bounding box reaches the border of an image of ``shape``
+    (the person partly out of view)."""
+    x, y, w, h = box
+    return w > 0 and (x == 0 or y == 0 or x + w == shape[1] or y + h == shape[0])
 
 
 def _in_input_pixels(pose: Pose | None, scale: float) -> Pose | None:
@@ -174,20 +177,27 @@ class _Gate:
 
     def __init__(self, observer: Observer, stature: float | None) -> None:
         self.observer, self.stature = observer, stature
-        self.pending: deque[tuple[Observed, str | None]] = deque()
+        self.pending: deque[tuple[Observed, str | None, bool]] = deque()
         self.waiting = StageTimes(("frames",))
+
+    def _judged(self) -> Iterator[tuple[Observed, str | None, bool]]:
+        """Each frame observed, why it is empty (or ``None``) and whether it is partly out of
+        view: in the thread that observes it."""
+        for seen in self.observer:
+            box = cv2.boundingRect(seen.mask)
+            yield seen, _empty_status(box, self.stature), _touches_border(box, seen.mask.shape)
 
     def __iter__(self) -> Iterator[tuple[np.ndarray, np.ndarray]]:
         empty = np.zeros(self.observer.size[::-1], np.uint8)
-        frames = iter(prefetch(self.observer))
+        frames = iter(prefetch(self._judged()))
         with contextlib.closing(frames):
             while True:
                 with self.waiting.timing("frames"):
-                    seen = next(frames, None)
-                if seen is None:
+                    judged = next(frames, None)
+                if judged is None:
                     return
-                status = _empty_status(seen.mask, self.stature)
-                self.pending.append((seen, status))
+                self.pending.append(judged)
+                seen, status, _ = judged
                 yield (seen.mask, seen.edges) if status is None else (empty, empty)
 
 
@@ -217,11 +227,10 @@ def _track(observer: Observer, stature: float | None, model: BodyModel | None, o
             if stature is None and tracker.model is not None:
                 stature = tracker.model.stature
                 _check_stature(stature, observer.scale)
-            seen, status = gate.pending.popleft()
+            seen, status, partial = gate.pending.popleft()
             pose = result.pose
             record = FrameRecord(seen.index, seen.time_s, _in_input_pixels(pose, observer.scale), result.score,
-                                 status or result.status, tracker.direction if pose is not None else None,
-                                 _touches_border(seen.mask))
+                                 status or result.status, tracker.direction if pose is not None else None, partial)
             drawing.put((seen.image, record, pose, tracker.model, camera))
             records.append(record)
             bar.update()

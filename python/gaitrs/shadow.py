@@ -51,8 +51,10 @@ class ShadowTest:
         """Whether each pixel's chromaticity (each channel's share of the sum, of levels plus
         one) is within ``chroma`` of the background's: ``N × 3`` uint8 pixels, bool ``N``."""
         a, b = image.astype(np.float32) + 1.0, background.astype(np.float32) + 1.0
-        shift = np.abs(a / a.sum(axis=-1, keepdims=True) - b / b.sum(axis=-1, keepdims=True))
-        return shift.max(axis=-1) <= self.chroma
+        a /= (a[:, 0] + a[:, 1] + a[:, 2])[:, None]  # sums of whole numbers: exact in any order
+        b /= (b[:, 0] + b[:, 1] + b[:, 2])[:, None]
+        shift = np.abs(a - b, out=a)
+        return np.maximum(np.maximum(shift[:, 0], shift[:, 1]), shift[:, 2]) <= self.chroma
 
     def __call__(self, image: np.ndarray, background: np.ndarray) -> np.ndarray:
         """Which pixels look like shadow on the background: bool ``H × W`` (uint8 BGR

@@ -34,7 +34,7 @@ import cv2
 import numpy as np
 
 from gaitrs.background import DEFAULT_SAMPLES, background_from_frames, sample_frames
-from gaitrs.blobs import Blob, fill_holes, select_walker
+from gaitrs.blobs import Blob, fill_holes, select_walker, walker_in_box
 from gaitrs.edges import EDGE_THRESHOLD, edge_map
 from gaitrs._numbers import real
 from gaitrs.errors import InvalidInputError
@@ -119,6 +119,7 @@ class Segmenter:
         low, high = unchanged_range(threshold)
         self._low, self._high = low[self.background], high[self.background]
         self._open, self._close = _kernel(config.open_size), _kernel(config.close_size)
+        self._dilation = _kernel(config.open_size + config.close_size - 1)
         self._shadow_bounds = {test: test.ratio_bounds(self.background) for test in (config.shadow, config.faint_shadow) if test is not None}
         self._previous: tuple[float, float] | None = None
 
@@ -147,7 +148,11 @@ class Segmenter:
         return cv2.bitwise_not(cv2.inRange(frame, self._low, self._high))
 
     def clean(self, changed: np.ndarray) -> np.ndarray:
-        """Step 2: opening then closing."""
+        """Step 2: opening then closing (erode, dilate, dilate, erode: for odd kernels the two
+        dilations by squares as one by the square of their summed reach, the same pixels at a
+        quarter less)."""
+        if self._open is not None and self._close is not None and len(self._open) % 2 and len(self._close) % 2:
+            return cv2.erode(cv2.dilate(cv2.erode(changed, self._open), self._dilation), self._close)
         if self._open is not None:
             changed = cv2.morphologyEx(changed, cv2.MORPH_OPEN, self._open)
         if self._close is not None:
@@ -163,47 +168,62 @@ class Segmenter:
         return blob
 
     def _shadow(self, test: ShadowTest, frame: np.ndarray, blob: Blob, rows: slice, cols: slice) -> tuple[np.ndarray, np.ndarray]:
-        """Rows and columns of the blob's pixels in ``[rows, cols]`` that ``test`` calls shadow."""
+        """Rows and columns, from ``(rows.start, cols.start)``, of the blob's pixels in
+        ``[rows, cols]`` that ``test`` calls shadow."""
         low, high = self._shadow_bounds[test]
         darker = cv2.bitwise_and(cv2.inRange(frame[rows, cols], low[rows, cols], high[rows, cols]), blob.mask[rows, cols])
-        ys, xs = np.nonzero(darker)
-        ys, xs = ys + rows.start, xs + cols.start
-        same = test.same_chromaticity(frame[ys, xs], self.background[ys, xs])
+        points = cv2.findNonZero(darker)  # as np.nonzero, in a tenth of the time
+        if points is None:
+            return np.empty(0, np.intp), np.empty(0, np.intp)
+        points = points.reshape(-1, 2)  # (x, y) rows
+        ys, xs = points[:, 1], points[:, 0]
+        same = test.same_chromaticity(frame[rows, cols][ys, xs], self.background[rows, cols][ys, xs])
         return ys[same], xs[same]
 
     def suppress_shadows(self, frame: np.ndarray, blob: Blob) -> Blob | None:
         """Step 4: the blob without its shadow pixels (the ``shadow`` test in the lowest
         ``shadow_band`` of its height, the ``faint_shadow`` test anywhere), opened again and
-        selected anew; ``None`` if nothing is left."""
+        selected anew; ``None`` if nothing is left. Only the blob's box is looked at."""
         x, y, w, h = blob.box
         cols = slice(x, x + w)
         found = []
         if self.config.faint_shadow is not None:
-            found.append(self._shadow(self.config.faint_shadow, frame, blob, slice(y, y + h), cols))
-        top = y + int(round((1 - self.config.shadow_band) * h))
-        if self.config.shadow is not None and top < y + h:
-            found.append(self._shadow(self.config.shadow, frame, blob, slice(top, y + h), cols))
-        if not any(ys.size for ys, _ in found):
+            found.append((0, self._shadow(self.config.faint_shadow, frame, blob, slice(y, y + h), cols)))
+        top = int(round((1 - self.config.shadow_band) * h))
+        if self.config.shadow is not None and top < h:
+            found.append((top, self._shadow(self.config.shadow, frame, blob, slice(y + top, y + h), cols)))
+        if not any(ys.size for _, (ys, _) in found):
             return blob
-        mask = blob.mask.copy()
-        for ys, xs in found:
-            mask[ys, xs] = 0
+        crop = blob.mask[y : y + h, cols].copy()
+        for offset, (ys, xs) in found:
+            crop[ys + offset, xs] = 0
         if self._open is not None:
-            mask[y : y + h, cols] = cv2.morphologyEx(mask[y : y + h, cols], cv2.MORPH_OPEN, self._open)
-        return select_walker(mask, blob.centroid)
+            crop = cv2.morphologyEx(crop, cv2.MORPH_OPEN, self._open)
+        left, upper, width, height = cv2.boundingRect(crop)
+        if width == 0:
+            return None
+        full = np.zeros(blob.mask.shape, np.uint8)
+        full[y : y + h, cols] = crop
+        return walker_in_box(full, (x + left, y + upper, width, height), blob.centroid)
 
     def fill(self, blob: Blob) -> np.ndarray:
         """Step 5: the blob's mask with its holes up to ``max_hole`` of its area filled."""
-        return fill_holes(blob.mask, self.config.max_hole * float(np.count_nonzero(blob.mask)))
+        x, y, w, h = blob.box
+        area = cv2.countNonZero(blob.mask[y : y + h, x : x + w])
+        return fill_holes(blob.mask, self.config.max_hole * float(area), blob.box)
 
     def silhouette(self, frame: np.ndarray) -> np.ndarray:
         """Steps 1–5: the walker's mask, uint8 ``H × W``, 255 on the walker (all 0 if none)."""
+        return self._silhouette(frame)[0]
+
+    def _silhouette(self, frame: np.ndarray) -> tuple[np.ndarray, tuple[int, int, int, int]]:
+        """:meth:`silhouette` and its bounding box (filling holes keeps the blob's)."""
         blob = self.select(self.clean(self.changed(frame)))
         if blob is not None:
             blob = self.suppress_shadows(frame, blob)
-        return self.fill(blob) if blob is not None else np.zeros(frame.shape[:2], np.uint8)
+        return (self.fill(blob), blob.box) if blob is not None else (np.zeros(frame.shape[:2], np.uint8), (0, 0, 0, 0))
 
     def __call__(self, frame: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """``(mask, edges)`` of one BGR uint8 frame."""
-        mask = self.silhouette(frame)
-        return mask, edge_map(mask, frame, self.config.edge_threshold)
+        mask, box = self._silhouette(frame)
+        return mask, edge_map(mask, frame, self.config.edge_threshold, box)

@@ -1,0 +1,119 @@
+"""The fast segmentation steps against the plain ones they replaced, kept here as references
+(the first implementations, whole-frame numpy): the same pixels, boxes and centroids, exactly."""
+
+import cv2
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from gaitrs.blobs import MIN_PIECE, PIECE_REACH, RIVAL, fill_holes, select_walker
+from gaitrs.edges import edge_map
+from gaitrs.silhouette import SegmentConfig, Segmenter
+
+
+def reference_select_walker(mask, previous=None):
+    left, top, width, height = cv2.boundingRect(mask)
+    if width == 0:
+        return None
+    crop = mask[top : top + height, left : left + width]
+    _, labels, stats, centroids = cv2.connectedComponentsWithStats(crop, connectivity=8)
+    areas, centroids = stats[1:, cv2.CC_STAT_AREA], centroids[1:] + (left, top)
+    main = int(np.argmax(areas))
+    if previous is not None:
+        rivals = np.flatnonzero(areas >= RIVAL * areas[main])
+        main = int(rivals[np.argmin(np.hypot(*(centroids[rivals] - previous).T))])
+    first = left + stats[1 + main, cv2.CC_STAT_LEFT]
+    last = first + stats[1 + main, cv2.CC_STAT_WIDTH]
+    reach = PIECE_REACH * stats[1 + main, cv2.CC_STAT_HEIGHT]
+    high = top + stats[1 + main, cv2.CC_STAT_TOP] - reach
+    low = top + stats[1 + main, cv2.CC_STAT_TOP] + stats[1 + main, cv2.CC_STAT_HEIGHT] + reach
+    keep = (areas >= MIN_PIECE * areas[main]) & (areas < areas[main])
+    keep &= (centroids[:, 0] >= first) & (centroids[:, 0] < last) & (centroids[:, 1] >= high) & (centroids[:, 1] < low)
+    keep[main] = True
+    chosen = np.flatnonzero(keep)
+    walker = np.zeros(mask.shape, np.uint8)
+    walker[top : top + height, left : left + width][np.isin(labels, chosen + 1)] = 255
+    weights = areas[chosen]
+    centroid = tuple(float(c) for c in (centroids[chosen] * weights[:, None]).sum(axis=0) / weights.sum())
+    return walker, cv2.boundingRect(walker), centroid
+
+
+def reference_fill_holes(mask, max_area):
+    x, y, w, h = cv2.boundingRect(mask)
+    if w == 0:
+        return mask
+    crop = np.pad(mask[y : y + h, x : x + w] == 0, 1, constant_values=True).astype(np.uint8)
+    count, labels, stats, _ = cv2.connectedComponentsWithStats(crop, connectivity=4)
+    outside = labels[0, 0]
+    holes = [i for i in range(1, count) if i != outside and stats[i, cv2.CC_STAT_AREA] <= max_area]
+    if not holes:
+        return mask
+    filled = mask.copy()
+    filled[y : y + h, x : x + w][np.isin(labels[1:-1, 1:-1], holes)] = 255
+    return filled
+
+
+def reference_edge_map(mask, image, threshold):
+    cross = cv2.getStructuringElement(cv2.MORPH_CROSS, (3, 3))
+    edges = np.zeros_like(mask)
+    x, y, w, h = cv2.boundingRect(mask)
+    if w == 0:
+        return edges
+    x0, y0, x1, y1 = max(x - 1, 0), max(y - 1, 0), min(x + w + 1, mask.shape[1]), min(y + h + 1, mask.shape[0])
+    inside = np.where(mask[y0:y1, x0:x1] > 0, 255, 0).astype(np.uint8)
+    crop = cv2.subtract(inside, cv2.erode(inside, cross))
+    grey = cv2.cvtColor(image[y0:y1, x0:x1], cv2.COLOR_BGR2GRAY)
+    masked = cv2.bitwise_and(grey, inside)
+    gradient = cv2.add(cv2.convertScaleAbs(cv2.Sobel(masked, cv2.CV_16S, 1, 0)),
+                       cv2.convertScaleAbs(cv2.Sobel(masked, cv2.CV_16S, 0, 1)))
+    edges[y0:y1, x0:x1] = cv2.bitwise_or(crop, np.where(gradient > threshold, 255, 0).astype(np.uint8))
+    return edges
+
+
+@st.composite
+def masks(draw):
+    """Binary masks of blobs, specks and holes, up to 64 × 64."""
+    rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
+    height, width = draw(st.integers(1, 64)), draw(st.integers(1, 64))
+    mask = np.zeros((height, width), np.uint8)
+    for _ in range(draw(st.integers(0, 6))):
+        x, y = rng.integers(0, width), rng.integers(0, height)
+        mask[y : y + rng.integers(1, 30), x : x + rng.integers(1, 20)] = 255
+    mask[rng.random(mask.shape) < draw(st.sampled_from([0.0, 0.02, 0.3]))] ^= 255
+    return mask
+
+
+@settings(max_examples=400, deadline=None)
+@given(masks(), st.one_of(st.none(), st.tuples(st.floats(-10, 80), st.floats(-10, 80))))
+def test_select_walker_is_the_reference(mask, previous):
+    blob, expected = select_walker(mask, previous), reference_select_walker(mask, previous)
+    assert (blob is None) == (expected is None)
+    if blob is not None:
+        np.testing.assert_array_equal(blob.mask, expected[0])
+        assert blob.box == expected[1] and blob.centroid == expected[2]
+
+
+@settings(max_examples=400, deadline=None)
+@given(masks(), st.sampled_from([0.0, 1.0, 4.0, 30.0, 1e9, float("nan")]))
+def test_fill_holes_is_the_reference(mask, max_area):
+    np.testing.assert_array_equal(fill_holes(mask, max_area), reference_fill_holes(mask, max_area))
+
+
+@settings(max_examples=300, deadline=None)
+@given(masks(), st.integers(0, 2**32 - 1), st.sampled_from([0, 12.5, 48, 254.5, 255, 1e12]))
+def test_edge_map_is_the_reference(mask, seed, threshold):
+    image = np.random.default_rng(seed).integers(0, 256, (*mask.shape, 3), dtype=np.uint8)
+    image = cv2.GaussianBlur(image, (3, 3), 0)
+    np.testing.assert_array_equal(edge_map(mask, image, threshold), reference_edge_map(mask, image, threshold))
+
+
+@settings(max_examples=200, deadline=None)
+@given(masks(), st.integers(0, 5), st.integers(0, 5))
+def test_the_cleaning_is_an_opening_then_a_closing(mask, open_size, close_size):
+    segmenter = Segmenter(np.zeros((*mask.shape, 3), np.uint8), 0.01, SegmentConfig(open_size=open_size, close_size=close_size))
+    expected = mask
+    if open_size > 1:
+        expected = cv2.morphologyEx(expected, cv2.MORPH_OPEN, np.ones((open_size, open_size), np.uint8))
+    if close_size > 1:
+        expected = cv2.morphologyEx(expected, cv2.MORPH_CLOSE, np.ones((close_size, close_size), np.uint8))
+    np.testing.assert_array_equal(segmenter.clean(mask), expected)

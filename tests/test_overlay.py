@@ -1,0 +1,51 @@
+"""The overlay's drawing against the plain numpy one it replaced (kept here as the reference)."""
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import gaitrs
+from gaitrs.overlay import _PALETTES, draw_outline
+
+
+def reference_draw_outline(image, labels, facing):
+    rows, cols = np.flatnonzero(labels.any(axis=1)), np.flatnonzero(labels.any(axis=0))
+    if rows.size == 0:
+        return
+    y, h, x, w = rows[0], rows[-1] - rows[0] + 1, cols[0], cols[-1] - cols[0] + 1
+    box = labels[max(y - 1, 0) : y + h + 1, max(x - 1, 0) : x + w + 1]
+    edge = np.zeros(box.shape, bool)
+    edge[:-1] |= box[:-1] != box[1:]
+    edge[1:] |= box[1:] != box[:-1]
+    edge[:, :-1] |= box[:, :-1] != box[:, 1:]
+    edge[:, 1:] |= box[:, 1:] != box[:, :-1]
+    edge &= box > 0
+    region = image[max(y - 1, 0) : y + h + 1, max(x - 1, 0) : x + w + 1]
+    region[edge] = _PALETTES[facing][box[edge]]
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.integers(1, 40), st.integers(1, 40), st.sampled_from([1, -1]))
+def test_the_outline_is_the_reference(seed, height, width, facing):
+    rng = np.random.default_rng(seed)
+    labels = np.zeros((height, width), np.uint8)
+    for _ in range(rng.integers(0, 5)):
+        y, x = rng.integers(0, height), rng.integers(0, width)
+        labels[y : y + rng.integers(1, 20), x : x + rng.integers(1, 20)] = rng.integers(1, len(gaitrs.PART_NAMES) + 1)
+    image = rng.integers(0, 256, (height, width, 3), dtype=np.uint8)
+    expected = image.copy()
+    reference_draw_outline(expected, labels, facing)
+    draw_outline(image, labels, facing)
+    np.testing.assert_array_equal(image, expected)
+
+
+def test_a_rendered_walker_is_outlined_as_by_the_reference():
+    model, camera = gaitrs.BodyModel(180), gaitrs.Camera(384, 288)
+    for facing in (1, -1):
+        labels = gaitrs.render(model, gaitrs.Pose(x=190, y=140, hip_r=25, knee_l=40, elbow_r=30), camera, facing)[1]
+        image = np.full((288, 384, 3), 90, np.uint8)
+        expected = image.copy()
+        reference_draw_outline(expected, labels, facing)
+        draw_outline(image, labels, facing)
+        np.testing.assert_array_equal(image, expected)
+        assert (image != 90).any()

@@ -212,11 +212,15 @@ class FrameSource:
 
 
 def video_capture(path: Path) -> cv2.VideoCapture:
-    """A capture of ``path`` by FFmpeg, where this OpenCV has it. OpenCV's other backends, tried
-    in turn when FFmpeg cannot open a file, print their own complaints about a damaged one to
-    stderr (raw bytes of it among them), which no log level silences."""
+    """A capture of ``path`` by FFmpeg, where this OpenCV has it, decoding in one thread. OpenCV's
+    other backends, tried in turn when FFmpeg cannot open a file, print their own complaints
+    about a damaged one to stderr (raw bytes of it among them), which no log level silences.
+
+    **Decision:** one decoding thread, not FFmpeg's one per core: the pipeline decodes in a
+    thread of its own beside the tracker, and FFmpeg's threads only add CPU time (0.17 against
+    0.14 ms a frame for 384×288 mp4v, 2.0 against 1.6 ms for 720p H.264; the same pixels)."""
     if cv2.videoio_registry.hasBackend(cv2.CAP_FFMPEG):
-        return cv2.VideoCapture(str(path), cv2.CAP_FFMPEG)
+        return cv2.VideoCapture(str(path), cv2.CAP_FFMPEG, [cv2.CAP_PROP_N_THREADS, 1])
     return cv2.VideoCapture(str(path))
 
 

@@ -107,13 +107,29 @@ def lmeds(samples: np.ndarray) -> np.ndarray:
         raise InvalidInputError(f"lmeds samples must be integers or floats; got {samples.dtype}")
     if not exact and not np.all(np.abs(samples) <= _FLOAT32_MAX):
         raise InvalidInputError("lmeds samples must be finite numbers within float32's range")
+    if samples.dtype == np.uint8 and samples.shape[0] < _NETWORK_LIMIT:
+        return _lmeds_uint8(list(samples))
     columns = samples.reshape(samples.shape[0], -1)
     out = np.empty(columns.shape[1], np.float32)
-    fast = samples.dtype == np.uint8 and samples.shape[0] < _NETWORK_LIMIT
     for begin in range(0, columns.shape[1], _CHUNK):
-        chunk = columns[:, begin : begin + _CHUNK]
-        out[begin : begin + _CHUNK] = _lmeds_columns(chunk.copy()) if fast else _lmeds_rows(chunk.T)
+        out[begin : begin + _CHUNK] = _lmeds_rows(columns[:, begin : begin + _CHUNK].T)
     return out.reshape(samples.shape[1:])
+
+
+def _lmeds_uint8(images: Sequence[np.ndarray]) -> np.ndarray:
+    """:func:`lmeds` of uint8 samples of one shape, fewer than :data:`_NETWORK_LIMIT`, given
+    one array each: each chunk of pixel-channels gathered from them into one buffer, sorted
+    there by :func:`_lmeds_columns` (the samples are never stacked: a third of the memory)."""
+    pixels = [np.ascontiguousarray(image).reshape(-1) for image in images]
+    size = pixels[0].size
+    out = np.empty(size, np.float32)
+    chunk = np.empty((len(pixels), min(_CHUNK, size)), np.uint8)
+    for begin in range(0, size, _CHUNK):
+        width = min(_CHUNK, size - begin)
+        for row, image in zip(chunk, pixels):
+            row[:width] = image[begin : begin + width]
+        out[begin : begin + width] = _lmeds_columns(chunk[:, :width])
+    return out.reshape(np.shape(images[0]))
 
 
 def sample_indices(count: int, samples: int = DEFAULT_SAMPLES) -> list[int]:
@@ -146,4 +162,4 @@ def background_from_frames(images: Sequence[np.ndarray]) -> np.ndarray:
     if any(not isinstance(image, np.ndarray) or image.shape != images[0].shape or image.dtype != np.uint8
            for image in images) or images[0].ndim < 2 or images[0].size == 0:
         raise InvalidInputError("background frames must all be non-empty uint8 numpy arrays of one shape")
-    return lmeds(np.stack(images))
+    return _lmeds_uint8(images) if len(images) < _NETWORK_LIMIT else lmeds(np.stack(images))

@@ -70,6 +70,7 @@ from gaitrs.observe import DEFAULT_RESIZE, Observed, Observer, estimate_stature
 from gaitrs.overlay import OverlayWriter
 from gaitrs.passes import WalkingPass, find_passes
 from gaitrs.plots import plot_angles
+from gaitrs.plots import preload as preload_plotting
 from gaitrs.posecsv import write_pose_csv
 from gaitrs.results import FrameRecord
 from gaitrs.tracking import Tracker
@@ -208,6 +209,7 @@ def _track(observer: Observer, stature: float | None, model: BodyModel | None, o
     camera = Camera(*observer.size)
     tracker = Tracker(model, camera, options.config)
     gate = _Gate(observer, stature)
+    preload_plotting()
     records: list[FrameRecord] = []
 
     def draw(frame: tuple) -> None:

@@ -10,7 +10,11 @@ canvas (no display, no pyplot state); matplotlib is imported only when a plot is
 
 from __future__ import annotations
 
+import contextlib
+import importlib
 import os
+import sys
+import threading
 from collections.abc import Sequence
 
 import numpy as np
@@ -19,7 +23,7 @@ from gaitrs._atomic import atomic_path
 from gaitrs.passes import WalkingPass
 from gaitrs.results import FrameRecord
 
-__all__ = ["JOINTS", "LEFT_COLOUR", "RIGHT_COLOUR", "plot_angles"]
+__all__ = ["JOINTS", "LEFT_COLOUR", "RIGHT_COLOUR", "plot_angles", "preload"]
 
 JOINTS = ("hip", "knee", "ankle", "shoulder", "elbow")
 """The panels, top to bottom."""
@@ -37,6 +41,26 @@ panels' 900 pixel columns: the same picture, at a cost that stops growing with t
 (drawn whole, 20,000 frames took 22 MB more memory than 1,000). Shorter curves are drawn whole."""
 
 _ARROWS = {1: "→", -1: "←", 0: "·"}
+
+
+def preload() -> None:
+    """Import what :func:`plot_angles` needs (matplotlib's figure and Agg canvas, PIL's PNG
+    writer) in a background thread, unless done: a third of a second in a fresh process, which
+    :func:`gaitrs.track_video` spends while the tracker fits the body model (in Rust, without
+    the GIL), not after the tracking. :func:`plot_angles` imports them anyway: an import still
+    running makes it wait, one that failed is tried again there and raises there."""
+    if _PRELOADED.issubset(sys.modules):
+        return
+    threading.Thread(target=_import_plotting, name="gaitrs-preload", daemon=True).start()
+
+
+_PRELOADED = frozenset({"matplotlib.figure", "matplotlib.backends.backend_agg", "PIL.PngImagePlugin"})
+
+
+def _import_plotting() -> None:
+    with contextlib.suppress(Exception):
+        for module in sorted(_PRELOADED):
+            importlib.import_module(module)
 
 
 def _series(records: Sequence[FrameRecord], name: str, partial: bool) -> np.ndarray:

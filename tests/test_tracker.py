@@ -60,6 +60,23 @@ def test_bad_frames_are_refused():
         tracker.step(np.zeros((10, 10), np.uint8), np.zeros((10, 11), np.uint8))
 
 
+def test_a_frame_given_as_an_observation_is_tracked_as_the_frame_itself():
+    from gaitrs._native import _Tracker
+
+    walker = synth.Walker(stature=160)
+    frames = [observation for _, observation in clean_frames(walker, 6)]
+    key_poses = gaitrs.key_poses.as_array().tolist()
+    by_frames, by_observations = _Tracker(key_poses), _Tracker(key_poses)
+    for mask, edges in frames:
+        pose = by_observations.step_observation(gaitrs.Observation(mask, edges))
+        assert pose == by_frames.step(mask, edges) and pose is not None
+        assert (by_observations.status, by_observations.score) == (by_frames.status, by_frames.score)
+    with pytest.raises(InvalidInputError, match="PEF constants"):
+        by_observations.step_observation(gaitrs.Observation(*frames[0], gaitrs.PefConfig(mu=7.0)))
+    with pytest.raises(InvalidInputError, match="camera"):
+        by_observations.step_observation(gaitrs.Observation(np.zeros((10, 10), np.uint8), np.zeros((10, 10), np.uint8)))
+
+
 def test_a_pickled_tracker_continues_exactly_as_the_original():
     import pickle
 

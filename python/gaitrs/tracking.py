@@ -178,9 +178,10 @@ def _refit_width(
     observations, poses, directions = [], [], []
     pef = config.pef if config is not None else None
     for mask, edges in frames:
-        pose = tracker.step(mask, edges)
+        observation = Observation(mask, edges, pef)  # made once, for the tracker and the fit
+        pose = tracker.step_observation(observation)
         if pose is not None and silhouette_height(mask) is not None:
-            observations.append(Observation(mask, edges, pef))
+            observations.append(observation)
             poses.append(pose)
             directions.append(tracker.direction)
     width = fit_width(observations, poses, directions, model.stature, camera)

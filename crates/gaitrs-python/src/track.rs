@@ -2,12 +2,13 @@
 
 use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Pose, STATURE_RANGE};
 use gaitrs_pef::Observation;
-use gaitrs_track::{History, Rhythm, Status, TrackConfig, Tracker};
+use gaitrs_track::{History, Rhythm, Status, Step, TrackConfig, Tracker};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 use crate::config::PyTrackConfig;
 use crate::errors::{body_error, detach, guard, invalid, pef_error};
+use crate::evaluate::PyObservation;
 use crate::image::Image;
 use crate::model::{PyBodyModel, PyCamera};
 use crate::number::{Int, Real};
@@ -108,60 +109,30 @@ impl PyTracker {
             return Err(invalid(format!("mask is {shape:?} (height, width) but edges is {other:?}")));
         }
         let (height, width) = shape;
+        let camera = self.camera_for(width, height)?;
         let (mask, edges) = (mask.pixels().into_owned(), edges.pixels().into_owned());
-        let camera = match self.camera {
-            Some(camera) if (camera.width(), camera.height()) != (width, height) => {
-                let camera = (camera.width(), camera.height());
-                return Err(invalid(format!(
-                    "the frame is {:?} (width, height) but the camera's is {camera:?}",
-                    (width, height)
-                )));
-            }
-            Some(camera) => camera,
-            None => Camera::new(width, height).map_err(body_error)?,
-        };
-        self.camera = Some(camera);
         let (tracker, key_poses, model, config) =
             (&mut self.tracker, &self.key_poses, &mut self.model, self.config);
         let result = detach(py, move || -> Result<_, String> {
             let observation = Observation::new(&mask, &edges, width, height, config.pef.mu)
                 .map_err(|e| pef_error(e).to_string())?;
-            if tracker.is_none() {
-                let Some((top, bottom)) = observation.foreground_rows() else { return Ok(None) };
-                let height = (bottom - top + 1) as f64;
-                if model.is_none() && height < STATURE_RANGE.0 {
-                    return Ok(None); // too short for any body model: no person yet
-                }
-                if model.is_none() {
-                    *model = Some(BodyModel::new(height, 1.0).map_err(|e| e.to_string())?);
-                }
-                let model = model.clone().expect("set above");
-                *tracker =
-                    Some(Tracker::new(model, &camera, config, key_poses.clone()).map_err(|e| e.to_string())?);
-            }
-            Ok(Some(tracker.as_mut().expect("set above").step(&observation)))
+            advance(tracker, key_poses, model, config, &camera, &observation)
         });
-        let step = match result {
-            Ok(step) => step.map_err(invalid)?,
-            Err(panicked) => {
-                // The tracker may be half-way through a frame: start afresh on the next one.
-                (self.tracker, self.status, self.score) = (None, "not started", None);
-                return Err(panicked);
-            }
-        };
-        let Some(step) = step else {
-            (self.status, self.score) = ("no person", None);
-            return Ok(None);
-        };
-        self.status = match step.status {
-            Status::Tracked => "tracked",
-            Status::Started => "started",
-            Status::Initialized => "initialized",
-            Status::Recovered => "recovered",
-            Status::NoPerson => "no person",
-        };
-        self.score = step.score;
-        step.pose.map(PyPose::checked).transpose()
+        self.finish(result)
+    }
+
+    /// `step` on a frame already made an `Observation` (with this tracker's PEF constants), not
+    /// making it again: `fit_build` also fits the build to it.
+    fn step_observation(&mut self, py: Python<'_>, observation: &PyObservation) -> PyResult<Option<PyPose>> {
+        if observation.config != self.config.pef {
+            return Err(invalid("the observation's PEF constants are not the tracker's".to_string()));
+        }
+        let camera = self.camera_for(observation.inner.width(), observation.inner.height())?;
+        let (tracker, key_poses, model, config) =
+            (&mut self.tracker, &self.key_poses, &mut self.model, self.config);
+        let observation = &observation.inner;
+        let result = detach(py, move || advance(tracker, key_poses, model, config, &camera, observation));
+        self.finish(result)
     }
 
     /// How the last frame went: "tracked", "initialized", "recovered", "no person" (or "not
@@ -266,4 +237,75 @@ impl PyTracker {
         }
         Ok(())
     }
+}
+
+impl PyTracker {
+    /// The camera for frames of `width × height`: the one given (which must be of that size),
+    /// else a default one, kept for the next frames.
+    fn camera_for(&mut self, width: usize, height: usize) -> PyResult<Camera> {
+        let camera = match self.camera {
+            Some(camera) if (camera.width(), camera.height()) != (width, height) => {
+                let camera = (camera.width(), camera.height());
+                return Err(invalid(format!(
+                    "the frame is {:?} (width, height) but the camera's is {camera:?}",
+                    (width, height)
+                )));
+            }
+            Some(camera) => camera,
+            None => Camera::new(width, height).map_err(body_error)?,
+        };
+        self.camera = Some(camera);
+        Ok(camera)
+    }
+
+    /// The status, score and pose of a frame [`advance`]d (with the GIL released).
+    fn finish(&mut self, result: PyResult<Result<Option<Step>, String>>) -> PyResult<Option<PyPose>> {
+        let step = match result {
+            Ok(step) => step.map_err(invalid)?,
+            Err(panicked) => {
+                // The tracker may be half-way through a frame: start afresh on the next one.
+                (self.tracker, self.status, self.score) = (None, "not started", None);
+                return Err(panicked);
+            }
+        };
+        let Some(step) = step else {
+            (self.status, self.score) = ("no person", None);
+            return Ok(None);
+        };
+        self.status = match step.status {
+            Status::Tracked => "tracked",
+            Status::Started => "started",
+            Status::Initialized => "initialized",
+            Status::Recovered => "recovered",
+            Status::NoPerson => "no person",
+        };
+        self.score = step.score;
+        step.pose.map(PyPose::checked).transpose()
+    }
+}
+
+/// Tracks `observation`, first making the tracker (and, without one given, the body model from
+/// the silhouette's height) if there is none yet; `None` while the silhouette is too short for
+/// any body model.
+fn advance(
+    tracker: &mut Option<Tracker>,
+    key_poses: &[[f64; JOINT_COUNT]],
+    model: &mut Option<BodyModel>,
+    config: TrackConfig,
+    camera: &Camera,
+    observation: &Observation,
+) -> Result<Option<Step>, String> {
+    if tracker.is_none() {
+        let Some((top, bottom)) = observation.foreground_rows() else { return Ok(None) };
+        let height = (bottom - top + 1) as f64;
+        if model.is_none() && height < STATURE_RANGE.0 {
+            return Ok(None); // too short for any body model: no person yet
+        }
+        if model.is_none() {
+            *model = Some(BodyModel::new(height, 1.0).map_err(|e| e.to_string())?);
+        }
+        let model = model.clone().expect("set above");
+        *tracker = Some(Tracker::new(model, camera, config, key_poses.to_vec()).map_err(|e| e.to_string())?);
+    }
+    Ok(Some(tracker.as_mut().expect("set above").step(observation)))
 }

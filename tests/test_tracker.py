@@ -5,6 +5,7 @@ import pytest
 
 import gaitrs
 from gaitrs import InvalidInputError, Tracker, synth
+from gaitrs.tracking import silhouette_height
 
 
 def clean_frames(walker, frames):
@@ -75,6 +76,21 @@ def test_a_frame_given_as_an_observation_is_tracked_as_the_frame_itself():
         by_observations.step_observation(gaitrs.Observation(*frames[0], gaitrs.PefConfig(mu=7.0)))
     with pytest.raises(InvalidInputError, match="camera"):
         by_observations.step_observation(gaitrs.Observation(np.zeros((10, 10), np.uint8), np.zeros((10, 10), np.uint8)))
+
+
+def test_track_takes_observations_for_frames_and_fits_the_same_model():
+    walker = synth.Walker(stature=150, width=1.1)
+    frames = [observation for _, observation in clean_frames(walker, 30)]
+    by_frames, by_observations = Tracker(), Tracker()
+    expected = list(by_frames.track(frames))
+    got = list(by_observations.track(gaitrs.Observation(mask, edges) for mask, edges in frames))
+    assert got == expected and by_observations.model == by_frames.model
+    cut = np.zeros((50, 40), np.uint8)
+    for rows in ((slice(10, 30)), slice(0, 30), slice(20, 50)):
+        cut[:] = 0
+        cut[rows, 5:9] = 255
+        assert silhouette_height(gaitrs.Observation(cut, cut)) == silhouette_height(cut)
+    assert silhouette_height(gaitrs.Observation(np.zeros_like(cut), cut)) is None
 
 
 def test_a_pickled_tracker_continues_exactly_as_the_original():

@@ -145,13 +145,15 @@ class Evaluation:
     parts: dict[str, PartScore]
 
 class Observation:
-    """A frame's mask and edge map (uint8 H×W), prepared once for evaluating many poses."""
+    """A frame's mask and edge map (uint8 H×W), prepared once (with the GIL released) for
+    evaluating many poses, or for tracking (gaitrs.Tracker takes it for a frame)."""
 
     def __init__(
         self, mask: npt.NDArray[np.uint8], edges: npt.NDArray[np.uint8], config: PefConfig | None = None
     ) -> None: ...
     width: int
     height: int
+    foreground_rows: tuple[int, int] | None
     def evaluate(self, pose: Pose, model: BodyModel, camera: Camera, direction: int = 1) -> Evaluation: ...
 
 def evaluate(

@@ -58,7 +58,7 @@ import cv2
 import numpy as np
 from tqdm import tqdm
 
-from gaitrs._native import BodyModel, Camera, Pose, TrackConfig, __version__
+from gaitrs._native import BodyModel, Camera, Observation, PefConfig, Pose, TrackConfig, __version__
 from gaitrs._numbers import real
 from gaitrs._staging import staged_folder
 from gaitrs._threads import Sink, prefetch
@@ -171,25 +171,31 @@ def _in_input_pixels(pose: Pose | None, scale: float) -> Pose | None:
 
 
 class _Gate:
-    """The observed frames as the tracker gets them: a frame whose silhouette cannot be a whole
-    person (:func:`_empty_status`) goes in empty. Remembers each frame until its result comes
-    back (:meth:`Tracker.track` reads a few frames ahead), and the seconds spent waiting for
-    frames, which are not the tracker's (``waiting``, a stage of its own)."""
+    """The observed frames as the tracker gets them, each made an :class:`gaitrs.Observation`
+    in the thread that observes it (half a millisecond a frame off the tracker's thread): a
+    frame whose silhouette cannot be a whole person (:func:`_empty_status`) goes in empty.
+    Remembers each frame until its result comes back (:meth:`Tracker.track` reads a few frames
+    ahead), and the seconds spent waiting for frames, which are not the tracker's (``waiting``,
+    a stage of its own)."""
 
-    def __init__(self, observer: Observer, stature: float | None) -> None:
-        self.observer, self.stature = observer, stature
+    def __init__(self, observer: Observer, stature: float | None, pef: PefConfig | None) -> None:
+        self.observer, self.stature, self.pef = observer, stature, pef
         self.pending: deque[tuple[Observed, str | None, bool]] = deque()
         self.waiting = StageTimes(("frames",))
 
-    def _judged(self) -> Iterator[tuple[Observed, str | None, bool]]:
-        """Each frame observed, why it is empty (or ``None``) and whether it is partly out of
-        view: in the thread that observes it."""
-        for seen in self.observer:
-            box = cv2.boundingRect(seen.mask)
-            yield seen, _empty_status(box, self.stature), _touches_border(box, seen.mask.shape)
-
-    def __iter__(self) -> Iterator[tuple[np.ndarray, np.ndarray]]:
+    def _judged(self) -> Iterator[tuple[Observed, str | None, bool, Observation]]:
+        """Each frame observed, why it is empty (or ``None``), whether it is partly out of
+        view, and its observation: in the thread that observes it."""
         empty = np.zeros(self.observer.size[::-1], np.uint8)
+        nothing = Observation(empty, empty, self.pef)
+        for seen in self.observer:
+            with self.observer.times.timing("segmentation"):
+                box = cv2.boundingRect(seen.mask)
+                status = _empty_status(box, self.stature)
+                observation = Observation(seen.mask, seen.edges, self.pef) if status is None else nothing
+            yield seen, status, _touches_border(box, seen.mask.shape), observation
+
+    def __iter__(self) -> Iterator[Observation]:
         frames = iter(prefetch(self._judged()))
         with contextlib.closing(frames):
             while True:
@@ -197,9 +203,8 @@ class _Gate:
                     judged = next(frames, None)
                 if judged is None:
                     return
-                self.pending.append(judged)
-                seen, status, _ = judged
-                yield (seen.mask, seen.edges) if status is None else (empty, empty)
+                self.pending.append(judged[:3])
+                yield judged[3]
 
 
 def _track(observer: Observer, stature: float | None, model: BodyModel | None, overlay: OverlayWriter,
@@ -208,7 +213,7 @@ def _track(observer: Observer, stature: float | None, model: BodyModel | None, o
     frames), drawing each into ``overlay`` in a thread behind; the records and the model used."""
     camera = Camera(*observer.size)
     tracker = Tracker(model, camera, options.config)
-    gate = _Gate(observer, stature)
+    gate = _Gate(observer, stature, options.config.pef if options.config is not None else None)
     preload_plotting()
     records: list[FrameRecord] = []
 

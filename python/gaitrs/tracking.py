@@ -19,7 +19,7 @@ from gaitrs import key_poses
 from gaitrs._native import STATURE_RANGE, BodyModel, Camera, Observation, Pose, TrackConfig, _Tracker, fit_width
 from gaitrs.errors import InvalidInputError
 
-__all__ = ["STATURE_FRAMES", "TrackedFrame", "Tracker", "fit_build", "silhouette_height"]
+__all__ = ["STATURE_FRAMES", "FrameInput", "TrackedFrame", "Tracker", "fit_build", "silhouette_height"]
 
 STATURE_FRAMES = 25
 """How many first frames :meth:`Tracker.track` reads to estimate the stature and build: about
@@ -32,9 +32,13 @@ the poses found. Measured on six synthetic walkers (widths 0.8–1.3, statures 1
 frames): within 0.046 of the true width after one round, within 0.021 after two."""
 
 
-def silhouette_height(mask: np.ndarray) -> int | None:
+def silhouette_height(mask: np.ndarray | Observation) -> int | None:
     """Rows from the silhouette's top to its bottom, ``None`` when it is empty or touches the
-    image's top or bottom edge (a person partly out of view). ``mask`` is 2-D."""
+    image's top or bottom edge (a person partly out of view). ``mask`` is 2-D, or the
+    :class:`gaitrs.Observation` of a frame."""
+    if isinstance(mask, Observation):
+        rows = mask.foreground_rows
+        return None if rows is None or rows[0] == 0 or rows[1] == mask.height - 1 else rows[1] - rows[0] + 1
     mask = np.asarray(mask)
     if mask.ndim != 2:
         raise InvalidInputError(f"a mask is 2-D (height, width); got shape {mask.shape}")
@@ -44,9 +48,17 @@ def silhouette_height(mask: np.ndarray) -> int | None:
     return int(rows[-1] - rows[0] + 1)
 
 
-def _frame(item: object) -> tuple[np.ndarray, np.ndarray]:
-    """``item`` as a (mask, edges) pair of uint8 ``H × W`` numpy arrays of one shape, or
-    :class:`gaitrs.InvalidInputError` saying what it is instead."""
+FrameInput = tuple[np.ndarray, np.ndarray] | Observation
+"""A frame as the tracker takes it: a (mask, edges) pair of uint8 ``H × W`` arrays, or the
+:class:`gaitrs.Observation` made of them (with the tracker's PEF constants), which is not made
+again: :func:`gaitrs.track_video` makes each in the thread that segments the frame."""
+
+
+def _frame(item: object) -> FrameInput:
+    """``item`` as an observation or a (mask, edges) pair of uint8 ``H × W`` numpy arrays of one
+    shape, or :class:`gaitrs.InvalidInputError` saying what it is instead."""
+    if isinstance(item, Observation):
+        return item
     pair = tuple(item) if isinstance(item, (tuple, list, np.ndarray)) else None
     if pair is None or len(pair) != 2:
         raise InvalidInputError(f"a frame is a (mask, edges) pair of uint8 H×W arrays; got {type(item).__name__}")
@@ -57,6 +69,11 @@ def _frame(item: object) -> tuple[np.ndarray, np.ndarray]:
     if pair[0].shape != pair[1].shape:
         raise InvalidInputError(f"mask is {pair[0].shape} (height, width) but edges is {pair[1].shape}")
     return pair
+
+
+def _mask(frame: FrameInput) -> np.ndarray | Observation:
+    """What :func:`silhouette_height` measures of a frame."""
+    return frame if isinstance(frame, Observation) else frame[0]
 
 
 @dataclass(frozen=True)
@@ -103,6 +120,10 @@ class Tracker:
         """
         return self._native.step(mask, edges)
 
+    def _step(self, frame: FrameInput) -> Pose | None:
+        """:meth:`step` of a frame (:data:`FrameInput`)."""
+        return self._native.step_observation(frame) if isinstance(frame, Observation) else self._native.step(*frame)
+
     @property
     def status(self) -> str:
         """How the last frame went."""
@@ -128,8 +149,9 @@ class Tracker:
         """The body model in use."""
         return self._native.model
 
-    def track(self, frames: Iterable[tuple[np.ndarray, np.ndarray]]) -> Iterator[TrackedFrame]:
-        """Track every (mask, edges) of ``frames``, yielding a :class:`TrackedFrame` each.
+    def track(self, frames: Iterable[FrameInput]) -> Iterator[TrackedFrame]:
+        """Track every (mask, edges) of ``frames`` (or its :class:`gaitrs.Observation`, see
+        :data:`FrameInput`), yielding a :class:`TrackedFrame` each.
 
         Without a model given, the first :data:`STATURE_FRAMES` frames are read ahead: the
         stature is their median silhouette height, the build (width factor) the one whose
@@ -137,31 +159,30 @@ class Tracker:
         (:func:`fit_build`); then every frame is tracked with that model from the first.
 
         Raises :class:`gaitrs.InvalidInputError` at an item that is not a (mask, edges) pair of
-        uint8 ``H × W`` arrays of the first frame's size.
+        uint8 ``H × W`` arrays (or an observation with the tracker's PEF constants) of the
+        first frame's size.
         """
         frames = map(_frame, frames)
-        first: list[tuple[np.ndarray, np.ndarray]] = []
+        first: list[FrameInput] = []
         if self._native.model is None:
             first = list(itertools.islice(frames, STATURE_FRAMES))
             model = fit_build(first, self._camera, self._config)
             if model is not None:
                 self._native = _Tracker(self._key_poses, model, self._camera, self._config)
-        for index, (mask, edges) in enumerate(itertools.chain(first, frames)):
-            pose = self.step(mask, edges)
+        for index, frame in enumerate(itertools.chain(first, frames)):
+            pose = self._step(frame)
             yield TrackedFrame(index, pose, self.status, self.score)
 
 
-def fit_build(
-    frames: list[tuple[np.ndarray, np.ndarray]], camera: Camera | None = None, config: TrackConfig | None = None
-) -> BodyModel | None:
+def fit_build(frames: list[FrameInput], camera: Camera | None = None, config: TrackConfig | None = None) -> BodyModel | None:
     """The walker's body model from a few frames of (mask, edges): the stature is the median
     silhouette height over the frames that show the whole person; the width factor is fitted
     (:func:`gaitrs.fit_width`) to the poses a tracker with the generic build finds in them.
     ``None`` when no frame shows the whole person at least ``STATURE_RANGE[0]`` pixels tall.
     Raises :class:`gaitrs.InvalidInputError` for a frame that is not a (mask, edges) pair of
-    uint8 ``H × W`` arrays."""
+    uint8 ``H × W`` arrays or an observation (:data:`FrameInput`)."""
     frames = [_frame(frame) for frame in frames]
-    heights = [h for mask, _ in frames if (h := silhouette_height(mask)) is not None and h >= STATURE_RANGE[0]]
+    heights = [h for frame in frames if (h := silhouette_height(_mask(frame))) is not None and h >= STATURE_RANGE[0]]
     if not heights:
         return None
     model = BodyModel(float(np.median(heights)))
@@ -170,17 +191,15 @@ def fit_build(
     return model
 
 
-def _refit_width(
-    model: BodyModel, frames: list[tuple[np.ndarray, np.ndarray]], camera: Camera | None, config: TrackConfig | None
-) -> BodyModel:
+def _refit_width(model: BodyModel, frames: list[FrameInput], camera: Camera | None, config: TrackConfig | None) -> BodyModel:
     """``model`` with the width fitted to the poses a tracker with ``model`` finds in ``frames``."""
     tracker = _Tracker(np.asarray(key_poses.as_array(), dtype=float).tolist(), model, camera, config)
     observations, poses, directions = [], [], []
     pef = config.pef if config is not None else None
-    for mask, edges in frames:
-        observation = Observation(mask, edges, pef)  # made once, for the tracker and the fit
+    for frame in frames:  # each observation made once, for the tracker and the fit
+        observation = frame if isinstance(frame, Observation) else Observation(*frame, pef)
         pose = tracker.step_observation(observation)
-        if pose is not None and silhouette_height(mask) is not None:
+        if pose is not None and silhouette_height(observation) is not None:
             observations.append(observation)
             poses.append(pose)
             directions.append(tracker.direction)

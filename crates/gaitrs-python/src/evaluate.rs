@@ -5,7 +5,7 @@ use gaitrs_pef::{Evaluator, Observation, PefConfig, Score};
 use pyo3::prelude::*;
 use pyo3::types::{IntoPyDict, PyDict, PyTuple};
 
-use crate::errors::{body_error, detach, guard, invalid, pef_error};
+use crate::errors::{body_error, detach, invalid, pef_error};
 use crate::image::Image;
 use crate::model::{PyBodyModel, PyCamera};
 use crate::number::{Int, Real};
@@ -237,6 +237,7 @@ impl PyObservation {
     #[new]
     #[pyo3(signature = (mask, edges, config = None))]
     fn new(
+        py: Python<'_>,
         mask: &Bound<'_, PyAny>,
         edges: &Bound<'_, PyAny>,
         config: Option<&PyPefConfig>,
@@ -248,9 +249,16 @@ impl PyObservation {
             return Err(invalid(format!("mask is {shape:?} (height, width) but edges is {other:?}")));
         }
         let (height, width) = shape;
-        let (mask, edges) = (mask.pixels(), edges.pixels());
-        let inner = guard(|| Observation::new(&mask, &edges, width, height, config.mu).map_err(pef_error))?;
-        Ok(PyObservation { inner, config })
+        // Copied, so that no other thread can change them while they are read without the GIL.
+        let (mask, edges) = (mask.pixels().into_owned(), edges.pixels().into_owned());
+        let inner = detach(py, move || Observation::new(&mask, &edges, width, height, config.mu))?;
+        Ok(PyObservation { inner: inner.map_err(pef_error)?, config })
+    }
+
+    /// The first and last image rows holding foreground, `None` without foreground.
+    #[getter]
+    fn foreground_rows(&self) -> Option<(usize, usize)> {
+        self.inner.foreground_rows()
     }
 
     /// Image width in pixels.
@@ -312,7 +320,7 @@ pub fn evaluate(
     direction: Int,
     config: Option<&PyPefConfig>,
 ) -> PyResult<PyEvaluation> {
-    PyObservation::new(mask, edges, config)?.evaluate(py, pose, model, camera, direction)
+    PyObservation::new(py, mask, edges, config)?.evaluate(py, pose, model, camera, direction)
 }
 
 /// `(functools.partial(cls, **kwargs), ())`: how a class built by keywords pickles.

@@ -19,9 +19,10 @@
    ``summary.json``
        the input, frames, fps, size, the body model fitted, each walking pass
        (:mod:`gaitrs.passes`: frames, motion, facing, statuses, angle ranges), frames per
-       status, warnings, the truncation if any, and seconds per stage (:data:`STAGES`;
-       decode and segmentation run beside tracking and writing, so the stages may add up to
-       more than ``total``).
+       status, warnings, the truncation if any, and seconds per stage (:data:`STAGES`):
+       ``seconds`` on the clock (decode and segmentation run beside tracking and writing, so
+       the stages may add up to more than ``total``) and ``cpu_seconds``, the CPU time of the
+       thread running each (:mod:`gaitrs._timing`; ``total`` the whole process's).
    ``overlay.mp4`` (``overlay.avi`` where mp4 cannot be written)
        every frame at the processing size with the model drawn over it (:mod:`gaitrs.overlay`).
    ``angles.png``
@@ -53,13 +54,15 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
+import cv2
 import numpy as np
 from tqdm import tqdm
 
-from gaitrs._native import BodyModel, Camera, Pose, TrackConfig, __version__
+from gaitrs._native import BodyModel, Camera, Observation, PefConfig, Pose, TrackConfig, __version__
 from gaitrs._numbers import real
 from gaitrs._staging import staged_folder
 from gaitrs._threads import Sink, prefetch
+from gaitrs._timing import StageTimes
 from gaitrs.errors import InvalidInputError
 from gaitrs.frames import FrameSource, open_frames
 from gaitrs.mot import write_mot
@@ -67,6 +70,7 @@ from gaitrs.observe import DEFAULT_RESIZE, Observed, Observer, estimate_stature
 from gaitrs.overlay import OverlayWriter
 from gaitrs.passes import WalkingPass, find_passes
 from gaitrs.plots import plot_angles
+from gaitrs.plots import preload as preload_plotting
 from gaitrs.posecsv import write_pose_csv
 from gaitrs.results import FrameRecord
 from gaitrs.tracking import Tracker
@@ -145,19 +149,21 @@ def _stature(options: TrackOptions, observer: Observer, samples: list[np.ndarray
     return stature
 
 
-def _empty_status(mask: np.ndarray, stature: float | None) -> str | None:
-    """Why the frame has no person (``no person``, ``too small``), ``None`` if it may have one."""
-    rows = np.flatnonzero(mask.any(axis=1))
-    if rows.size == 0:
+def _empty_status(box: tuple[int, int, int, int], stature: float | None) -> str | None:
+    """Why the frame whose silhouette has this bounding box has no person (``no person``,
+    ``too small``), ``None`` if it may have one."""
+    if box[2] == 0:
         return "no person"
-    if stature is not None and rows[-1] - rows[0] + 1 < stature / 2:
+    if stature is not None and box[3] < stature / 2:
         return "too small"
     return None
 
 
-def _touches_border(mask: np.ndarray) -> bool:
-    """Whether the silhouette reaches the image's border (the person partly out of view)."""
-    return bool(mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any())
+def _touches_border(box: tuple[int, int, int, int], shape: tuple[int, ...]) -> bool:
+    """Whether a silhouette with this bounding box reaches the border of an image of ``shape``
+    (the person partly out of view)."""
+    x, y, w, h = box
+    return w > 0 and (x == 0 or y == 0 or x + w == shape[1] or y + h == shape[0])
 
 
 def _in_input_pixels(pose: Pose | None, scale: float) -> Pose | None:
@@ -165,63 +171,73 @@ def _in_input_pixels(pose: Pose | None, scale: float) -> Pose | None:
 
 
 class _Gate:
-    """The observed frames as the tracker gets them: a frame whose silhouette cannot be a whole
-    person (:func:`_empty_status`) goes in empty. Remembers each frame until its result comes
-    back (:meth:`Tracker.track` reads a few frames ahead), and the seconds spent waiting for
-    frames, which are not the tracker's."""
+    """The observed frames as the tracker gets them, each made an :class:`gaitrs.Observation`
+    in the thread that observes it (half a millisecond a frame off the tracker's thread): a
+    frame whose silhouette cannot be a whole person (:func:`_empty_status`) goes in empty.
+    Remembers each frame until its result comes back (:meth:`Tracker.track` reads a few frames
+    ahead), and the seconds spent waiting for frames, which are not the tracker's (``waiting``,
+    a stage of its own)."""
 
-    def __init__(self, observer: Observer, stature: float | None) -> None:
-        self.observer, self.stature = observer, stature
-        self.pending: deque[tuple[Observed, str | None]] = deque()
-        self.waiting = 0.0
+    def __init__(self, observer: Observer, stature: float | None, pef: PefConfig | None) -> None:
+        self.observer, self.stature, self.pef = observer, stature, pef
+        self.pending: deque[tuple[Observed, str | None, bool]] = deque()
+        self.waiting = StageTimes(("frames",))
 
-    def __iter__(self) -> Iterator[tuple[np.ndarray, np.ndarray]]:
+    def _judged(self) -> Iterator[tuple[Observed, str | None, bool, Observation]]:
+        """Each frame observed, why it is empty (or ``None``), whether it is partly out of
+        view, and its observation: in the thread that observes it."""
         empty = np.zeros(self.observer.size[::-1], np.uint8)
-        frames = iter(prefetch(self.observer))
+        nothing = Observation(empty, empty, self.pef)
+        for seen in self.observer:
+            with self.observer.times.timing("segmentation"):
+                box = cv2.boundingRect(seen.mask)
+                status = _empty_status(box, self.stature)
+                observation = Observation(seen.mask, seen.edges, self.pef) if status is None else nothing
+            yield seen, status, _touches_border(box, seen.mask.shape), observation
+
+    def __iter__(self) -> Iterator[Observation]:
+        frames = iter(prefetch(self._judged()))
         with contextlib.closing(frames):
             while True:
-                start = time.perf_counter()
-                seen = next(frames, None)
-                self.waiting += time.perf_counter() - start
-                if seen is None:
+                with self.waiting.timing("frames"):
+                    judged = next(frames, None)
+                if judged is None:
                     return
-                status = _empty_status(seen.mask, self.stature)
-                self.pending.append((seen, status))
-                yield (seen.mask, seen.edges) if status is None else (empty, empty)
+                self.pending.append(judged[:3])
+                yield judged[3]
 
 
 def _track(observer: Observer, stature: float | None, model: BodyModel | None, overlay: OverlayWriter,
-           options: TrackOptions, timings: dict[str, float]) -> tuple[list[FrameRecord], BodyModel | None]:
+           options: TrackOptions, times: StageTimes) -> tuple[list[FrameRecord], BodyModel | None]:
     """Track every frame with ``model`` (``None``: fitted by :meth:`Tracker.track` to the first
     frames), drawing each into ``overlay`` in a thread behind; the records and the model used."""
     camera = Camera(*observer.size)
     tracker = Tracker(model, camera, options.config)
-    gate = _Gate(observer, stature)
+    gate = _Gate(observer, stature, options.config.pef if options.config is not None else None)
+    preload_plotting()
     records: list[FrameRecord] = []
-    clock = time.perf_counter
 
     def draw(frame: tuple) -> None:
-        start = clock()
-        overlay.write(*frame)
-        timings["writing"] += clock() - start
+        with times.timing("writing"):
+            overlay.write(*frame)
 
     bar = tqdm(total=observer.source.expected, desc="tracking", unit="frame", leave=False, disable=not options.progress)
     results = tracker.track(gate)
     with bar, Sink(draw) as drawing, contextlib.closing(results):
         while True:
-            start, waited = clock(), gate.waiting
-            result = next(results, None)
-            timings["tracking"] += clock() - start - (gate.waiting - waited)
+            waited = gate.waiting.wall["frames"], gate.waiting.cpu["frames"]
+            with times.timing("tracking"):
+                result = next(results, None)
+            times.add("tracking", waited[0] - gate.waiting.wall["frames"], waited[1] - gate.waiting.cpu["frames"])
             if result is None:
                 break
             if stature is None and tracker.model is not None:
                 stature = tracker.model.stature
                 _check_stature(stature, observer.scale)
-            seen, status = gate.pending.popleft()
+            seen, status, partial = gate.pending.popleft()
             pose = result.pose
             record = FrameRecord(seen.index, seen.time_s, _in_input_pixels(pose, observer.scale), result.score,
-                                 status or result.status, tracker.direction if pose is not None else None,
-                                 _touches_border(seen.mask))
+                                 status or result.status, tracker.direction if pose is not None else None, partial)
             drawing.put((seen.image, record, pose, tracker.model, camera))
             records.append(record)
             bar.update()
@@ -240,7 +256,7 @@ def _warnings(source: FrameSource, records: list[FrameRecord]) -> list[str]:
 
 def _summary(source: FrameSource, observer: Observer, options: TrackOptions, model: BodyModel | None,
              records: list[FrameRecord], passes: list[WalkingPass], warnings: list[str], files: dict[str, Path],
-             seconds: dict[str, float]) -> dict:
+             seconds: dict[str, float], cpu_seconds: dict[str, float]) -> dict:
     """``summary.json``'s content."""
     truncation = source.truncation
     return {
@@ -262,6 +278,7 @@ def _summary(source: FrameSource, observer: Observer, options: TrackOptions, mod
         "truncated": None if truncation is None else {"stopped_at": truncation.stopped_at, "expected": truncation.expected},
         "warnings": warnings,
         "seconds": {name: round(value, 4) for name, value in seconds.items()},
+        "cpu_seconds": {name: round(value, 4) for name, value in cpu_seconds.items()},
         "files": {role: path.name for role, path in files.items()},
     }
 
@@ -271,32 +288,32 @@ def track_video(path: str | os.PathLike[str], out_dir: str | os.PathLike[str],
     """Track the person in ``path`` and write every output into ``out_dir`` (see the module
     doc). Raises :class:`gaitrs.InvalidInputError` for input that cannot be tracked and
     :class:`gaitrs.OutputError` for outputs that cannot be written."""
-    began = time.perf_counter()
-    timings = dict.fromkeys(STAGES, 0.0)
+    began, cpu = time.perf_counter(), time.process_time()
+    times = StageTimes(STAGES)
     source = open_frames(path, options.kind, options.start, options.end, options.fps)
     out = Path(out_dir)
     with staged_folder(out, last=("summary.json",)) as stage:
-        sampling = time.perf_counter()
-        observer, samples = Observer.prepare(source, options.resize, timings, options.progress)
-        timings["background"] = time.perf_counter() - sampling
+        with times.timing("background", process=True):  # its LMedS runs in a pool of threads
+            observer, samples = Observer.prepare(source, options.resize, times, options.progress)
         stature = _stature(options, observer, samples)
         overlay = OverlayWriter(stage, observer.size, source.fps)
         try:
             given = BodyModel(stature) if options.stature is not None else None
-            records, model = _track(observer, stature, given, overlay, options, timings)
+            records, model = _track(observer, stature, given, overlay, options, times)
         finally:
-            overlay.close()
-        overlay.verify()
-        writing = time.perf_counter()
-        warnings = _warnings(source, records)
-        passes = find_passes(records, source.fps, model.stature / observer.scale) if model is not None else []
-        files = {"pose": stage / "pose.csv", "summary": stage / "summary.json", "overlay": overlay.path,
-                 "angles": stage / "angles.png", "mot": stage / "pose.mot"}
-        write_pose_csv(files["pose"], (record.row() for record in records))
-        write_mot(files["mot"], records, name=source.path.stem)
-        plot_angles(files["angles"], records, passes, source.fps, f"{source.path.name}: joint angles")
-        timings["writing"] += time.perf_counter() - writing
-        seconds = timings | {"total": time.perf_counter() - began}
-        summary = _summary(source, observer, options, model, records, passes, warnings, files, seconds)
+            with times.timing("writing"):
+                overlay.close()
+        with times.timing("writing"):
+            overlay.verify()
+            warnings = _warnings(source, records)
+            passes = find_passes(records, source.fps, model.stature / observer.scale) if model is not None else []
+            files = {"pose": stage / "pose.csv", "summary": stage / "summary.json", "overlay": overlay.path,
+                     "angles": stage / "angles.png", "mot": stage / "pose.mot"}
+            write_pose_csv(files["pose"], (record.row() for record in records))
+            write_mot(files["mot"], records, name=source.path.stem)
+            plot_angles(files["angles"], records, passes, source.fps, f"{source.path.name}: joint angles")
+        seconds = times.wall | {"total": time.perf_counter() - began}
+        cpu_seconds = times.cpu | {"total": time.process_time() - cpu}
+        summary = _summary(source, observer, options, model, records, passes, warnings, files, seconds, cpu_seconds)
         files["summary"].write_text(json.dumps(summary, indent=2, ensure_ascii=False) + "\n")
     return TrackResult(out, {role: out / p.name for role, p in files.items()}, records, passes, warnings, summary)

@@ -19,7 +19,10 @@ from gaitrs import key_poses
 from gaitrs._native import STATURE_RANGE, BodyModel, Camera, Observation, Pose, TrackConfig, _Tracker, fit_width
 from gaitrs.errors import InvalidInputError
 
-__all__ = ["BUILD_ROUNDS", "ENTRY_BACKWARD", "LOOKAHEAD_FRAMES", "STATURE_FRAMES", "TrackedFrame", "Tracker", "fit_build", "silhouette_height"]
+__all__ = [
+    "BUILD_ROUNDS", "ENTRY_BACKWARD", "FrameInput", "LOOKAHEAD_FRAMES", "STATURE_FRAMES", "TrackedFrame", "Tracker", "fit_build",
+    "silhouette_height",
+]
 
 STATURE_FRAMES = 25
 """How many frames showing the whole walker :meth:`Tracker.track` reads to estimate the stature
@@ -47,9 +50,13 @@ the poses found. Measured on six synthetic walkers (widths 0.8–1.3, statures 1
 frames): within 0.046 of the true width after one round, within 0.021 after two."""
 
 
-def silhouette_height(mask: np.ndarray) -> int | None:
+def silhouette_height(mask: np.ndarray | Observation) -> int | None:
     """Rows from the silhouette's top to its bottom, ``None`` when it is empty or touches the
-    image's top or bottom edge (a person partly out of view). ``mask`` is 2-D."""
+    image's top or bottom edge (a person partly out of view). ``mask`` is 2-D, or the
+    :class:`gaitrs.Observation` of a frame."""
+    if isinstance(mask, Observation):
+        rows = mask.foreground_rows
+        return None if rows is None or rows[0] == 0 or rows[1] == mask.height - 1 else rows[1] - rows[0] + 1
     mask = np.asarray(mask)
     if mask.ndim != 2:
         raise InvalidInputError(f"a mask is 2-D (height, width); got shape {mask.shape}")
@@ -59,9 +66,17 @@ def silhouette_height(mask: np.ndarray) -> int | None:
     return int(rows[-1] - rows[0] + 1)
 
 
-def _frame(item: object) -> tuple[np.ndarray, np.ndarray]:
-    """``item`` as a (mask, edges) pair of uint8 ``H × W`` numpy arrays of one shape, or
-    :class:`gaitrs.InvalidInputError` saying what it is instead."""
+FrameInput = tuple[np.ndarray, np.ndarray] | Observation
+"""A frame as the tracker takes it: a (mask, edges) pair of uint8 ``H × W`` arrays, or the
+:class:`gaitrs.Observation` made of them (with the tracker's PEF constants), which is not made
+again: :func:`gaitrs.track_video` makes each in the thread that segments the frame."""
+
+
+def _frame(item: object) -> FrameInput:
+    """``item`` as an observation or a (mask, edges) pair of uint8 ``H × W`` numpy arrays of one
+    shape, or :class:`gaitrs.InvalidInputError` saying what it is instead."""
+    if isinstance(item, Observation):
+        return item
     pair = tuple(item) if isinstance(item, (tuple, list, np.ndarray)) else None
     if pair is None or len(pair) != 2:
         raise InvalidInputError(f"a frame is a (mask, edges) pair of uint8 H×W arrays; got {type(item).__name__}")
@@ -72,6 +87,11 @@ def _frame(item: object) -> tuple[np.ndarray, np.ndarray]:
     if pair[0].shape != pair[1].shape:
         raise InvalidInputError(f"mask is {pair[0].shape} (height, width) but edges is {pair[1].shape}")
     return pair
+
+
+def _mask(frame: FrameInput) -> np.ndarray | Observation:
+    """What :func:`silhouette_height` measures of a frame."""
+    return frame if isinstance(frame, Observation) else frame[0]
 
 
 @dataclass(frozen=True)
@@ -126,6 +146,10 @@ class Tracker:
         """
         return self._native.step(mask, edges)
 
+    def _step(self, frame: FrameInput) -> Pose | None:
+        """:meth:`step` of a frame (:data:`FrameInput`)."""
+        return _step(self._native, frame)
+
     @property
     def status(self) -> str:
         """How the last frame went."""
@@ -151,9 +175,9 @@ class Tracker:
         """The body model in use."""
         return self._native.model
 
-    def track(self, frames: Iterable[tuple[np.ndarray, np.ndarray]]) -> Iterator[TrackedFrame]:
-        """Track every (mask, edges) of ``frames``, yielding a :class:`TrackedFrame` each, in
-        order.
+    def track(self, frames: Iterable[FrameInput]) -> Iterator[TrackedFrame]:
+        """Track every (mask, edges) of ``frames`` (or its :class:`gaitrs.Observation`, see
+        :data:`FrameInput`), yielding a :class:`TrackedFrame` each, in order.
 
         Frames are read ahead until :data:`STATURE_FRAMES` show the whole walker (at most
         :data:`LOOKAHEAD_FRAMES`). Without a model given, the build (and the stature, unless
@@ -163,11 +187,12 @@ class Tracker:
         backward, from the last frame read ahead (:data:`ENTRY_BACKWARD`).
 
         Raises :class:`gaitrs.InvalidInputError` at an item that is not a (mask, edges) pair of
-        uint8 ``H × W`` arrays of the first frame's size.
+        uint8 ``H × W`` arrays (or an observation with the tracker's PEF constants) of the
+        first frame's size.
         """
         frames = map(_frame, frames)
         first = _read_ahead(frames, STATURE_FRAMES)
-        start = next((i for i, (mask, _) in enumerate(first) if _whole(mask)), 0)
+        start = next((i for i, frame in enumerate(first) if _whole(frame)), 0)
         if self._native.model is None:
             model = fit_build(first[start : start + STATURE_FRAMES], self._camera, self._config, self._stature)
             if model is not None:
@@ -176,12 +201,12 @@ class Tracker:
             start = 0
         entry = self._entry(first, start)
         yield from entry
-        for index, (mask, edges) in enumerate(itertools.chain(first[start:], frames), start):
-            pose = self.step(mask, edges)
+        for index, frame in enumerate(itertools.chain(first[start:], frames), start):
+            pose = self._step(frame)
             if index >= len(entry):
                 yield TrackedFrame(index, pose, self.status, self.score, self.direction if pose is not None else None)
 
-    def _entry(self, frames: list[tuple[np.ndarray, np.ndarray]], start: int) -> list[TrackedFrame]:
+    def _entry(self, frames: list[FrameInput], start: int) -> list[TrackedFrame]:
         """``frames[: start + 1]`` tracked backward by a tracker of their own with this one's
         model, from the last of ``frames`` (the whole-walker frames after ``start`` let it
         settle, as a forward tracker does, before it reaches the entry); none when ``start`` is
@@ -191,34 +216,43 @@ class Tracker:
         back = _Tracker(self._key_poses, self._native.model, self._camera, self._config)
         tracked = []
         for index in range(len(frames) - 1, -1, -1):
-            pose = back.step(*frames[index])
+            pose = _step(back, frames[index])
             if index <= start:
                 tracked.append(TrackedFrame(index, pose, back.status, back.score, back.direction if pose is not None else None))
         return tracked[::-1]
 
 
-def _whole(mask: np.ndarray) -> bool:
-    """Whether the silhouette is seen whole: not empty, touching none of the image's borders."""
-    mask = np.asarray(mask)
+def _step(native: _Tracker, frame: FrameInput) -> Pose | None:
+    """``native`` steps through one frame (:data:`FrameInput`)."""
+    return native.step_observation(frame) if isinstance(frame, Observation) else native.step(*frame)
+
+
+def _whole(frame: FrameInput) -> bool:
+    """Whether the walker is seen whole in ``frame``: some foreground, touching none of the
+    image's borders."""
+    if isinstance(frame, Observation):
+        rows = frame.foreground_rows
+        return rows is not None and rows[0] > 0 and rows[1] < frame.height - 1 and not frame.touches_side
+    mask = np.asarray(frame[0])
     if not mask.any():
         return False
     return not (mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any())
 
 
-def _read_ahead(frames: Iterator[tuple[np.ndarray, np.ndarray]], wanted: int) -> list[tuple[np.ndarray, np.ndarray]]:
+def _read_ahead(frames: Iterator[FrameInput], wanted: int) -> list[FrameInput]:
     """Frames read until ``wanted`` of them show the whole walker, or :data:`LOOKAHEAD_FRAMES`
     have been read."""
     first, whole = [], 0
     for frame in itertools.islice(frames, LOOKAHEAD_FRAMES):
         first.append(frame)
-        whole += _whole(frame[0])
+        whole += _whole(frame)
         if whole == wanted:
             break
     return first
 
 
 def fit_build(
-    frames: list[tuple[np.ndarray, np.ndarray]], camera: Camera | None = None, config: TrackConfig | None = None,
+    frames: list[FrameInput], camera: Camera | None = None, config: TrackConfig | None = None,
     stature: float | None = None,
 ) -> BodyModel | None:
     """The walker's body model from a few consecutive frames of (mask, edges): the stature is
@@ -228,36 +262,37 @@ def fit_build(
     by no border; failing any, those with a height), :data:`BUILD_ROUNDS` times. ``None`` when
     no frame shows the whole person at least ``STATURE_RANGE[0]`` pixels tall. Raises
     :class:`gaitrs.InvalidInputError` for a frame that is not a (mask, edges) pair of uint8
-    ``H × W`` arrays."""
+    ``H × W`` arrays or an observation (:data:`FrameInput`)."""
     frames = [_frame(frame) for frame in frames]
-    heights = [h for mask, _ in frames if (h := silhouette_height(mask)) is not None and h >= STATURE_RANGE[0]]
+    heights = [h for frame in frames if (h := silhouette_height(_mask(frame))) is not None and h >= STATURE_RANGE[0]]
     if not heights:
         return None
     model = BodyModel(float(np.median(heights)) if stature is None else float(stature))
-    wanted = _whole if any(_whole(mask) for mask, _ in frames) else (lambda mask: silhouette_height(mask) is not None)
+    pef = config.pef if config is not None else None
+    # each observation made once, for every round's tracker and fit
+    observations = [frame if isinstance(frame, Observation) else Observation(*frame, pef) for frame in frames]
+    wanted = _whole if any(_whole(o) for o in observations) else (lambda o: silhouette_height(o) is not None)
     for _ in range(BUILD_ROUNDS):
-        observations, poses, directions = _track_build(model, frames, wanted, camera, config)
-        width = fit_width(observations, poses, directions, model.stature, camera)
-        model = BodyModel(model.stature, width if width is not None else model.width)
+        model = _refit_width(model, observations, wanted, camera, config)
     return model
 
 
-def _track_build(
+def _refit_width(
     model: BodyModel,
-    frames: list[tuple[np.ndarray, np.ndarray]],
-    wanted: Callable[[np.ndarray], bool],
+    observations: list[Observation],
+    wanted: Callable[[Observation], bool],
     camera: Camera | None,
     config: TrackConfig | None,
-) -> tuple[list[Observation], list[Pose], list[int]]:
-    """``frames`` tracked with ``model``: the observations, poses and facings of the frames
-    whose mask is ``wanted``."""
+) -> BodyModel:
+    """``model`` with the width fitted to the poses a tracker with ``model`` finds in
+    ``observations``, on those that are ``wanted``."""
     tracker = _Tracker(np.asarray(key_poses.as_array(), dtype=float).tolist(), model, camera, config)
-    observations, poses, directions = [], [], []
-    pef = config.pef if config is not None else None
-    for mask, edges in frames:
-        pose = tracker.step(mask, edges)
-        if pose is not None and wanted(mask):
-            observations.append(Observation(mask, edges, pef))
+    fitted, poses, directions = [], [], []
+    for observation in observations:
+        pose = tracker.step_observation(observation)
+        if pose is not None and wanted(observation):
+            fitted.append(observation)
             poses.append(pose)
             directions.append(tracker.direction)
-    return observations, poses, directions
+    width = fit_width(fitted, poses, directions, model.stature, camera)
+    return BodyModel(model.stature, width if width is not None else model.width)

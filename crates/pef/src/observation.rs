@@ -176,6 +176,13 @@ impl Observation {
         (f.height > 0).then(|| (f.y0, f.y0 + f.height - 1))
     }
 
+    /// Whether the foreground reaches the image's left or right edge (a walker entering or
+    /// leaving, cut by the image's side).
+    pub fn touches_side(&self) -> bool {
+        let f = self.foreground;
+        f.height > 0 && (f.x0 == 0 || f.x0 + f.width == self.width)
+    }
+
     /// Centroid `(x, y)` of the foreground, `None` when there is none.
     pub fn foreground_centroid(&self) -> Option<(f64, f64)> {
         (self.area > 0).then(|| (self.sum.0 / self.area as f64, self.sum.1 / self.area as f64))
@@ -449,6 +456,13 @@ mod tests {
             let x1 = x0 + len;
             let on: Vec<usize> = (x0..=x1.min(30)).filter(|&x| mask[y * 31 + x] != 0).collect();
             prop_assert_eq!(observation.foreground_in_run(y, x0, x1), (on.len() as u64, on.iter().sum::<usize>() as u64));
+        }
+
+        #[test]
+        fn the_foreground_touches_a_side_when_a_side_column_holds_some(mask in image(9, 6, 0.1)) {
+            let observation = Observation::new(&mask, &[0; 9 * 6], 9, 6, 10.0).unwrap();
+            let side = (0..6).any(|y| mask[y * 9] != 0 || mask[y * 9 + 8] != 0);
+            prop_assert_eq!(observation.touches_side(), side);
         }
     }
 

@@ -498,11 +498,7 @@ fn explained(score: &Score, observation: &Observation, weight: f64) -> f64 {
 /// leaving, the centroid of what is seen moves unlike the body, and Eq. (8) would mislead, so
 /// the position is predicted from its own velocity instead.
 fn touches_side(observation: &Observation) -> bool {
-    let Some((top, bottom)) = observation.foreground_rows() else { return false };
-    let last = observation.width() - 1;
-    (top..=bottom).any(|y| {
-        observation.foreground_in_run(y, 0, 0).0 > 0 || observation.foreground_in_run(y, last, last).0 > 0
-    })
+    observation.touches_side()
 }
 
 #[cfg(test)]

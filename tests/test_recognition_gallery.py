@@ -57,11 +57,11 @@ def test_tracked_sequences_are_recognized(tracked):
     report = json.loads((tracked / "out" / "report.json").read_text())
     assert report["excluded"] == [] and report["static_known"]
     assert all(entry["cycles"] >= 1 for entry in report["sequences"])
-    # chance is a rank-1 rate of 1/5 and an EER of 1/2; measured (the defaults): dynamic 80 % and
-    # 19 %, static 100 % and 0 %, fused 100 % and 6.7 %; with --distance shift, dynamic 100 % and
-    # 6.7 % (with coverage_weight=0 and cut_rhythm=False, the figures of main's tracker of commit
-    # 242d24e: dynamic 87 % and 13 %, fused 100 % and 3.3 %; cut_rhythm alone changes none; with
-    # the tracker of commit f5e9ed3 dynamic 87 % and 18 %, fused 100 % and 6.7 %).
+    # chance is a rank-1 rate of 1/5 and an EER of 1/2; measured (the defaults): dynamic 93 % and
+    # 13 %, static 100 % and 0 %, fused 100 % and 6.7 %; with --distance shift, dynamic 100 % and
+    # 6.7 % (with coverage_weight=0, cut_rhythm on or off, dynamic 87 % and 13 %, fused 100 % and
+    # 3.3 %, the figures main's tracker gave; with the tracker of commit f5e9ed3 dynamic 87 % and
+    # 18 %, fused 100 % and 6.7 %).
     # The bounds leave one or two of the 15 probes' worth of margin.
     assert report["normalize"] == "cohort"
     assert report["dynamic"]["rank1"] >= 0.66 and report["dynamic"]["eer"] <= 0.27

@@ -277,12 +277,13 @@ def wrong_leg_ahead(rows: dict[int, dict], windows: list[tuple[int, int]], first
 
 def test_the_real_indoor_video_gives_two_passes_facing_left(tmp_path):
     """She walks right→left, stops, walks backward left→right, facing left all the while.
-    Measured at the default 640 px (README): the legs the wrong way round in 4 of the forward
-    pass's 62 window frames and 15 of the backward pass's 92 (before the silhouette's halo and
+    Measured at the default 640 px (README): the legs the wrong way round in 5 of the forward
+    pass's 62 window frames and 14 of the backward pass's 92 (before the silhouette's halo and
     floor shadow were removed and whole poses compared by how much silhouette they explain, 12
-    and 22); facing left in 99 % of both passes' frames (71 % and 100 % before: her entry, cut
-    by the image's side, was fitted facing right); hip 5th–95th percentiles within −26…+31°,
-    knee −10…+70° (normal walking: about −15…+35° and 0…70°; before, knee to +88°)."""
+    and 22; main's tracker of commit 065eca5, 9 and 13); facing left in 99 % and 100 % of the
+    passes' frames (71 % and 100 % before: her entry, cut by the image's side, was fitted facing
+    right); hip 5th–95th percentiles within −26…+32°, knee −7…+70° (normal walking: about
+    −15…+35° and 0…70°; before, knee to +88°)."""
     video = shared_data() / "video" / "sidewalk_indoor.mp4"
     if not video.exists():
         pytest.skip(f"real video not found at {video} (set GAITRS_SHARED_DATA)")

@@ -1,0 +1,93 @@
+"""Loss and recovery: ``gaitrs track`` on synthetic walks with a disturbance and known truth
+(not a test; ``tests/test_recovery.py`` asserts bounds on the same walks).
+
+Each walk of :mod:`gaitrs.disturbances` (a pillar the walker passes behind, a panel crossing in
+front of her, black frames, the walker leaving the view and coming back, a second person
+crossing behind her, the light dropping to 60 %) is rendered (480×240, 25 frames/s, a walker
+120 px tall, 130 frames), written as mp4 and tracked by :func:`gaitrs.track_video` as ``gaitrs
+track`` does: background, segmentation, the body model fitted, tracking. For each it prints the
+disturbed frames, how many frames after them the tracker takes to be back
+(:data:`gaitrs.disturbances.BACK_PELVIS`), the mean absolute error of the ten joints and of the
+pelvis before, during and after, what statuses the frames got, and how many of the frames at
+least half hidden were marked so (a status other than tracked, initialized or recovered).
+
+    python benchmarks/recovery.py [--kinds pillar,blank,…] [--seeds 0,1,2] [--keep DIR]
+
+``--seeds`` renders each walk again with another scene texture, noise, gait phase and
+direction; the table then gives each seed's row.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import tempfile
+import time
+from pathlib import Path
+
+from gaitrs import disturbances, synth
+from gaitrs.pipeline import TrackOptions, track_video
+from gaitrs.posecsv import read_pose_csv
+
+AT = {"exit": 45}
+"""Where each disturbance begins, frame; 60 for the others."""
+
+
+def walk(kind: str, seed: int) -> disturbances.Disturbance:
+    """The walk of ``kind`` for ``seed``: seed 0 is the default, others vary the scene, the gait's
+    phase and the direction."""
+    walker = dataclasses.replace(disturbances.WALKER, phase=(0.37 * seed) % 1.0, direction=1 if seed % 2 == 0 else -1)
+    scene = dataclasses.replace(disturbances.SCENE, seed=disturbances.SCENE.seed + seed)
+    return disturbances.Disturbance(kind, at=AT.get(kind, 60), walker=walker, scene=scene)
+
+
+def run(disturbance: disturbances.Disturbance, folder: Path) -> tuple[disturbances.Recovery, float]:
+    """Render, track and assess one walk in ``folder``; the assessment and the tracking's seconds."""
+    shots = disturbances.write(folder, disturbance)
+    start = time.perf_counter()
+    track_video(folder / "walk.mp4", folder / "out", TrackOptions())
+    seconds = time.perf_counter() - start
+    return disturbances.assess(disturbance, shots, read_pose_csv(folder / "out" / "pose.csv")), seconds
+
+
+def _number(value: float | None, digits: int = 1) -> str:
+    return "—" if value is None else f"{value:.{digits}f}"
+
+
+def _statuses(errors: disturbances.Errors) -> str:
+    return ", ".join(f"{name} {count}" for name, count in errors.statuses.items())
+
+
+def row(result: disturbances.Recovery, seed: int) -> str:
+    """One Markdown table row."""
+    windows = (result.before, result.during, result.after)
+    joints = " / ".join(_number(w.joints) for w in windows)
+    pelvis = " / ".join(_number(w.pelvis) for w in windows)
+    back = "never" if result.recovery is None else str(result.recovery)
+    marked = f"{result.marked} of {result.hidden}" if result.hidden else "—"
+    return (f"| {result.kind} | {seed} | {result.start}–{result.end - 1} | {back} | {joints} | {pelvis} | "
+            f"{_statuses(result.during)} | {marked} | {result.false_marks} | {_statuses(result.after)} |")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--kinds", default=",".join(disturbances.KINDS), help="comma-separated disturbances")
+    parser.add_argument("--seeds", default="0", help="comma-separated seeds")
+    parser.add_argument("--keep", type=Path, default=None, help="keep the walks and their tracks in this folder")
+    arguments = parser.parse_args()
+    kinds = arguments.kinds.split(",")
+    seeds = [int(seed) for seed in arguments.seeds.split(",")]
+    print("| disturbance | seed | disturbed frames | frames to recover | joints °, before / during / after "
+          "| pelvis px, before / during / after | statuses during | half-hidden frames marked "
+          "| marked before | statuses after |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    with tempfile.TemporaryDirectory() as temporary:
+        root = arguments.keep or Path(temporary)
+        for kind in kinds:
+            for seed in seeds:
+                result, seconds = run(walk(kind, seed), root / f"{kind}-{seed}")
+                print(row(result, seed), flush=True)
+
+
+if __name__ == "__main__":
+    main()

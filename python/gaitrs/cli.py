@@ -39,6 +39,7 @@ from gaitrs.observe import DEFAULT_RESIZE
 from gaitrs.pipeline import TrackOptions, TrackResult, track_video
 from gaitrs.posecsv import read_pose_csv
 from gaitrs.recognition import command as recognition
+from gaitrs.results import EMPTY_STATUSES
 
 __all__ = ["EXIT_ERROR", "EXIT_INTERRUPTED", "EXIT_WARNING", "main"]
 
@@ -130,7 +131,7 @@ def _report_tracking(result: TrackResult) -> None:
     print(f"tracked {summary['frames']} frames of {summary['input']} ({width}×{height}, {summary['fps']:g} frames/s) "
           f"into {result.out_dir}/")
     for number, walk in enumerate(result.passes, start=1):
-        posed = sum(count for status, count in walk.statuses.items() if status not in ("no person", "too small"))
+        posed = sum(count for status, count in walk.statuses.items() if status not in EMPTY_STATUSES)
         print(f"  pass {number}: frames {walk.first}–{walk.last}, {_MOTIONS[walk.motion]}, {_FACINGS[walk.facing]}, "
               f"{posed} frames with a pose")
     for role, label in [("pose", "angles table"), ("angles", "angle curves"), ("overlay", "overlay video"),

@@ -26,6 +26,7 @@ from gaitrs.background import DEFAULT_SAMPLES, lmeds, sample_indices
 from gaitrs.edges import edge_map
 from gaitrs.errors import InvalidInputError
 from gaitrs.frames import Frame, FrameSource
+from gaitrs.light import match_samples
 from gaitrs.silhouette import SegmentConfig, Segmenter
 from gaitrs.threshold import automatic_threshold
 from gaitrs.tracking import silhouette_height
@@ -54,6 +55,7 @@ def _background(images: list[np.ndarray]) -> np.ndarray:
 
 def _segmenter(images: list[np.ndarray], config: SegmentConfig) -> Segmenter:
     """:meth:`gaitrs.Segmenter.from_frames` with the background made by :func:`_background`."""
+    images = match_samples(images)
     levels = np.clip(np.rint(_background(images)), 0, 255).astype(np.uint8)
     return Segmenter(levels, automatic_threshold(images, levels, config.noise_multiple), config)
 

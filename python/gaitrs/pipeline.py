@@ -71,7 +71,7 @@ from gaitrs.posecsv import write_pose_csv
 from gaitrs.results import FrameRecord
 from gaitrs.tracking import Tracker
 
-__all__ = ["MIN_STATURE", "STAGES", "TrackOptions", "TrackResult", "track_video"]
+__all__ = ["MIN_STATURE", "NO_VIEW", "STAGES", "TrackOptions", "TrackResult", "track_video"]
 
 STAGES = ("decode", "background", "segmentation", "tracking", "writing")
 """The stages ``summary.json`` times, in seconds."""
@@ -79,6 +79,11 @@ STAGES = ("decode", "background", "segmentation", "tracking", "writing")
 MIN_STATURE = 40.0
 """The shortest person, in processing pixels, the tracker is asked to fit: below it a limb is
 a few pixels wide and the body model's parts cannot be told apart."""
+
+NO_VIEW = 0.5
+"""A silhouette covering more than this fraction of the frame is no person (``no view``): a
+whole walker, even one as tall as the frame, covers under a sixth of a 4:3 frame; a black
+frame, a covered camera or a change of the light the segmenter cannot match covers it all."""
 
 
 @dataclass(frozen=True)
@@ -146,10 +151,13 @@ def _stature(options: TrackOptions, observer: Observer, samples: list[np.ndarray
 
 
 def _empty_status(mask: np.ndarray, stature: float | None) -> str | None:
-    """Why the frame has no person (``no person``, ``too small``), ``None`` if it may have one."""
+    """Why the frame has no person (``no person``, ``too small``, ``no view``), ``None`` if it
+    may have one."""
     rows = np.flatnonzero(mask.any(axis=1))
     if rows.size == 0:
         return "no person"
+    if np.count_nonzero(mask) > NO_VIEW * mask.size:
+        return "no view"
     if stature is not None and rows[-1] - rows[0] + 1 < stature / 2:
         return "too small"
     return None

@@ -16,6 +16,8 @@ __all__ = ["EMPTY_STATUSES", "FrameRecord"]
 EMPTY_STATUSES = {
     "no person": "the silhouette is empty: nothing in view differs from the background",
     "too small": "the silhouette is under half the person's stature tall: not a whole person",
+    "no view": "the silhouette covers over half the frame: a black or blank frame, a covered or knocked camera, "
+               "not a person",
 }
 """The statuses of a frame without a pose, and what each means. The tracker's own statuses
 (``tracked``, ``initialized``, ``recovered``, ``started``) come with a pose."""

@@ -5,6 +5,7 @@ on the extraction function (:mod:`gaitrs.extraction`, :mod:`gaitrs.threshold`); 
 frame it returns ``(mask, edges)``, uint8 ``H × W`` each, 255 on the walker and on edges, as
 :meth:`gaitrs.Tracker.step` takes them. The steps, each its own method, are:
 
+0. the frame matched to the background's light (:mod:`gaitrs.light`: a sudden change of it);
 1. :meth:`Segmenter.changed`: pixels where ``f(a, b) > T`` in some channel;
 2. :meth:`Segmenter.clean`: morphological opening (outliers) then closing (small gaps);
 3. :meth:`Segmenter.select`: the walker's blob (:mod:`gaitrs.blobs`);
@@ -40,6 +41,7 @@ from gaitrs._numbers import real
 from gaitrs.errors import InvalidInputError
 from gaitrs.extraction import unchanged_range
 from gaitrs.frames import FrameSource
+from gaitrs.light import match_light, match_samples
 from gaitrs.shadow import ShadowTest
 from gaitrs.threshold import MAX_NOISE_MULTIPLE, NOISE_MULTIPLE, automatic_threshold
 
@@ -125,7 +127,8 @@ class Segmenter:
     @classmethod
     def from_frames(cls, images: Sequence[np.ndarray], config: SegmentConfig = SegmentConfig()) -> Segmenter:
         """A segmenter whose background and automatic threshold come from ``images`` (uint8
-        BGR, spread over the sequence)."""
+        BGR, spread over the sequence), matched to one light (:func:`gaitrs.light.match_samples`)."""
+        images = match_samples(images)
         background = background_from_frames(images)
         levels = np.clip(np.rint(background), 0, 255).astype(np.uint8)
         return cls(levels, automatic_threshold(images, levels, config.noise_multiple), config)
@@ -139,11 +142,14 @@ class Segmenter:
         """Forget where the walker was (a new sequence)."""
         self._previous = None
 
-    def changed(self, frame: np.ndarray) -> np.ndarray:
-        """Step 1: uint8 ``H × W``, 255 where ``f(a, b) > T`` in some channel."""
+    def _check(self, frame: np.ndarray) -> None:
         if not isinstance(frame, np.ndarray) or frame.shape != self.background.shape or frame.dtype != np.uint8:
             got = f"{frame.dtype} {frame.shape}" if isinstance(frame, np.ndarray) else type(frame).__name__
             raise InvalidInputError(f"frame must be a uint8 numpy array {self.background.shape}; got {got}")
+
+    def changed(self, frame: np.ndarray) -> np.ndarray:
+        """Step 1: uint8 ``H × W``, 255 where ``f(a, b) > T`` in some channel."""
+        self._check(frame)
         return cv2.bitwise_not(cv2.inRange(frame, self._low, self._high))
 
     def clean(self, changed: np.ndarray) -> np.ndarray:
@@ -204,6 +210,9 @@ class Segmenter:
         return self.fill(blob) if blob is not None else np.zeros(frame.shape[:2], np.uint8)
 
     def __call__(self, frame: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """``(mask, edges)`` of one BGR uint8 frame."""
+        """``(mask, edges)`` of one BGR uint8 frame, matched to the background's light first
+        (step 0)."""
+        self._check(frame)
+        frame = match_light(frame, self.background)
         mask = self.silhouette(frame)
         return mask, edge_map(mask, frame, self.config.edge_threshold)

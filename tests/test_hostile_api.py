@@ -364,7 +364,7 @@ def test_tracker_step_gives_a_finite_pose_none_or_refuses(frames):
         if pose is not None:
             assert_finite_pose(pose)
             assert math.isfinite(tracker.score) and tracker.direction in (1, -1)
-            assert tracker.status in ("tracked", "initialized", "recovered")
+            assert tracker.status in ("tracked", "initialized", "recovered", "uncertain")
         else:
             assert tracker.status in ("no person", "not started") and tracker.score is None
 

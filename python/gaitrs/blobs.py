@@ -7,10 +7,16 @@ nearest it (so a larger passer-by does not capture the track), then adds the sma
 whose centroids lie within that blob's columns and not far above or below it. :func:`fill_holes` fills enclosed background
 up to a size: small holes are clothing that matched the background, large ones are real gaps
 (between an arm and the body, between feet that touch).
+
+A :class:`Trail` follows the walker's blob from frame to frame: her usual area (so that a thing
+much larger than she is, entering the view, is not taken for her) and where she is expected,
+moved on at her own speed while her blob has merged with something else (a person crossing
+behind her, a panel passing in front), so that she is the one kept when the two part.
 """
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass
 
 import cv2
@@ -19,7 +25,7 @@ import numpy as np
 from gaitrs._numbers import real
 from gaitrs.errors import InvalidInputError
 
-__all__ = ["Blob", "fill_holes", "select_walker"]
+__all__ = ["Blob", "Trail", "fill_holes", "select_walker"]
 
 MIN_PIECE = 0.02
 """Pieces smaller than this fraction of the walker's main component are dropped."""
@@ -28,8 +34,20 @@ PIECE_REACH = 0.25
 """A piece's centroid may lie this fraction of the main component's height above or below it."""
 
 RIVAL = 0.3
-"""A component at least this fraction of the largest may be chosen for being nearer the
-walker's last position."""
+"""A component at least this fraction of the largest (or of the walker's usual area, when that
+is smaller) may be chosen for being nearer the walker's last position."""
+
+MERGED = 1.6
+"""A blob this many times the walker's usual area has merged with something else (:class:`Trail`):
+a walker's silhouette varies by about ±15 % over a stride."""
+
+TRAIL_FRAMES = 25
+"""The walker's usual area is the median over this many of her last blobs (a second at 25
+frames/s); without a blob for as many frames she is forgotten."""
+
+TRAIL_SMOOTHING = 0.3
+"""The weight of each frame's centroid step in the walker's velocity (an exponential mean: a
+centroid sways with the legs and arms by a few pixels a frame)."""
 
 
 @dataclass(frozen=True)
@@ -51,9 +69,10 @@ def _describe(value: object) -> str:
     return f"{value.dtype} {value.shape}" if isinstance(value, np.ndarray) else type(value).__name__
 
 
-def select_walker(mask: np.ndarray, previous: tuple[float, float] | None = None) -> Blob | None:
+def select_walker(mask: np.ndarray, previous: tuple[float, float] | None = None, size: float | None = None) -> Blob | None:
     """The walker's blob in a binary mask (uint8 ``H × W``, nonzero = changed); ``None`` when
-    empty. Raises :class:`gaitrs.InvalidInputError` for any other array."""
+    empty. ``previous`` is where the walker was (or is expected), ``size`` her usual area in
+    pixels (see :data:`RIVAL`). Raises :class:`gaitrs.InvalidInputError` for any other array."""
     _check_mask(mask)
     if previous is not None:
         if len(previous) != 2:
@@ -67,7 +86,8 @@ def select_walker(mask: np.ndarray, previous: tuple[float, float] | None = None)
     areas, centroids = stats[1:, cv2.CC_STAT_AREA], centroids[1:] + (left, top)
     main = int(np.argmax(areas))
     if previous is not None:
-        rivals = np.flatnonzero(areas >= RIVAL * areas[main])
+        usual = areas[main] if size is None else min(real(size), areas[main])
+        rivals = np.flatnonzero(areas >= RIVAL * usual)
         main = int(rivals[np.argmin(np.hypot(*(centroids[rivals] - previous).T))])
     first = left + stats[1 + main, cv2.CC_STAT_LEFT]
     last = first + stats[1 + main, cv2.CC_STAT_WIDTH]
@@ -83,6 +103,45 @@ def select_walker(mask: np.ndarray, previous: tuple[float, float] | None = None)
     weights = areas[chosen]
     centroid = tuple(float(c) for c in (centroids[chosen] * weights[:, None]).sum(axis=0) / weights.sum())
     return Blob(walker, cv2.boundingRect(walker), centroid)
+
+
+class Trail:
+    """Where the walker's blob has been: her usual area, the median over her last
+    :data:`TRAIL_FRAMES` blobs, and where she is expected in the next frame, her centroid in
+    the last frame where her blob stood alone (no larger than :data:`MERGED` times her usual
+    area) moved on by her velocity for each frame since."""
+
+    def __init__(self) -> None:
+        self.areas: deque[int] = deque(maxlen=TRAIL_FRAMES)
+        self.centroid: tuple[float, float] | None = None
+        self.velocity = (0.0, 0.0)
+        self.since = 0
+
+    def size(self) -> float | None:
+        """Her usual area in pixels, ``None`` before three blobs."""
+        return float(np.median(self.areas)) if len(self.areas) >= 3 else None
+
+    def expected(self) -> tuple[float, float] | None:
+        """Where her centroid is expected in the next frame, ``None`` when unknown."""
+        if self.centroid is None:
+            return None
+        return (self.centroid[0] + self.since * self.velocity[0], self.centroid[1] + self.since * self.velocity[1])
+
+    def add(self, blob: Blob | None) -> None:
+        """Follows her to this frame's blob (``None``: none was found)."""
+        self.since += 1
+        if blob is None:
+            if self.since > TRAIL_FRAMES:
+                self.__init__()
+            return
+        area, usual = int(np.count_nonzero(blob.mask)), self.size()
+        self.areas.append(area)
+        if usual is not None and area > MERGED * usual:
+            return
+        if self.centroid is not None:
+            step = ((blob.centroid[0] - self.centroid[0]) / self.since, (blob.centroid[1] - self.centroid[1]) / self.since)
+            self.velocity = tuple(v + TRAIL_SMOOTHING * (s - v) for v, s in zip(self.velocity, step))
+        self.centroid, self.since = blob.centroid, 0
 
 
 def fill_holes(mask: np.ndarray, max_area: float) -> np.ndarray:

@@ -20,7 +20,8 @@ EMPTY_STATUSES = {
                "not a person",
 }
 """The statuses of a frame without a pose, and what each means. The tracker's own statuses
-(``tracked``, ``initialized``, ``recovered``, ``started``) come with a pose."""
+(``tracked``, ``initialized``, ``recovered``, ``started``, and ``uncertain`` for a frame where it
+could not see the walker whole, or its fit went wrong) come with a pose."""
 
 
 @dataclass(frozen=True, slots=True)

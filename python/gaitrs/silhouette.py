@@ -35,7 +35,7 @@ import cv2
 import numpy as np
 
 from gaitrs.background import DEFAULT_SAMPLES, background_from_frames, sample_frames
-from gaitrs.blobs import Blob, fill_holes, select_walker
+from gaitrs.blobs import Blob, Trail, fill_holes, select_walker
 from gaitrs.edges import EDGE_THRESHOLD, edge_map
 from gaitrs._numbers import real
 from gaitrs.errors import InvalidInputError
@@ -123,6 +123,7 @@ class Segmenter:
         self._open, self._close = _kernel(config.open_size), _kernel(config.close_size)
         self._shadow_bounds = {test: test.ratio_bounds(self.background) for test in (config.shadow, config.faint_shadow) if test is not None}
         self._previous: tuple[float, float] | None = None
+        self._trail = Trail()
 
     @classmethod
     def from_frames(cls, images: Sequence[np.ndarray], config: SegmentConfig = SegmentConfig()) -> Segmenter:
@@ -140,7 +141,7 @@ class Segmenter:
 
     def reset(self) -> None:
         """Forget where the walker was (a new sequence)."""
-        self._previous = None
+        self._previous, self._trail = None, Trail()
 
     def _check(self, frame: np.ndarray) -> None:
         if not isinstance(frame, np.ndarray) or frame.shape != self.background.shape or frame.dtype != np.uint8:
@@ -161,9 +162,10 @@ class Segmenter:
         return changed
 
     def select(self, cleaned: np.ndarray) -> Blob | None:
-        """Step 3: the walker's blob (``None`` when nothing changed); remembers its centroid
-        for the next frame."""
-        blob = select_walker(cleaned, self._previous)
+        """Step 3: the walker's blob (``None`` when nothing changed), chosen by where her trail
+        (:class:`gaitrs.blobs.Trail`) expects her and her usual size; remembers it."""
+        blob = select_walker(cleaned, self._trail.expected(), self._trail.size())
+        self._trail.add(blob)
         if blob is not None:
             self._previous = blob.centroid
         return blob

@@ -62,8 +62,8 @@ def _frame(item: object) -> tuple[np.ndarray, np.ndarray]:
 @dataclass(frozen=True)
 class TrackedFrame:
     """One frame's result: its index, the pose (``None`` when no person is seen), how the frame
-    went (``tracked``, ``initialized``, ``recovered`` or ``no person``) and the whole-body PEF
-    ``S``."""
+    went (``tracked``, ``initialized``, ``recovered``, ``uncertain`` — fitted, but the walker not
+    seen whole or the fit gone wrong — or ``no person``) and the whole-body PEF ``S``."""
 
     index: int
     pose: Pose | None

@@ -43,7 +43,8 @@ fn from_fields(fields: &[f64]) -> PyResult<Pose> {
 }
 
 /// The status names, as Python sees them.
-const STATUSES: [&str; 6] = ["not started", "tracked", "started", "initialized", "recovered", "no person"];
+const STATUSES: [&str; 7] =
+    ["not started", "tracked", "started", "initialized", "recovered", "uncertain", "no person"];
 
 /// Tracks one walker through frames of (mask, edges), uint8 `H × W` each.
 ///
@@ -158,14 +159,15 @@ impl PyTracker {
             Status::Started => "started",
             Status::Initialized => "initialized",
             Status::Recovered => "recovered",
+            Status::Uncertain => "uncertain",
             Status::NoPerson => "no person",
         };
         self.score = step.score;
         step.pose.map(PyPose::checked).transpose()
     }
 
-    /// How the last frame went: "tracked", "initialized", "recovered", "no person" (or "not
-    /// started").
+    /// How the last frame went: "tracked", "initialized", "recovered", "uncertain", "no person"
+    /// (or "not started").
     #[getter]
     fn status(&self) -> &'static str {
         self.status

@@ -9,6 +9,7 @@ pub mod build;
 mod config;
 
 pub mod objective;
+pub mod occlusion;
 pub mod particle;
 pub mod polish;
 pub mod position;

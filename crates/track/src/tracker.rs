@@ -5,6 +5,7 @@ use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Joint, LimbClass, Pose
 use gaitrs_pef::{Evaluator, Observation};
 
 use crate::config::{ConfigError, TrackConfig};
+use crate::occlusion::{self, UNCOVERED};
 use crate::particle::{ParticleFilter, Sampling};
 use crate::polish::{polish_arm, polish_joint};
 use crate::position::{predict_position, search_position};
@@ -22,6 +23,10 @@ pub enum Status {
     Initialized,
     /// Tracking failed (S above the failure threshold); initialized again, which fitted better.
     Recovered,
+    /// Fitted, but the silhouette and the model disagree far more than they usually do for this
+    /// walker: part of her hidden, her silhouette merged with something else, or the fit gone
+    /// wrong ([`crate::occlusion`]). The pose is the best fit found, not a measurement.
+    Uncertain,
     /// No foreground in the frame.
     NoPerson,
 }
@@ -170,7 +175,32 @@ impl Tracker {
     /// threshold, are initialized from the key poses (for a failure, only if that fits better).
     pub fn step(&mut self, observation: &Observation) -> Step {
         let step = self.step_fit(observation);
+        let step = self.mark_uncertain(step, observation);
         self.remember(step)
+    }
+
+    /// `step` marked [`Status::Uncertain`] when its fit says the walker was not seen whole. Not
+    /// where she is cut by the image's side: the model drawn past the border scores S high
+    /// however well it fits what is in view (and `gaitrs track` marks those frames already).
+    fn mark_uncertain(&mut self, step: Step, observation: &Observation) -> Step {
+        let Some(pose) = step.pose.filter(|_| step.status != Status::Started) else { return step };
+        if touches_side(observation) {
+            return step;
+        }
+        let typical = self.rhythm.typical_score().filter(|_| self.rhythm.facing() == Some(self.facing));
+        let body = self.body_score(&pose, observation);
+        if occlusion::uncertain(&body, observation, typical) {
+            Step { status: Status::Uncertain, ..step }
+        } else {
+            step
+        }
+    }
+
+    /// The whole-body PEF of `pose` in the tracker's facing.
+    fn body_score(&mut self, pose: &Pose, observation: &Observation) -> gaitrs_pef::Score {
+        self.projection.draw(&self.model, pose, self.facing);
+        self.evaluator.load(&self.projection);
+        self.evaluator.body(observation, &self.projection, (0, 0))
     }
 
     /// [`Tracker::initialize`] but for the rhythm.
@@ -252,8 +282,11 @@ impl Tracker {
     /// One frame tracked from `history`.
     fn track(&mut self, history: History, centroid: (f64, f64), observation: &Observation) -> Step {
         let mut predicted = history.pose;
+        // A silhouette holding more than the walker moves with the other thing too.
+        let merged =
+            occlusion::uncovered(&self.body_score(&history.pose, observation), observation) > UNCOVERED;
         (predicted.x, predicted.y) = match history.before {
-            Some(before) if touches_side(observation) => {
+            Some(before) if merged || touches_side(observation) => {
                 (2.0 * history.pose.x - before.x, 2.0 * history.pose.y - before.y)
             }
             _ => predict_position((history.pose.x, history.pose.y), history.centroid, centroid),

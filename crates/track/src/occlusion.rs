@@ -1,0 +1,102 @@
+//! Frames the tracker could not see whole: the walker partly hidden (a pillar, a panel passing
+//! in front), or her silhouette merged with something else (a person crossing behind her). The
+//! tracker still fits a pose there, but says so ([`crate::Status::Uncertain`]: it cannot tell
+//! these from a fit gone wrong, which it marks alike), and while the silhouette holds more than
+//! the walker it predicts her position from her own velocity, not from the silhouette's
+//! centroid (Eq. 8), which the other thing drags along.
+//!
+//! Two signs:
+//! - the whole-body S far above what this walker's S usually is (the model drawn over
+//!   background where she is hidden: [`SCORE_RATIO`], [`SCORE_FLOOR`]);
+//! - much of the silhouette left uncovered by the model ([`UNCOVERED`]): S counts the model's
+//!   pixels off the silhouette, not the silhouette's off the model.
+//!
+//! Frames where the silhouette touches the image's side are not judged (the model drawn past
+//! the border scores S high however well it fits what is in view). Measured: of the 1,440
+//! frames of `benchmarks/track_accuracy.py`'s 24 segmented walkers, where nothing is hidden,
+//! none is marked (with the side's frames judged, 19 were), nor any of the real indoor video's
+//! 344 frames with a pose; of `benchmarks/recovery.py`'s walks every frame with the walker at
+//! least half hidden by the pillar or the panel is marked or has no pose. On the real video
+//! the last pose leaves a quarter of the next silhouette uncovered (its shadows, the blend of
+//! its boundary), a tenth of the frames more than 0.35 and, but for her entry cut by the
+//! image's side, none more than 0.45.
+
+use gaitrs_pef::{Observation, Score};
+
+/// A frame is uncertain when its S exceeds this many times the walker's typical S (the median
+/// over the last gait cycle, [`crate::Rhythm::typical_score`]) ...
+pub const SCORE_RATIO: f64 = 3.0;
+
+/// ... and this: the S of a good fit of a whole walker lies under it, whatever her typical S.
+pub const SCORE_FLOOR: f64 = 0.1;
+
+/// A frame is uncertain when more than this fraction of the silhouette lies outside the model:
+/// half of it is something else.
+pub const UNCOVERED: f64 = 0.5;
+
+/// The fraction of `observation`'s foreground that the body scored by `score` (whole-body,
+/// unshifted) does not cover, in [0, 1]; 0 without foreground.
+pub fn uncovered(score: &Score, observation: &Observation) -> f64 {
+    let foreground = observation.foreground_area() as f64;
+    if foreground <= 0.0 {
+        return 0.0;
+    }
+    let covered = score.area as f64 * (1.0 - score.region_error);
+    ((foreground - covered) / foreground).clamp(0.0, 1.0)
+}
+
+/// Whether a frame fitted with whole-body `score` is uncertain, given the walker's `typical` S
+/// (`None` before there is one: the floor alone then, times [`SCORE_RATIO`]).
+pub fn uncertain(score: &Score, observation: &Observation, typical: Option<f64>) -> bool {
+    let limit = typical.map_or(SCORE_RATIO * SCORE_FLOOR, |t| (SCORE_RATIO * t).max(SCORE_FLOOR));
+    score.score > limit || uncovered(score, observation) > UNCOVERED
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::Vector2;
+
+    use super::*;
+
+    /// A whole-body score of `area` model pixels, `outside` of them off the silhouette, S `s`.
+    fn score(s: f64, area: u64, outside: u64) -> Score {
+        Score {
+            score: s,
+            boundary_error: 0.0,
+            region_error: outside as f64 / area as f64,
+            force: Vector2::zeros(),
+            boundary_force: Vector2::zeros(),
+            region_force: Vector2::zeros(),
+            boundary_pixels: 0,
+            matched_pixels: 0,
+            area,
+        }
+    }
+
+    fn silhouette(area: usize) -> Observation {
+        let (width, height) = (40, 10);
+        let mask: Vec<u8> = (0..width * height).map(|i| if i < area { 255 } else { 0 }).collect();
+        Observation::new(&mask, &vec![0; width * height], width, height, 10.0).unwrap()
+    }
+
+    #[test]
+    fn a_silhouette_twice_the_model_is_half_uncovered() {
+        let observation = silhouette(200);
+        assert_eq!(uncovered(&score(0.02, 100, 0), &observation), 0.5);
+        assert_eq!(uncovered(&score(0.02, 220, 20), &observation), 0.0);
+        assert_eq!(uncovered(&score(0.02, 100, 0), &silhouette(0)), 0.0);
+        assert!(uncertain(&score(0.02, 90, 0), &observation, Some(0.02)), "over half uncovered");
+        assert!(!uncertain(&score(0.02, 110, 0), &observation, Some(0.02)));
+    }
+
+    #[test]
+    fn an_s_far_above_the_walkers_usual_is_uncertain() {
+        let observation = silhouette(200);
+        let whole = |s| score(s, 200, 0);
+        assert!(!uncertain(&whole(0.09), &observation, Some(0.02)), "under the floor");
+        assert!(uncertain(&whole(0.11), &observation, Some(0.02)));
+        assert!(!uncertain(&whole(0.11), &observation, Some(0.05)), "under three times the usual");
+        assert!(uncertain(&whole(0.16), &observation, Some(0.05)));
+        assert!(!uncertain(&whole(0.25), &observation, None) && uncertain(&whole(0.31), &observation, None));
+    }
+}

@@ -6,9 +6,10 @@ front of her, black frames, the walker leaving the view and coming back, a secon
 crossing behind her, the light dropping to 60 %) is rendered (480×240, 25 frames/s, a walker
 120 px tall, 130 frames), written as mp4 and tracked by :func:`gaitrs.track_video` as ``gaitrs
 track`` does: background, segmentation, the body model fitted, tracking. For each it prints the
-disturbed frames, how many frames after them the tracker takes to be back
-(:data:`gaitrs.disturbances.BACK_PELVIS`), the mean absolute error of the ten joints and of the
-pelvis before, during and after, what statuses the frames got, and how many of the frames at
+disturbed frames; how many frames after them the tracker takes to find the walker again
+(:data:`gaitrs.disturbances.BACK_PELVIS`) and to have her legs right again
+(:data:`gaitrs.disturbances.BACK_LEGS`); the mean absolute error of the ten joints and of the
+pelvis before, during and after; what statuses the frames got; and how many of the frames at
 least half hidden were marked so (a status other than tracked, initialized or recovered).
 
     python benchmarks/recovery.py [--kinds pillar,blank,…] [--seeds 0,1,2] [--keep DIR]
@@ -22,10 +23,9 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import tempfile
-import time
 from pathlib import Path
 
-from gaitrs import disturbances, synth
+from gaitrs import disturbances
 from gaitrs.pipeline import TrackOptions, track_video
 from gaitrs.posecsv import read_pose_csv
 
@@ -41,13 +41,11 @@ def walk(kind: str, seed: int) -> disturbances.Disturbance:
     return disturbances.Disturbance(kind, at=AT.get(kind, 60), walker=walker, scene=scene)
 
 
-def run(disturbance: disturbances.Disturbance, folder: Path) -> tuple[disturbances.Recovery, float]:
-    """Render, track and assess one walk in ``folder``; the assessment and the tracking's seconds."""
+def run(disturbance: disturbances.Disturbance, folder: Path) -> disturbances.Recovery:
+    """Render, track and assess one walk in ``folder``."""
     shots = disturbances.write(folder, disturbance)
-    start = time.perf_counter()
     track_video(folder / "walk.mp4", folder / "out", TrackOptions())
-    seconds = time.perf_counter() - start
-    return disturbances.assess(disturbance, shots, read_pose_csv(folder / "out" / "pose.csv")), seconds
+    return disturbances.assess(disturbance, shots, read_pose_csv(folder / "out" / "pose.csv"))
 
 
 def _number(value: float | None, digits: int = 1) -> str:
@@ -63,7 +61,7 @@ def row(result: disturbances.Recovery, seed: int) -> str:
     windows = (result.before, result.during, result.after)
     joints = " / ".join(_number(w.joints) for w in windows)
     pelvis = " / ".join(_number(w.pelvis) for w in windows)
-    back = "never" if result.recovery is None else str(result.recovery)
+    back = " / ".join("never" if n is None else str(n) for n in (result.recovery, result.legs))
     marked = f"{result.marked} of {result.hidden}" if result.hidden else "—"
     return (f"| {result.kind} | {seed} | {result.start}–{result.end - 1} | {back} | {joints} | {pelvis} | "
             f"{_statuses(result.during)} | {marked} | {result.false_marks} | {_statuses(result.after)} |")
@@ -77,7 +75,7 @@ def main() -> None:
     arguments = parser.parse_args()
     kinds = arguments.kinds.split(",")
     seeds = [int(seed) for seed in arguments.seeds.split(",")]
-    print("| disturbance | seed | disturbed frames | frames to recover | joints °, before / during / after "
+    print("| disturbance | seed | disturbed frames | frames to recover: position / legs | joints °, before / during / after "
           "| pelvis px, before / during / after | statuses during | half-hidden frames marked "
           "| marked before | statuses after |")
     print("|---|---|---|---|---|---|---|---|---|---|")
@@ -85,7 +83,7 @@ def main() -> None:
         root = arguments.keep or Path(temporary)
         for kind in kinds:
             for seed in seeds:
-                result, seconds = run(walk(kind, seed), root / f"{kind}-{seed}")
+                result = run(walk(kind, seed), root / f"{kind}-{seed}")
                 print(row(result, seed), flush=True)
 
 

@@ -39,7 +39,8 @@ is smaller) may be chosen for being nearer the walker's last position."""
 
 MERGED = 1.6
 """A blob this many times the walker's usual area has merged with something else (:class:`Trail`):
-a walker's silhouette varies by about ±15 % over a stride."""
+a walker's silhouette varies by about ±15 % over a stride (the tracker's test of a merged
+silhouette, against its model's area, uses the same factor)."""
 
 TRAIL_FRAMES = 25
 """The walker's usual area is the median over this many of her last blobs (a second at 25
@@ -114,7 +115,7 @@ class Trail:
     def __init__(self) -> None:
         self.areas: deque[int] = deque(maxlen=TRAIL_FRAMES)
         self.centroid: tuple[float, float] | None = None
-        self.velocity = (0.0, 0.0)
+        self.velocity: tuple[float, float] | None = None
         self.since = 0
 
     def size(self) -> float | None:
@@ -125,7 +126,8 @@ class Trail:
         """Where her centroid is expected in the next frame, ``None`` when unknown."""
         if self.centroid is None:
             return None
-        return (self.centroid[0] + self.since * self.velocity[0], self.centroid[1] + self.since * self.velocity[1])
+        vx, vy = self.velocity or (0.0, 0.0)
+        return (self.centroid[0] + (self.since + 1) * vx, self.centroid[1] + (self.since + 1) * vy)
 
     def add(self, blob: Blob | None) -> None:
         """Follows her to this frame's blob (``None``: none was found)."""
@@ -140,7 +142,8 @@ class Trail:
             return
         if self.centroid is not None:
             step = ((blob.centroid[0] - self.centroid[0]) / self.since, (blob.centroid[1] - self.centroid[1]) / self.since)
-            self.velocity = tuple(v + TRAIL_SMOOTHING * (s - v) for v, s in zip(self.velocity, step))
+            old = self.velocity or step
+            self.velocity = (old[0] + TRAIL_SMOOTHING * (step[0] - old[0]), old[1] + TRAIL_SMOOTHING * (step[1] - old[1]))
         self.centroid, self.since = blob.centroid, 0
 
 

@@ -20,11 +20,15 @@ body model's limbs in clothing colours, blur and sensor noise) with one thing go
 
 :func:`render` yields :class:`DisturbedFrame` frames: a :class:`gaitrs.synth.SyntheticFrame`
 whose ``mask`` is the walker's whole true silhouette (as if nothing hid her) and whose
-``status`` is ``visible``/``partial``/``outside`` as the truth's, and whether the frame is
-disturbed: the panel or the passer-by overlapping her columns or touching her, a black frame,
-any of her out of view, the frame where the light changes. :func:`write` writes the video and
-``truth.csv`` as :func:`gaitrs.synth.write_sequence` does. ``benchmarks/recovery.py`` and
-``tests/test_recovery.py`` track them.
+``status`` is ``visible``/``partial``/``outside`` as the truth's, whether the frame is
+disturbed (the pillar or the panel overlapping her columns, the passer-by touching her, a black
+frame, any of her out of view, the frame where the light changes) and how much of her is
+hidden. :func:`write` writes the video and ``truth.csv`` as :func:`gaitrs.synth.write_sequence`
+does. :func:`assess` compares a track (``pose.csv``'s rows) with the truth: how many frames
+after the disturbance the walker is found again, the errors before, during and after it, the
+statuses, and whether the frames she could not be seen in were marked (``uncertain``, ``no
+person``, ``too small``, ``no view``). ``benchmarks/recovery.py`` and ``tests/test_recovery.py``
+track them.
 
 >>> from gaitrs import disturbances
 >>> shots = list(disturbances.render(disturbances.Disturbance("blank", at=30, length=5, frames=40)))
@@ -302,16 +306,17 @@ TRACKING_STATUSES = frozenset({"tracked", "initialized", "recovered", "started"}
 (or not see whole)."""
 
 BACK_FRAMES = 5
-""":func:`assess`: the walker is back once this many frames in a row are (see :data:`BACK_PELVIS`)."""
+""":func:`assess`: the walker is found again once this many frames in a row are back (a pose of a
+tracking status, the pelvis within :data:`BACK_PELVIS`)."""
 
 BACK_PELVIS = 0.04
-""":func:`assess`: a frame is back when it has a pose of a tracking status, its pelvis within this
-fraction of the stature of the truth (4.8 px at 120 px; tracking leaves about 1 px), and the
-median over :data:`BACK_FRAMES` frames of its four leg angles' mean error within
-:data:`BACK_LEGS` (a leg swap now and then, as tracking leaves, does not count)."""
+"""The pelvis of a frame that is back lies within this fraction of the stature of the truth
+(4.8 px at 120 px; tracking leaves about 1 px)."""
 
 BACK_LEGS = 10.0
-"""See :data:`BACK_PELVIS`, degrees."""
+""":func:`assess`: the legs are right again once, moreover, the median over :data:`BACK_FRAMES`
+frames of the four leg angles' mean error is within this, degrees (the tracker swaps the legs
+now and then, for a few frames, even undisturbed)."""
 
 _LEGS = ("hip_l", "knee_l", "hip_r", "knee_r")
 
@@ -338,9 +343,10 @@ class Recovery:
         start, end: the disturbed frames, ``[start, end)``.
         before, during, after: :class:`Errors` over ``[0, start)``, ``[start, end)`` and
             ``[end, frames)``.
-        recovery: frames from ``end`` to the first of :data:`BACK_FRAMES` frames that are back
-            (:data:`BACK_PELVIS`), 0 when the first frame after the disturbance is; ``None``
-            when the walker is never back.
+        recovery: frames from ``end`` to the first of :data:`BACK_FRAMES` frames in a row that
+            are back (:data:`BACK_PELVIS`), 0 when the first frame after the disturbance is;
+            ``None`` when the walker is never found again.
+        legs: the same, the legs also right (:data:`BACK_LEGS`).
         hidden: the frames at least half hidden (:attr:`DisturbedFrame.hidden`), and
         marked: how many of them got a status outside :data:`TRACKING_STATUSES`.
         false_marks: frames before the disturbance with such a status.
@@ -353,6 +359,7 @@ class Recovery:
     during: Errors
     after: Errors
     recovery: int | None
+    legs: int | None
     hidden: int
     marked: int
     false_marks: int
@@ -377,6 +384,14 @@ def _back(shot: DisturbedFrame, row: PoseRow, stature: float) -> tuple[bool, flo
     return pelvis <= BACK_PELVIS * stature, legs
 
 
+def _found(back: list[tuple[bool, float]], end: int, legs: float) -> int | None:
+    """Frames from ``end`` to the first :data:`BACK_FRAMES` in a row that are back with the
+    median leg error within ``legs``."""
+    return next((t - end for t in range(end, len(back) - BACK_FRAMES + 1)
+                 if all(ok for ok, _ in back[t : t + BACK_FRAMES])
+                 and np.median([error for _, error in back[t : t + BACK_FRAMES]]) <= legs), None)
+
+
 def assess(disturbance: Disturbance, shots: list[DisturbedFrame], rows: list[PoseRow]) -> Recovery:
     """How the tracked ``rows`` (``pose.csv``'s, one per frame of ``shots`` in order) went
     through ``disturbance``, against the truth of ``shots``."""
@@ -385,11 +400,8 @@ def assess(disturbance: Disturbance, shots: list[DisturbedFrame], rows: list[Pos
     start, end = disturbed_range(shots)
     pairs = list(zip(shots, rows))
     back = [_back(shot, row, disturbance.walker.stature) for shot, row in pairs]
-    recovery = next((t - end for t in range(end, len(pairs) - BACK_FRAMES + 1)
-                     if all(ok for ok, _ in back[t : t + BACK_FRAMES])
-                     and np.median([legs for _, legs in back[t : t + BACK_FRAMES]]) <= BACK_LEGS), None)
     hidden = [row for shot, row in pairs if shot.hidden >= 0.5]
     return Recovery(disturbance.kind, start, end, _errors(pairs[:start]), _errors(pairs[start:end]),
-                    _errors(pairs[end:]), recovery, len(hidden),
+                    _errors(pairs[end:]), _found(back, end, math.inf), _found(back, end, BACK_LEGS), len(hidden),
                     sum(row.status not in TRACKING_STATUSES for row in hidden),
                     sum(row.status not in TRACKING_STATUSES for _, row in pairs[:start]))

@@ -8,18 +8,16 @@
 //! Two signs:
 //! - the whole-body S far above what this walker's S usually is (the model drawn over
 //!   background where she is hidden: [`SCORE_RATIO`], [`SCORE_FLOOR`]);
-//! - much of the silhouette left uncovered by the model ([`UNCOVERED`]): S counts the model's
-//!   pixels off the silhouette, not the silhouette's off the model.
+//! - a silhouette much larger than the model ([`MERGED`]): S counts the model's pixels off the
+//!   silhouette, not the silhouette's off the model, so another thing merged with her does not
+//!   raise it.
 //!
 //! Frames where the silhouette touches the image's side are not judged (the model drawn past
 //! the border scores S high however well it fits what is in view). Measured: of the 1,440
 //! frames of `benchmarks/track_accuracy.py`'s 24 segmented walkers, where nothing is hidden,
 //! none is marked (with the side's frames judged, 19 were), nor any of the real indoor video's
 //! 344 frames with a pose; of `benchmarks/recovery.py`'s walks every frame with the walker at
-//! least half hidden by the pillar or the panel is marked or has no pose. On the real video
-//! the last pose leaves a quarter of the next silhouette uncovered (its shadows, the blend of
-//! its boundary), a tenth of the frames more than 0.35 and, but for her entry cut by the
-//! image's side, none more than 0.45.
+//! least half hidden by the pillar or the panel is marked or has no pose.
 
 use gaitrs_pef::{Observation, Score};
 
@@ -30,26 +28,24 @@ pub const SCORE_RATIO: f64 = 3.0;
 /// ... and this: the S of a good fit of a whole walker lies under it, whatever her typical S.
 pub const SCORE_FLOOR: f64 = 0.1;
 
-/// A frame is uncertain when more than this fraction of the silhouette lies outside the model:
-/// half of it is something else.
-pub const UNCOVERED: f64 = 0.5;
+/// A silhouette more than this many times the model's area (inside the image) holds something
+/// besides the walker. Measured against the last frame's pose: on synthetic walkers the
+/// silhouette is at most 1.21 times the model, on the real indoor video (its shadows, the blend
+/// of its boundary) at most 1.44; merged with a person crossing behind, 1.5–2.0 while the two
+/// overlap by half or more, with the panel 4–5.
+pub const MERGED: f64 = 1.6;
 
-/// The fraction of `observation`'s foreground that the body scored by `score` (whole-body,
-/// unshifted) does not cover, in [0, 1]; 0 without foreground.
-pub fn uncovered(score: &Score, observation: &Observation) -> f64 {
-    let foreground = observation.foreground_area() as f64;
-    if foreground <= 0.0 {
-        return 0.0;
-    }
-    let covered = score.area as f64 * (1.0 - score.region_error);
-    ((foreground - covered) / foreground).clamp(0.0, 1.0)
+/// Whether `observation`'s foreground is more than [`MERGED`] times the area of the body scored
+/// by `score` (whole-body, unshifted).
+pub fn merged(score: &Score, observation: &Observation) -> bool {
+    observation.foreground_area() as f64 > MERGED * score.area as f64
 }
 
 /// Whether a frame fitted with whole-body `score` is uncertain, given the walker's `typical` S
 /// (`None` before there is one: the floor alone then, times [`SCORE_RATIO`]).
 pub fn uncertain(score: &Score, observation: &Observation, typical: Option<f64>) -> bool {
     let limit = typical.map_or(SCORE_RATIO * SCORE_FLOOR, |t| (SCORE_RATIO * t).max(SCORE_FLOOR));
-    score.score > limit || uncovered(score, observation) > UNCOVERED
+    score.score > limit || merged(score, observation)
 }
 
 #[cfg(test)]
@@ -80,13 +76,12 @@ mod tests {
     }
 
     #[test]
-    fn a_silhouette_twice_the_model_is_half_uncovered() {
+    fn a_silhouette_far_larger_than_the_model_is_merged() {
         let observation = silhouette(200);
-        assert_eq!(uncovered(&score(0.02, 100, 0), &observation), 0.5);
-        assert_eq!(uncovered(&score(0.02, 220, 20), &observation), 0.0);
-        assert_eq!(uncovered(&score(0.02, 100, 0), &silhouette(0)), 0.0);
-        assert!(uncertain(&score(0.02, 90, 0), &observation, Some(0.02)), "over half uncovered");
-        assert!(!uncertain(&score(0.02, 110, 0), &observation, Some(0.02)));
+        assert!(merged(&score(0.02, 120, 0), &observation) && !merged(&score(0.02, 130, 0), &observation));
+        assert!(!merged(&score(0.02, 100, 0), &silhouette(0)));
+        assert!(uncertain(&score(0.02, 120, 0), &observation, Some(0.02)));
+        assert!(!uncertain(&score(0.02, 130, 0), &observation, Some(0.02)));
     }
 
     #[test]

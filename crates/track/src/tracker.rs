@@ -5,7 +5,7 @@ use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Joint, LimbClass, Pose
 use gaitrs_pef::{Evaluator, Observation};
 
 use crate::config::{ConfigError, TrackConfig};
-use crate::occlusion::{self, UNCOVERED};
+use crate::occlusion;
 use crate::particle::{ParticleFilter, Sampling};
 use crate::polish::{polish_arm, polish_joint};
 use crate::position::{predict_position, search_position};
@@ -283,8 +283,7 @@ impl Tracker {
     fn track(&mut self, history: History, centroid: (f64, f64), observation: &Observation) -> Step {
         let mut predicted = history.pose;
         // A silhouette holding more than the walker moves with the other thing too.
-        let merged =
-            occlusion::uncovered(&self.body_score(&history.pose, observation), observation) > UNCOVERED;
+        let merged = occlusion::merged(&self.body_score(&history.pose, observation), observation);
         (predicted.x, predicted.y) = match history.before {
             Some(before) if merged || touches_side(observation) => {
                 (2.0 * history.pose.x - before.x, 2.0 * history.pose.y - before.y)

@@ -4,7 +4,9 @@ A :class:`Walker` (stature, build, a real gait cycle from :mod:`gaitrs.gait_cycl
 stride, facing) crosses a :class:`Scene` (image size, frame rate, a textured background, optical
 blur and sensor noise). :func:`render_sequence` yields frames with their true poses and masks;
 :func:`write_sequence` writes a video, the ground truth in the columns of ``pose.csv``
-(method.md §7) and a ``sequence.json`` describing it all.
+(method.md §7) and a ``sequence.json`` describing it all. :func:`pacing` is a walker who keeps
+walking, back and forth across the view for as long as one likes (:func:`render_pacing`
+renders it), for long runs.
 
 >>> from gaitrs import synth
 >>> frames = list(synth.render_sequence(synth.Walker(stature=120), synth.Scene(), frames=3))
@@ -17,7 +19,8 @@ from __future__ import annotations
 import dataclasses
 import json
 import os
-from collections.abc import Iterator
+import itertools
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -37,6 +40,8 @@ __all__ = [
     "SequenceFiles",
     "SyntheticFrame",
     "Walker",
+    "pacing",
+    "render_pacing",
     "render_sequence",
     "write_sequence",
 ]
@@ -244,6 +249,43 @@ def _status(mask: np.ndarray) -> str:
     return "partial" if border else "visible"
 
 
+def pacing(walker: Walker, scene: Scene) -> Iterator[tuple[Pose, int]]:
+    """The true pose and facing (+1 image right) in each frame, without end, of a walker who
+    keeps walking: across the view with the whole body inside, as :func:`trajectory` starts,
+    turning round on the spot at each side and walking back; the gait's phase runs on through
+    the turns."""
+    _check(walker, scene, None)
+    crossing_frames(walker, scene)  # refuses a walker too large to cross
+    model, camera, cycle = BodyModel(walker.stature, walker.width), scene.camera(), walker.cycle()
+    span, step = scene.width - 1 - 2 * walker.margin(), walker.speed() / scene.fps
+    for index in itertools.count():
+        along = (step * index) % (2 * span)
+        out = along < span
+        x = walker.margin() + (along if out else 2 * span - along)
+        if walker.direction < 0:
+            x = scene.width - 1 - x
+        angles = cycle.angles(walker.phase + index / scene.fps * walker.cycles_per_second())
+        pose = place_on_floor(model, Pose(float(x), 0.0, *map(float, np.ravel(angles))), camera, scene.floor())
+        yield pose, walker.direction if out else -walker.direction
+
+
+def _render(walker: Walker, scene: Scene, poses: Iterable[tuple[Pose, int]]) -> Iterator[SyntheticFrame]:
+    """Each (pose, facing) of ``poses`` rendered as a :class:`SyntheticFrame`."""
+    model, camera = BodyModel(walker.stature, walker.width), scene.camera()
+    rng = np.random.default_rng(scene.seed + 1)
+    backdrop = background(scene).astype(np.float32)
+    cloth = 1.0 + 0.08 * _fractal_noise(rng, scene.height, scene.width)[..., None]
+    colours = {direction: palette(direction) for direction in (1, -1)}
+    for index, (pose, direction) in enumerate(poses):
+        mask, labels = render(model, pose, camera, direction)
+        image = np.where(labels[..., None] > 0, colours[direction][labels] * cloth, backdrop)
+        if scene.blur > 0:
+            image = cv2.GaussianBlur(image, (0, 0), scene.blur)
+        image += rng.normal(0.0, scene.noise, image.shape).astype(np.float32) if scene.noise > 0 else 0.0
+        pixels = np.clip(np.rint(image), 0, 255).astype(np.uint8)
+        yield SyntheticFrame(index, index / scene.fps, pixels, mask, pose, _status(mask))
+
+
 def render_sequence(walker: Walker, scene: Scene, frames: int | None = None) -> Iterator[SyntheticFrame]:
     """Render the walker crossing the scene, one :class:`SyntheticFrame` at a time.
 
@@ -251,19 +293,13 @@ def render_sequence(walker: Walker, scene: Scene, frames: int | None = None) -> 
     """
     _check(walker, scene, frames)
     count = frames if frames is not None else crossing_frames(walker, scene)
-    model, camera = BodyModel(walker.stature, walker.width), scene.camera()
-    rng = np.random.default_rng(scene.seed + 1)
-    backdrop = background(scene).astype(np.float32)
-    cloth = 1.0 + 0.08 * _fractal_noise(rng, scene.height, scene.width)[..., None]
-    colours = palette(walker.direction)
-    for index, pose in enumerate(trajectory(walker, scene, count)):
-        mask, labels = render(model, pose, camera, walker.direction)
-        image = np.where(labels[..., None] > 0, colours[labels] * cloth, backdrop)
-        if scene.blur > 0:
-            image = cv2.GaussianBlur(image, (0, 0), scene.blur)
-        image += rng.normal(0.0, scene.noise, image.shape).astype(np.float32) if scene.noise > 0 else 0.0
-        pixels = np.clip(np.rint(image), 0, 255).astype(np.uint8)
-        yield SyntheticFrame(index, index / scene.fps, pixels, mask, pose, _status(mask))
+    return _render(walker, scene, ((pose, walker.direction) for pose in trajectory(walker, scene, count)))
+
+
+def render_pacing(walker: Walker, scene: Scene, frames: int) -> Iterator[SyntheticFrame]:
+    """Render ``frames`` frames of :func:`pacing`, one :class:`SyntheticFrame` at a time."""
+    _check(walker, scene, frames)
+    return _render(walker, scene, itertools.islice(pacing(walker, scene), frames))
 
 
 def _describe(walker: Walker, scene: Scene, frames: int) -> dict:

@@ -15,7 +15,8 @@ least half hidden were marked so (a status other than tracked, initialized or re
     python benchmarks/recovery.py [--kinds pillar,blank,…] [--seeds 0,1,2] [--keep DIR]
 
 ``--seeds`` renders each walk again with another scene texture, noise, gait phase and
-direction; the table then gives each seed's row.
+direction (odd seeds walk right to left); the table then gives each seed's row, and a second
+table sums them up per disturbance.
 """
 
 from __future__ import annotations
@@ -67,6 +68,37 @@ def row(result: disturbances.Recovery, seed: int) -> str:
             f"{_statuses(result.during)} | {marked} | {result.false_marks} | {_statuses(result.after)} |")
 
 
+def _range(values: list[int | None]) -> str:
+    if any(value is None for value in values):
+        return f"never in {sum(value is None for value in values)}"
+    low, high = min(values), max(values)
+    return str(low) if low == high else f"{low}–{high}"
+
+
+def _mean(values: list[float | None]) -> str:
+    known = [value for value in values if value is not None]
+    return "—" if not known else f"{sum(known) / len(known):.1f}"
+
+
+def summary(kind: str, results: list[disturbances.Recovery]) -> str:
+    """One Markdown row over the seeds: the ranges of the frames to recover, the mean errors,
+    the statuses of the disturbed frames summed, the half-hidden frames marked."""
+    windows = ("before", "during", "after")
+    joints = " / ".join(_mean([getattr(r, w).joints for r in results]) for w in windows)
+    pelvis = " / ".join(_mean([getattr(r, w).pelvis for r in results]) for w in windows)
+    statuses: dict[str, int] = {}
+    for result in results:
+        for name, count in result.during.statuses.items():
+            statuses[name] = statuses.get(name, 0) + count
+    hidden = sum(r.hidden for r in results)
+    marked = f"{sum(r.marked for r in results)} of {hidden}" if hidden else "—"
+    frames = sum(r.before.frames for r in results)
+    return (f"| {kind} | {_range([r.end - r.start for r in results])} | {_range([r.recovery for r in results])} / "
+            f"{_range([r.legs for r in results])} | {joints} | {pelvis} | "
+            f"{', '.join(f'{name} {count}' for name, count in sorted(statuses.items()))} | {marked} | "
+            f"{sum(r.false_marks for r in results)} of {frames} |")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--kinds", default=",".join(disturbances.KINDS), help="comma-separated disturbances")
@@ -81,10 +113,20 @@ def main() -> None:
     print("|---|---|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as temporary:
         root = arguments.keep or Path(temporary)
+        results = {kind: [] for kind in kinds}
         for kind in kinds:
             for seed in seeds:
-                result = run(walk(kind, seed), root / f"{kind}-{seed}")
-                print(row(result, seed), flush=True)
+                results[kind].append(run(walk(kind, seed), root / f"{kind}-{seed}"))
+                print(row(results[kind][-1], seed), flush=True)
+    if len(seeds) > 1:
+        print(f"\nover seeds {arguments.seeds}: ranges of the disturbed frames' count and of the frames to recover, "
+              "mean errors, the disturbed frames' statuses summed")
+        print("| disturbance | frames disturbed | frames to recover: position / legs | joints °, before / during / after "
+              "| pelvis px, before / during / after | statuses of the disturbed frames | half-hidden frames marked "
+              "| frames before it marked |")
+        print("|---|---|---|---|---|---|---|---|")
+        for kind in kinds:
+            print(summary(kind, results[kind]))
 
 
 if __name__ == "__main__":

@@ -5,6 +5,7 @@ bounds leave a margin over what it measured on seeds 0–3 (in brackets)."""
 
 import dataclasses
 
+import cv2
 import numpy as np
 import pytest
 
@@ -136,7 +137,7 @@ def test_the_tracker_marks_a_silhouette_it_cannot_explain_uncertain():
 def blob(x: float, y: float, area: int) -> Blob:
     mask = np.zeros((100, 300), np.uint8)
     mask.flat[:area] = 255
-    return Blob(mask, (0, 0, 1, 1), (x, y))
+    return Blob(mask, cv2.boundingRect(mask), (x, y))
 
 
 def test_the_trail_keeps_the_walker_through_a_merge():

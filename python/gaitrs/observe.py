@@ -6,15 +6,14 @@ frames' silhouettes, from which :func:`estimate_stature` measures the person. It
 observer then streams :class:`Observed` frames: the frame downscaled to the processing size
 (frames wider than ``resize`` pixels are shrunk to that width, :data:`DEFAULT_RESIZE`), its
 silhouette and its edges. Ready-made silhouettes skip the background and give the silhouette's
-boundary as edges. The observer adds the seconds it spends to ``timings["decode"]`` (decoding
-and downscaling) and ``timings["segmentation"]`` (silhouette and edges).
+boundary as edges. The observer adds the seconds it spends to ``times``'s (a
+:class:`gaitrs._timing.StageTimes`) ``decode`` (decoding and downscaling) and ``segmentation``
+(silhouette and edges).
 """
 
 from __future__ import annotations
 
 import contextlib
-import time
-from concurrent.futures import ThreadPoolExecutor
 from collections.abc import Iterator
 from dataclasses import dataclass
 
@@ -22,13 +21,12 @@ import cv2
 import numpy as np
 from tqdm import tqdm
 
-from gaitrs.background import DEFAULT_SAMPLES, lmeds, sample_indices
+from gaitrs.background import DEFAULT_SAMPLES, sample_indices
 from gaitrs.edges import edge_map
 from gaitrs.errors import InvalidInputError
 from gaitrs.frames import Frame, FrameSource
-from gaitrs.light import match_samples
+from gaitrs._timing import StageTimes
 from gaitrs.silhouette import SegmentConfig, Segmenter
-from gaitrs.threshold import automatic_threshold
 from gaitrs.tracking import silhouette_height
 
 __all__ = ["DEFAULT_RESIZE", "STATURE_STRIDE", "Observed", "Observer", "estimate_stature", "processing_size"]
@@ -42,22 +40,6 @@ quarter as much."""
 STATURE_STRIDE = 2
 """Every this many of the background's sampled frames is segmented to measure the stature
 (21 of 41: the median height hardly changes, and each costs a frame's segmentation)."""
-
-
-def _background(images: list[np.ndarray]) -> np.ndarray:
-    """:func:`gaitrs.background.background_from_frames`, its rows split over two threads
-    (numpy's sort releases the GIL: twice as fast on two cores, and the same result)."""
-    stack = np.stack(images)
-    halves = (slice(0, stack.shape[1] // 2), slice(stack.shape[1] // 2, stack.shape[1]))
-    with ThreadPoolExecutor(len(halves)) as pool:
-        return np.concatenate(list(pool.map(lambda rows: lmeds(stack[:, rows]), halves)), axis=0)
-
-
-def _segmenter(images: list[np.ndarray], config: SegmentConfig) -> Segmenter:
-    """:meth:`gaitrs.Segmenter.from_frames` with the background made by :func:`_background`."""
-    images = match_samples(images)
-    levels = np.clip(np.rint(_background(images)), 0, 255).astype(np.uint8)
-    return Segmenter(levels, automatic_threshold(images, levels, config.noise_multiple), config)
 
 
 @dataclass(frozen=True)
@@ -97,22 +79,22 @@ class Observer:
     """Streams :class:`Observed` frames of ``source``; made by :meth:`prepare`."""
 
     def __init__(self, source: FrameSource, size: tuple[int, int], scale: float, segmenter: Segmenter | None,
-                 timings: dict[str, float]) -> None:
+                 times: StageTimes) -> None:
         self.source, self.size, self.scale = source, size, scale
-        self.segmenter, self.timings = segmenter, timings
+        self.segmenter, self.times = segmenter, times
 
     @classmethod
-    def prepare(cls, source: FrameSource, resize: int | None, timings: dict[str, float], progress: bool = False,
+    def prepare(cls, source: FrameSource, resize: int | None, times: StageTimes, progress: bool = False,
                 config: SegmentConfig = SegmentConfig()) -> tuple[Observer, list[np.ndarray]]:
         """An observer of ``source`` and the silhouettes of some frames it sampled (for the
         stature, every :data:`STATURE_STRIDE`-th). One pass over the input, with a progress
         bar if ``progress``."""
         size, scale = processing_size(source.size, resize)
-        observer = cls(source, size, scale, None, timings)
+        observer = cls(source, size, scale, None, times)
         samples = observer._samples(progress)
         if source.kind == "silhouettes":
             return observer, [observer._silhouette(image) for image in samples]
-        observer.segmenter = _segmenter(samples, config)
+        observer.segmenter = Segmenter.from_frames(samples, config)
         masks = [observer.segmenter(image)[0] for image in samples[::STATURE_STRIDE]]
         observer.segmenter.reset()
         return observer, masks
@@ -132,10 +114,9 @@ class Observer:
         wanted = set(sample_indices(count, DEFAULT_SAMPLES))
         images = []
         with tqdm(total=count, desc="background", unit="frame", leave=False, disable=not progress) as bar:
-            for position, frame in enumerate(self.source):
-                if position in wanted:
-                    images.append(self._resized(frame.image))
-                bar.update()
+            for frame in self.source.frames_at(wanted):
+                images.append(self._resized(frame.image))
+                bar.update(frame.index - self.source.start + 1 - bar.n)
         if not images:
             raise InvalidInputError(f"{self.source.path}: no frame decodes from frame {self.source.start} on")
         return images
@@ -147,17 +128,14 @@ class Observer:
 
     def _next(self, frames: Iterator[Frame]) -> Observed | None:
         """The next frame observed, timed; ``None`` at the end."""
-        clock = time.perf_counter
-        start = clock()
-        frame = next(frames, None)
-        if frame is None:
-            return None
-        image = self._resized(frame.image) if self.segmenter is not None else self._silhouette(frame.image)
-        segmented = clock()
-        self.timings["decode"] += segmented - start
-        if self.segmenter is not None:
-            mask, edges = self.segmenter(image)
-        else:
-            mask, edges, image = image, edge_map(image), cv2.cvtColor(image, cv2.COLOR_GRAY2BGR)
-        self.timings["segmentation"] += clock() - segmented
+        with self.times.timing("decode"):
+            frame = next(frames, None)
+            if frame is None:
+                return None
+            image = self._resized(frame.image) if self.segmenter is not None else self._silhouette(frame.image)
+        with self.times.timing("segmentation"):
+            if self.segmenter is not None:
+                mask, edges = self.segmenter(image)
+            else:
+                mask, edges, image = image, edge_map(image), cv2.cvtColor(image, cv2.COLOR_GRAY2BGR)
         return Observed(frame.index, frame.time_s, image, mask, edges)

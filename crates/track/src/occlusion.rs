@@ -22,7 +22,7 @@
 use gaitrs_pef::{Observation, Score};
 
 /// A frame is uncertain when its S exceeds this many times the walker's typical S (the median
-/// over the last gait cycle, [`crate::Rhythm::typical_score`]) ...
+/// over the last gait cycle, [`crate::Rhythm::typical_score`], of the parts the search fits) ...
 pub const SCORE_RATIO: f64 = 3.0;
 
 /// ... and this: the S of a good fit of a whole walker lies under it, whatever her typical S.
@@ -41,11 +41,13 @@ pub fn merged(score: &Score, observation: &Observation) -> bool {
     observation.foreground_area() as f64 > MERGED * score.area as f64
 }
 
-/// Whether a frame fitted with whole-body `score` is uncertain, given the walker's `typical` S
-/// (`None` before there is one: the floor alone then, times [`SCORE_RATIO`]).
-pub fn uncertain(score: &Score, observation: &Observation, typical: Option<f64>) -> bool {
+/// Whether a frame is uncertain: its S `score` (of the parts the search fits, as the walker's
+/// `typical` S is; `None` before there is one: the floor alone then, times [`SCORE_RATIO`]) far
+/// above the usual, or `observation`'s silhouette [`merged`] against `body`, the whole body
+/// scored.
+pub fn uncertain(score: f64, body: &Score, observation: &Observation, typical: Option<f64>) -> bool {
     let limit = typical.map_or(SCORE_RATIO * SCORE_FLOOR, |t| (SCORE_RATIO * t).max(SCORE_FLOOR));
-    score.score > limit || merged(score, observation)
+    score > limit || merged(body, observation)
 }
 
 #[cfg(test)]
@@ -80,18 +82,20 @@ mod tests {
         let observation = silhouette(200);
         assert!(merged(&score(0.02, 120, 0), &observation) && !merged(&score(0.02, 130, 0), &observation));
         assert!(!merged(&score(0.02, 100, 0), &silhouette(0)));
-        assert!(uncertain(&score(0.02, 120, 0), &observation, Some(0.02)));
-        assert!(!uncertain(&score(0.02, 130, 0), &observation, Some(0.02)));
+        assert!(uncertain(0.02, &score(0.02, 120, 0), &observation, Some(0.02)));
+        assert!(!uncertain(0.02, &score(0.02, 130, 0), &observation, Some(0.02)));
     }
 
     #[test]
     fn an_s_far_above_the_walkers_usual_is_uncertain() {
         let observation = silhouette(200);
-        let whole = |s| score(s, 200, 0);
-        assert!(!uncertain(&whole(0.09), &observation, Some(0.02)), "under the floor");
-        assert!(uncertain(&whole(0.11), &observation, Some(0.02)));
-        assert!(!uncertain(&whole(0.11), &observation, Some(0.05)), "under three times the usual");
-        assert!(uncertain(&whole(0.16), &observation, Some(0.05)));
-        assert!(!uncertain(&whole(0.25), &observation, None) && uncertain(&whole(0.31), &observation, None));
+        let whole = score(0.02, 200, 0);
+        let uncertain = |s| uncertain(s, &whole, &observation, Some(0.02));
+        assert!(!uncertain(0.09), "under the floor");
+        assert!(uncertain(0.11));
+        let usual = |s, t| super::uncertain(s, &whole, &observation, t);
+        assert!(!usual(0.11, Some(0.05)), "under three times the usual");
+        assert!(usual(0.16, Some(0.05)));
+        assert!(!usual(0.25, None) && usual(0.31, None));
     }
 }

@@ -18,9 +18,9 @@ soak (``.ci/soak``) runs it with ``--check``, which exits 1 when a bound below i
    the two, and the long video's the same as ``gaitrs track``'s.
 
 Bounds (``--check``): the Tracker's memory at the end within :data:`MEMORY_GROWTH` MiB of its
-memory after the second block; ``gaitrs track``'s peak after the background within as much of
-the 1,000-frame run's; the last block's mean pelvis error within :data:`DRIFT` of the first's
-(``max(first + 0.5 px, 1.5 × first)``); the outputs identical.
+memory after the second block; ``gaitrs track``'s peak after the background within
+:data:`TRACK_GROWTH` KiB a frame of the 1,000-frame run's; the last block's mean pelvis error
+within :func:`drift_bound` of the first's; the outputs identical.
 
     python benchmarks/long_run.py [--frames 20000] [--only tracker,track,batch] [--check] [--keep DIR]
 """
@@ -50,6 +50,12 @@ SCENE = synth.Scene(seed=3)
 BLOCK = 1000
 MEMORY_GROWTH = 10.0
 """MiB: see the module doc."""
+
+TRACK_GROWTH = 1.5
+"""KiB a frame: ``gaitrs track`` keeps each frame's record (its pose, S, status: 0.3 KiB) for the
+outputs it writes at the end (the walking passes, angles.png, pose.mot, pose.csv), and works
+them then: its peak grows by 0.77 KiB a frame (159.0, 162.1 and 173.2 MiB at 1,000, 5,000 and
+20,000 frames). A frame's image row or observation kept would pass the bound by far."""
 
 
 def drift_bound(first: float) -> float:
@@ -188,7 +194,9 @@ def main() -> None:
                   f"(background {bg_long:.1f}, after it {rest_long:.1f}) against {max(bg_short, rest_short):.1f} "
                   f"({bg_short:.1f}, {rest_short:.1f}) for its first {BLOCK}; {_pelvis(blocks)}")
             print("  per block: " + ", ".join(f"{b['pelvis_mean']:.2f}" for b in blocks) + " px", flush=True)
-            failures += ["gaitrs track's memory grew"] * (rest_long - rest_short > MEMORY_GROWTH)
+            per_frame = (rest_long - rest_short) * 1024 / (frames - BLOCK)
+            print(f"  peak after the background {per_frame:+.2f} KiB a frame", flush=True)
+            failures += ["gaitrs track's memory grew"] * (per_frame > TRACK_GROWTH)
             failures += ["gaitrs track's pelvis drifted"] * _drifted(blocks)
         if "batch" in parts:
             capture = cv2.VideoCapture(str(walks / "long.mp4"))

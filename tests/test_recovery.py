@@ -66,7 +66,7 @@ def test_a_walker_hidden_by_an_occluder_is_marked_and_found_again(tracked, kind,
     assert hidden and set(hidden) <= NOT_SEEN, hidden  # (every one)
     found_again(result, 3, 4)  # (0–2, 0–2 frames)
     # The panel drags the silhouette's centroid along; the position is predicted from her own
-    # velocity while the two are merged (17 px without, 1.2–10 px with).
+    # velocity while the two are merged (17 px without; with, 1.2–18.6, 1.5 on this walk).
     assert result.during.pelvis < 12.0, result
     settled(result)
 
@@ -94,7 +94,7 @@ def test_a_passer_by_behind_the_walker_does_not_take_the_track(tracked):
     shots, rows, result = tracked("passer-by")
     during = [np.hypot(row.pose.x - shot.pose.x, row.pose.y - shot.pose.y)
               for shot, row in zip(shots, rows) if shot.disturbed and row.pose is not None]
-    assert len(during) >= result.end - result.start - 1 and max(during) < 12.0, during  # (1.2–4.5 px mean)
+    assert len(during) >= result.end - result.start - 1 and max(during) < 12.0, during  # (1.1–5.4 px mean)
     found_again(result, 2, 3)  # (0–1, 0–1)
     settled(result)
 

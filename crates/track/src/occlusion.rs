@@ -15,9 +15,9 @@
 //! Frames where the silhouette touches the image's side are not judged (the model drawn past
 //! the border scores S high however well it fits what is in view). Measured: of the 1,440
 //! frames of `benchmarks/track_accuracy.py`'s 24 segmented walkers, where nothing is hidden,
-//! none is marked (with the side's frames judged, 19 were), nor any of the real indoor video's
-//! 344 frames with a pose; of `benchmarks/recovery.py`'s walks every frame with the walker at
-//! least half hidden by the pillar or the panel is marked or has no pose.
+//! one is marked (with the side's frames judged, 19 were), none of the real indoor video's 344
+//! frames with a pose; of `benchmarks/recovery.py`'s walks every frame with the walker at least
+//! half hidden by the pillar or the panel is marked or has no pose.
 
 use gaitrs_pef::{Observation, Score};
 

@@ -7,10 +7,16 @@ nearest it (so a larger passer-by does not capture the track), then adds the sma
 whose centroids lie within that blob's columns and not far above or below it. :func:`fill_holes` fills enclosed background
 up to a size: small holes are clothing that matched the background, large ones are real gaps
 (between an arm and the body, between feet that touch).
+
+A :class:`Trail` follows the walker's blob from frame to frame: her usual area (so that a thing
+much larger than she is, entering the view, is not taken for her) and where she is expected,
+moved on at her own speed while her blob has merged with something else (a person crossing
+behind her, a panel passing in front), so that she is the one kept when the two part.
 """
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass
 
 import cv2
@@ -19,7 +25,7 @@ import numpy as np
 from gaitrs._numbers import real
 from gaitrs.errors import InvalidInputError
 
-__all__ = ["Blob", "fill_holes", "select_walker", "walker_in_box"]
+__all__ = ["Blob", "Trail", "fill_holes", "select_walker", "walker_in_box"]
 
 MIN_PIECE = 0.02
 """Pieces smaller than this fraction of the walker's main component are dropped."""
@@ -28,8 +34,21 @@ PIECE_REACH = 0.25
 """A piece's centroid may lie this fraction of the main component's height above or below it."""
 
 RIVAL = 0.3
-"""A component at least this fraction of the largest may be chosen for being nearer the
-walker's last position."""
+"""A component at least this fraction of the largest (or of the walker's usual area, when that
+is smaller) may be chosen for being nearer the walker's last position."""
+
+MERGED = 1.6
+"""A blob this many times the walker's usual area has merged with something else (:class:`Trail`):
+a walker's silhouette varies by about ±15 % over a stride (the tracker's test of a merged
+silhouette, against its model's area, uses the same factor)."""
+
+TRAIL_FRAMES = 25
+"""The walker's usual area is the median over this many of her last blobs (a second at 25
+frames/s); without a blob for as many frames she is forgotten."""
+
+TRAIL_SMOOTHING = 0.3
+"""The weight of each frame's centroid step in the walker's velocity (an exponential mean: a
+centroid sways with the legs and arms by a few pixels a frame)."""
 
 
 @dataclass(frozen=True)
@@ -61,19 +80,21 @@ def _components(binary: np.ndarray, connectivity: int) -> tuple[int, np.ndarray,
     return cv2.connectedComponentsWithStats(binary, connectivity=connectivity, ltype=ltype)
 
 
-def select_walker(mask: np.ndarray, previous: tuple[float, float] | None = None) -> Blob | None:
+def select_walker(mask: np.ndarray, previous: tuple[float, float] | None = None, size: float | None = None) -> Blob | None:
     """The walker's blob in a binary mask (uint8 ``H × W``, nonzero = changed); ``None`` when
-    empty. Raises :class:`gaitrs.InvalidInputError` for any other array."""
+    empty. ``previous`` is where the walker was (or is expected), ``size`` her usual area in
+    pixels (see :data:`RIVAL`). Raises :class:`gaitrs.InvalidInputError` for any other array."""
     _check_mask(mask)
     if previous is not None:
         if len(previous) != 2:
             raise InvalidInputError(f"the walker's last position is (x, y); got {previous!r}")
         previous = (real(previous[0]), real(previous[1]))
     box = cv2.boundingRect(mask)
-    return walker_in_box(mask, box, previous) if box[2] else None
+    return walker_in_box(mask, box, previous, size) if box[2] else None
 
 
-def walker_in_box(mask: np.ndarray, box: tuple[int, int, int, int], previous: tuple[float, float] | None) -> Blob:
+def walker_in_box(mask: np.ndarray, box: tuple[int, int, int, int], previous: tuple[float, float] | None,
+                  size: float | None = None) -> Blob:
     """:func:`select_walker` of ``mask`` (checked) whose nonzero pixels' bounding box, not
     empty, is ``box`` (``cv2.boundingRect``); only that box is looked at. A frame has a few
     components, chosen among in plain Python (numpy's overhead per call exceeds the work),
@@ -84,7 +105,8 @@ def walker_in_box(mask: np.ndarray, box: tuple[int, int, int, int], previous: tu
     xs, ys = (centroids[1:, 0] + left).tolist(), (centroids[1:, 1] + top).tolist()
     main = areas.index(max(areas))
     if previous is not None:
-        rivals = [i for i, area in enumerate(areas) if area >= RIVAL * areas[main]]
+        usual = areas[main] if size is None else min(real(size), areas[main])
+        rivals = [i for i, area in enumerate(areas) if area >= RIVAL * usual]
         if len(rivals) > 1:
             near = np.hypot(np.array(xs)[rivals] - previous[0], np.array(ys)[rivals] - previous[1])
             main = rivals[int(np.argmin(near))]
@@ -125,6 +147,48 @@ def _union(stats: np.ndarray, left: int, top: int) -> tuple[int, int, int, int]:
     x1 = (stats[:, cv2.CC_STAT_LEFT] + stats[:, cv2.CC_STAT_WIDTH]).max()
     y1 = (stats[:, cv2.CC_STAT_TOP] + stats[:, cv2.CC_STAT_HEIGHT]).max()
     return int(left + x0), int(top + y0), int(x1 - x0), int(y1 - y0)
+
+
+class Trail:
+    """Where the walker's blob has been: her usual area, the median over her last
+    :data:`TRAIL_FRAMES` blobs, and where she is expected in the next frame, her centroid in
+    the last frame where her blob stood alone (no larger than :data:`MERGED` times her usual
+    area) moved on by her velocity for each frame since."""
+
+    def __init__(self) -> None:
+        self.areas: deque[int] = deque(maxlen=TRAIL_FRAMES)
+        self.centroid: tuple[float, float] | None = None
+        self.velocity: tuple[float, float] | None = None
+        self.since = 0
+
+    def size(self) -> float | None:
+        """Her usual area in pixels, ``None`` before three blobs."""
+        return float(np.median(self.areas)) if len(self.areas) >= 3 else None
+
+    def expected(self) -> tuple[float, float] | None:
+        """Where her centroid is expected in the next frame, ``None`` when unknown."""
+        if self.centroid is None:
+            return None
+        vx, vy = self.velocity or (0.0, 0.0)
+        return (self.centroid[0] + (self.since + 1) * vx, self.centroid[1] + (self.since + 1) * vy)
+
+    def add(self, blob: Blob | None) -> None:
+        """Follows her to this frame's blob (``None``: none was found)."""
+        self.since += 1
+        if blob is None:
+            if self.since > TRAIL_FRAMES:
+                self.__init__()
+            return
+        x, y, w, h = blob.box
+        area, usual = cv2.countNonZero(blob.mask[y : y + h, x : x + w]), self.size()
+        self.areas.append(area)
+        if usual is not None and area > MERGED * usual:
+            return
+        if self.centroid is not None:
+            step = ((blob.centroid[0] - self.centroid[0]) / self.since, (blob.centroid[1] - self.centroid[1]) / self.since)
+            old = self.velocity or step
+            self.velocity = (old[0] + TRAIL_SMOOTHING * (step[0] - old[0]), old[1] + TRAIL_SMOOTHING * (step[1] - old[1]))
+        self.centroid, self.since = blob.centroid, 0
 
 
 def fill_holes(mask: np.ndarray, max_area: float, box: tuple[int, int, int, int] | None = None) -> np.ndarray:

@@ -75,7 +75,7 @@ from gaitrs.posecsv import write_pose_csv
 from gaitrs.results import FrameRecord
 from gaitrs.tracking import Tracker
 
-__all__ = ["MIN_STATURE", "STAGES", "TrackOptions", "TrackResult", "track_video"]
+__all__ = ["MIN_STATURE", "NO_VIEW", "STAGES", "TrackOptions", "TrackResult", "track_video"]
 
 STAGES = ("decode", "background", "segmentation", "tracking", "writing")
 """The stages ``summary.json`` times, in seconds."""
@@ -83,6 +83,11 @@ STAGES = ("decode", "background", "segmentation", "tracking", "writing")
 MIN_STATURE = 40.0
 """The shortest person, in processing pixels, the tracker is asked to fit: below it a limb is
 a few pixels wide and the body model's parts cannot be told apart."""
+
+NO_VIEW = 0.5
+"""A silhouette covering more than this fraction of the frame is no person (``no view``): a
+whole walker, even one as tall as the frame, covers under a sixth of a 4:3 frame; a black
+frame, a covered camera or a change of the light the segmenter cannot match covers it all."""
 
 
 @dataclass(frozen=True)
@@ -149,12 +154,15 @@ def _stature(options: TrackOptions, observer: Observer, samples: list[np.ndarray
     return stature
 
 
-def _empty_status(box: tuple[int, int, int, int], stature: float | None) -> str | None:
-    """Why the frame whose silhouette has this bounding box has no person (``no person``,
-    ``too small``), ``None`` if it may have one."""
-    if box[2] == 0:
+def _empty_status(mask: np.ndarray, box: tuple[int, int, int, int], stature: float | None) -> str | None:
+    """Why the frame whose silhouette is ``mask``, of bounding box ``box``, has no person (``no
+    person``, ``too small``, ``no view``), ``None`` if it may have one."""
+    x, y, w, h = box
+    if w == 0:
         return "no person"
-    if stature is not None and box[3] < stature / 2:
+    if w * h > NO_VIEW * mask.size and cv2.countNonZero(mask[y : y + h, x : x + w]) > NO_VIEW * mask.size:
+        return "no view"
+    if stature is not None and h < stature / 2:
         return "too small"
     return None
 
@@ -191,7 +199,7 @@ class _Gate:
         for seen in self.observer:
             with self.observer.times.timing("segmentation"):
                 box = cv2.boundingRect(seen.mask)
-                status = _empty_status(box, self.stature)
+                status = _empty_status(seen.mask, box, self.stature)
                 observation = Observation(seen.mask, seen.edges, self.pef) if status is None else nothing
             yield seen, status, _touches_border(box, seen.mask.shape), observation
 

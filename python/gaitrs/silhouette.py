@@ -5,6 +5,7 @@ on the extraction function (:mod:`gaitrs.extraction`, :mod:`gaitrs.threshold`); 
 frame it returns ``(mask, edges)``, uint8 ``H × W`` each, 255 on the walker and on edges, as
 :meth:`gaitrs.Tracker.step` takes them. The steps, each its own method, are:
 
+0. the frame matched to the background's light (:mod:`gaitrs.light`: a sudden change of it);
 1. :meth:`Segmenter.changed`: pixels where ``f(a, b) > T`` in some channel;
 2. :meth:`Segmenter.clean`: morphological opening (outliers) then closing (small gaps);
 3. :meth:`Segmenter.select`: the walker's blob (:mod:`gaitrs.blobs`);
@@ -35,13 +36,14 @@ import cv2
 import numpy as np
 
 from gaitrs.background import DEFAULT_SAMPLES, background_from_frames, sample_frames
-from gaitrs.blobs import Blob, fill_holes, select_walker, walker_in_box
+from gaitrs.blobs import Blob, Trail, fill_holes, select_walker, walker_in_box
 from gaitrs.edges import EDGE_THRESHOLD, edge_map
 from gaitrs._numbers import real
 from gaitrs.errors import InvalidInputError
 from gaitrs.extraction import unchanged_range
 from gaitrs.frames import FrameSource
 from gaitrs.halo import HaloTrim
+from gaitrs.light import match_light, match_samples
 from gaitrs.shadow import ShadowTest
 from gaitrs.threshold import MAX_NOISE_MULTIPLE, NOISE_MULTIPLE, automatic_threshold
 
@@ -134,11 +136,13 @@ class Segmenter:
         self._dilation = _kernel(config.open_size + config.close_size - 1)
         self._shadow_bounds = {test: test.ratio_bounds(self.background) for test in (config.shadow, config.faint_shadow) if test is not None}
         self._previous: tuple[float, float] | None = None
+        self._trail = Trail()
 
     @classmethod
     def from_frames(cls, images: Sequence[np.ndarray], config: SegmentConfig = SegmentConfig()) -> Segmenter:
         """A segmenter whose background and automatic threshold come from ``images`` (uint8
-        BGR, spread over the sequence)."""
+        BGR, spread over the sequence), matched to one light (:func:`gaitrs.light.match_samples`)."""
+        images = match_samples(images)
         background = background_from_frames(images)
         levels = np.clip(np.rint(background), 0, 255).astype(np.uint8)
         return cls(levels, automatic_threshold(images, levels, config.noise_multiple), config)
@@ -150,13 +154,16 @@ class Segmenter:
 
     def reset(self) -> None:
         """Forget where the walker was (a new sequence)."""
-        self._previous = None
+        self._previous, self._trail = None, Trail()
 
-    def changed(self, frame: np.ndarray) -> np.ndarray:
-        """Step 1: uint8 ``H × W``, 255 where ``f(a, b) > T`` in some channel."""
+    def _check(self, frame: np.ndarray) -> None:
         if not isinstance(frame, np.ndarray) or frame.shape != self.background.shape or frame.dtype != np.uint8:
             got = f"{frame.dtype} {frame.shape}" if isinstance(frame, np.ndarray) else type(frame).__name__
             raise InvalidInputError(f"frame must be a uint8 numpy array {self.background.shape}; got {got}")
+
+    def changed(self, frame: np.ndarray) -> np.ndarray:
+        """Step 1: uint8 ``H × W``, 255 where ``f(a, b) > T`` in some channel."""
+        self._check(frame)
         return cv2.bitwise_not(cv2.inRange(frame, self._low, self._high))
 
     def clean(self, changed: np.ndarray) -> np.ndarray:
@@ -172,9 +179,10 @@ class Segmenter:
         return changed
 
     def select(self, cleaned: np.ndarray) -> Blob | None:
-        """Step 3: the walker's blob (``None`` when nothing changed); remembers its centroid
-        for the next frame."""
-        blob = select_walker(cleaned, self._previous)
+        """Step 3: the walker's blob (``None`` when nothing changed), chosen by where her trail
+        (:class:`gaitrs.blobs.Trail`) expects her and her usual size; remembers it."""
+        blob = select_walker(cleaned, self._trail.expected(), self._trail.size())
+        self._trail.add(blob)
         if blob is not None:
             self._previous = blob.centroid
         return blob
@@ -272,6 +280,9 @@ class Segmenter:
         return self.trim_halo(frame, mask, suppressed.box)
 
     def __call__(self, frame: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """``(mask, edges)`` of one BGR uint8 frame."""
+        """``(mask, edges)`` of one BGR uint8 frame, matched to the background's light first
+        (step 0)."""
+        self._check(frame)
+        frame = match_light(frame, self.background)
         mask, box = self._silhouette(frame)
         return mask, edge_map(mask, frame, self.config.edge_threshold, box)

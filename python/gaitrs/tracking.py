@@ -97,9 +97,9 @@ def _mask(frame: FrameInput) -> np.ndarray | Observation:
 @dataclass(frozen=True)
 class TrackedFrame:
     """One frame's result: its index, the pose (``None`` when no person is seen), how the frame
-    went (``tracked``, ``initialized``, ``recovered`` or ``no person``), the whole-body PEF
-    ``S`` and the facing the pose was fitted in (+1 image right, -1 left; ``None`` without a
-    pose)."""
+    went (``tracked``, ``initialized``, ``recovered``, ``uncertain`` — fitted, but the walker not
+    seen whole or the fit gone wrong — or ``no person``), the whole-body PEF ``S`` and the
+    facing the pose was fitted in (+1 image right, -1 left; ``None`` without a pose)."""
 
     index: int
     pose: Pose | None

@@ -310,7 +310,9 @@ impl Tracker {
         // A silhouette holding more than the walker moves with the other thing too.
         let merged = occlusion::merged(&self.body_score(&history.pose, observation), observation);
         (predicted.x, predicted.y) = match history.before {
-            Some(before) if merged || cut => (2.0 * history.pose.x - before.x, 2.0 * history.pose.y - before.y),
+            Some(before) if merged || cut => {
+                (2.0 * history.pose.x - before.x, 2.0 * history.pose.y - before.y)
+            }
             _ => predict_position((history.pose.x, history.pose.y), history.centroid, centroid),
         };
         if let Some(before) = history.before {

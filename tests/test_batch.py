@@ -111,7 +111,7 @@ def test_two_workers_write_the_same_poses_bit_for_bit(tree, one_worker):
         assert (tree.parent / "two" / name / "pose.mot").read_bytes() == (out / name / "pose.mot").read_bytes()
         summaries = [json.loads((folder / name / "summary.json").read_text()) for folder in (out, tree.parent / "two")]
         for summary in summaries:
-            del summary["seconds"]
+            del summary["seconds"], summary["cpu_seconds"]
         assert summaries[0] == summaries[1], name
     assert {k: r["status"] for k, r in index(tree.parent / "two").items()} == {k: r["status"] for k, r in index(out).items()}
 

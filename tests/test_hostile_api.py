@@ -230,7 +230,7 @@ TRACK_COUNTS = {"search_radius": (0, 50), "max_iterations": (0, 1000), "polish_r
                 "arm_passes": (0, 20), "particles": (0, 100_000), "particle_layers": (1, 50)}
 TRACK_REALS = {"gamma": (0.0, 10.0), "epsilon": (0.0, 10.0), "delta": (0.0, 1.0), "polish_step": (0.0, 45.0),
                "failure_score": (0.0, 1.0), "failure_ratio": (0.0, 100.0), "coverage_weight": (0.0, 10.0),
-               "particle_spread": (0.0, 90.0)}
+               "arm_rhythm": (0.0, 1.0), "particle_spread": (0.0, 90.0)}
 
 
 @st.composite
@@ -253,7 +253,7 @@ def test_track_config_takes_its_range_and_refuses_the_rest(fields):
 
 
 def test_track_config_of_the_wrong_type_is_a_type_error():
-    for fields in [{"search_radius": 3.0}, {"mirror_far_arm": 2}, {"gamma": "1"}, {"pef": 1}]:
+    for fields in [{"search_radius": 3.0}, {"mirror_far_arm": 2}, {"cut_rhythm": 2}, {"gamma": "1"}, {"pef": 1}]:
         with pytest.raises(TypeError):
             TrackConfig(**fields)
 

@@ -189,12 +189,15 @@ impl Tracker {
     /// where she is cut by the image's side: the model drawn past the border scores S high
     /// however well it fits what is in view (and `gaitrs track` marks those frames already).
     fn mark_uncertain(&mut self, step: Step, observation: &Observation) -> Step {
-        let Some(pose) = step.pose.filter(|_| step.status != Status::Started) else { return step };
+        if step.pose.is_none() || step.status == Status::Started {
+            return step;
+        }
         if touches_side(observation) {
             return step;
         }
         let typical = self.rhythm.typical_score().filter(|_| self.rhythm.facing() == Some(self.facing));
-        let body = self.body_score(&pose, observation);
+        // The fit's own score, kept by `score_fit` for the pose kept: not drawn and scored again.
+        let Some(body) = self.last_body else { return step };
         let fitted = self.fitted_score.unwrap_or(body.score);
         if occlusion::uncertain(fitted, &body, observation, typical) {
             Step { status: Status::Uncertain, ..step }
@@ -362,9 +365,7 @@ impl Tracker {
     /// (measured on clean frames of a 200-px walker: it alone took S past the failure
     /// threshold in a third of the frames, and initializing again cannot mend it).
     fn score_fit(&mut self, pose: &Pose, observation: &Observation) -> f64 {
-        self.projection.draw(&self.model, pose, self.facing);
-        self.evaluator.load(&self.projection);
-        let body = self.evaluator.body(observation, &self.projection, (0, 0));
+        let body = self.body_score(pose, observation);
         let parts = self.fitted_parts();
         let fitted = if parts.len() == Part::ALL.len() {
             body.score

@@ -1,4 +1,5 @@
-"""The pipeline's parts on their own: walking passes, the threads, the staging folder, .mot."""
+"""The pipeline's parts on their own: walking passes, the threads, the staging folder, .mot, the
+outputs written as the records come."""
 
 import os
 
@@ -8,7 +9,9 @@ from gaitrs import InvalidInputError, Pose
 from gaitrs._staging import staged_folder
 from gaitrs._threads import Sink, prefetch
 from gaitrs.mot import write_mot
+from gaitrs.outputs import RecordOutputs
 from gaitrs.passes import find_passes
+from gaitrs.posecsv import write_pose_csv
 from gaitrs.results import FrameRecord
 
 FPS, STATURE = 25.0, 100.0
@@ -110,3 +113,28 @@ def test_the_mot_file_leaves_out_frames_without_a_pose(tmp_path):
     write_mot(tmp_path / "a.mot", records([100, None, 106]), name="a")
     lines = (tmp_path / "a.mot").read_text().splitlines()
     assert lines[2] == "nRows=2" and [line.split("\t")[0] for line in lines[7:]] == ["0.000000", "0.080000"]
+
+
+def test_outputs_written_as_records_come_equal_those_written_at_once(tmp_path):
+    walk = records([300 - 3 * i for i in range(40)] + [None] * 10 + [100 + 3 * i for i in range(30)])
+    files = {role: tmp_path / name for role, name in (("pose", "pose.csv"), ("mot", "pose.mot"), ("angles", "angles.png"))}
+    with RecordOutputs(files, "walk", FPS, "walk") as outputs:
+        for record in walk:
+            outputs.add(record, STATURE)
+        outputs.finish()
+    write_pose_csv(tmp_path / "whole.csv", (record.row() for record in walk))
+    write_mot(tmp_path / "whole.mot", walk, name="walk")
+    assert files["pose"].read_bytes() == (tmp_path / "whole.csv").read_bytes()
+    assert files["mot"].read_bytes() == (tmp_path / "whole.mot").read_bytes()
+    assert outputs.passes == find_passes(walk, FPS, STATURE) and len(outputs.passes) == 2
+    assert (outputs.frames, outputs.first, outputs.last, outputs.posed) == (80, 0, 79, True)
+    assert outputs.statuses == {"tracked": 70, "no person": 10} and files["angles"].stat().st_size > 10_000
+
+
+def test_outputs_left_on_an_error_leave_no_file(tmp_path):
+    files = {role: tmp_path / name for role, name in (("pose", "pose.csv"), ("mot", "pose.mot"), ("angles", "angles.png"))}
+    with pytest.raises(OSError, match="disk full"), RecordOutputs(files, "walk", FPS, "walk") as outputs:
+        for record in records([100, 103, 106]):
+            outputs.add(record, STATURE)
+        raise OSError("disk full")
+    assert list(tmp_path.iterdir()) == []

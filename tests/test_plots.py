@@ -1,27 +1,46 @@
-"""angles.png's curves of long videos: drawn from a bounded number of points that keep each
-run's extremes and every gap, against the whole curve."""
+"""angles.png's curves of long videos: gathered a chunk at a time into a bounded number of points
+that keep each run's extremes, ends and every gap, checked against the whole curve."""
 
 import numpy as np
 import pytest
 
-from gaitrs.plots import MAX_RUNS, _reduced
+from gaitrs import Pose
+from gaitrs.plots import DRAWN_WHOLE, MAX_RUNS, AngleCurves, Curve, run_width
+from gaitrs.results import FrameRecord
 
 
-@pytest.mark.parametrize("count", [1, 4 * MAX_RUNS])
-def test_curves_up_to_four_points_a_run_are_drawn_whole(count):
-    assert np.array_equal(_reduced(np.arange(count, dtype=float)), np.arange(count))
+def gathered(values, chunks, rng):
+    """A :class:`Curve` given ``values`` (times = positions / 25) in chunks of random sizes
+    up to ``chunks``."""
+    curve, start = Curve(), 0
+    while start < len(values):
+        stop = min(len(values), start + int(rng.integers(1, chunks + 1)))
+        curve.extend(np.arange(start, stop) / 25, values[start:stop])
+        start = stop
+    return curve
 
 
-@pytest.mark.parametrize("count", [4 * MAX_RUNS + 1, 20_000, 54_321])
-def test_a_long_curve_keeps_each_runs_extremes_ends_and_gaps(count):
+@pytest.mark.parametrize("count", [1, DRAWN_WHOLE])
+def test_curves_up_to_drawn_whole_keep_every_frame(count):
+    values = np.arange(count, dtype=float)
+    values[::7] = np.nan
+    curve = gathered(values, 300, np.random.default_rng(count))
+    assert np.array_equal(curve.values, values, equal_nan=True) and np.array_equal(curve.times, np.arange(count) / 25)
+
+
+@pytest.mark.parametrize("count", [DRAWN_WHOLE + 1, 20_000, 54_321])
+@pytest.mark.parametrize("chunks", [1_000, 60_000])
+def test_a_long_curve_keeps_each_runs_extremes_ends_and_gaps(count, chunks):
     rng = np.random.default_rng(count)
     values = np.cumsum(rng.normal(0, 3, count))
     for start in rng.integers(0, count - 40, 25):  # gaps of 1–40 frames, as when no one is seen
         values[start : start + rng.integers(1, 41)] = np.nan
-    kept = _reduced(values)
-    assert np.all(np.diff(kept) > 0) and kept[0] >= 0 and kept[-1] < count
-    assert len(kept) <= 5 * MAX_RUNS
-    width = -(-count // MAX_RUNS)
+    curve = gathered(values, chunks, rng)
+    kept = np.rint(curve.times * 25).astype(int)
+    assert np.array_equal(curve.values, values[kept], equal_nan=True)
+    width = run_width(count)
+    assert width > 1 and -(-count // width) <= MAX_RUNS and -(-count // (width // 2)) > MAX_RUNS
+    assert np.all(np.diff(kept) > 0) and len(kept) <= 5 * MAX_RUNS
     for run in range(-(-count // width)):
         whole, drawn = values[run * width : (run + 1) * width], values[kept[(kept // width) == run]]
         if np.isnan(whole).all():
@@ -31,3 +50,16 @@ def test_a_long_curve_keeps_each_runs_extremes_ends_and_gaps(count):
         assert np.isnan(drawn).any() == np.isnan(whole).any()  # a gap is never bridged across runs
         posed = np.flatnonzero(~np.isnan(whole)) + run * width
         assert posed[0] in kept and posed[-1] in kept
+
+
+def test_angle_curves_split_whole_and_cut_frames_and_scale_by_the_whole_ones():
+    curves = AngleCurves()
+    for i in range(30):
+        pose = None if i % 10 == 9 else Pose(100, 150, knee_l=float(i), knee_r=-float(i))
+        curves.add(FrameRecord(i, i / 25, pose, 0.1, "tracked" if pose else "no person", -1, partial=i < 5))
+    curves.flush()
+    whole, cut = curves.curves["knee_l", False], curves.curves["knee_l", True]
+    assert np.array_equal(cut.values, [0, 1, 2, 3, 4] + [np.nan] * 25, equal_nan=True)
+    assert np.isnan(whole.values[[0, 4, 9, 19, 29]]).all() and whole.values[28] == 28
+    assert curves.limits("knee") == (-28 - 10, 28 + 10) and curves.limits("hip") == (-10, 10)
+    assert AngleCurves().limits("knee") is None

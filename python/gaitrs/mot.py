@@ -20,12 +20,15 @@ Sign conventions (ours are method.md §7):
 from __future__ import annotations
 
 import os
-from collections.abc import Sequence
+import shutil
+import tempfile
+from collections.abc import Iterable
+from pathlib import Path
 
 from gaitrs._atomic import atomic_path
 from gaitrs.results import FrameRecord
 
-__all__ = ["MOT_COLUMNS", "write_mot"]
+__all__ = ["MOT_COLUMNS", "MotWriter", "write_mot"]
 
 MOT_COLUMNS: tuple[tuple[str, str, int], ...] = tuple(
     (f"{coordinate}_{side}", f"{joint}_{side}", sign)
@@ -41,13 +44,45 @@ MOT_COLUMNS: tuple[tuple[str, str, int], ...] = tuple(
 """(OpenSim column, our joint, sign) of each angle column, in the file's order."""
 
 
-def write_mot(path: str | os.PathLike[str], records: Sequence[FrameRecord], name: str = "gaitrs") -> None:
-    """Write the posed ``records`` as an OpenSim ``.mot``; the file appears whole or not at all."""
-    posed = [r for r in records if r.pose is not None]
-    header = [name, "version=1", f"nRows={len(posed)}", f"nColumns={len(MOT_COLUMNS) + 1}", "inDegrees=yes", "endheader"]
-    lines = header + ["\t".join(("time", *(column for column, _, _ in MOT_COLUMNS)))]
-    for record in posed:
+class MotWriter:
+    """Writes the posed records given to :meth:`add`, as they come, to the OpenSim ``.mot`` at
+    ``path``, which appears whole at :meth:`close` (or not at all). The header counts the
+    rows, so they wait in a temporary file beside ``path`` until then; use it as a context
+    manager, which closes it on success and drops it on an error."""
+
+    def __init__(self, path: str | os.PathLike[str], name: str = "gaitrs") -> None:
+        self.path, self.name, self.rows = Path(path), name, 0
+        self._body = tempfile.TemporaryFile("w+", dir=self.path.parent)
+
+    def add(self, record: FrameRecord) -> None:
+        """Append ``record``'s angles, if it has a pose."""
+        if record.pose is None:
+            return
         angles = (sign * getattr(record.pose, joint) for _, joint, sign in MOT_COLUMNS)
-        lines.append("\t".join((f"{record.time_s:.6f}", *(f"{a + 0.0:.3f}" for a in angles))))
-    with atomic_path(path) as temporary:
-        temporary.write_text("\n".join(lines) + "\n")
+        self._body.write("\t".join((f"{record.time_s:.6f}", *(f"{a + 0.0:.3f}" for a in angles))) + "\n")
+        self.rows += 1
+
+    def close(self) -> None:
+        """Write the file: the header, then the rows."""
+        header = [self.name, "version=1", f"nRows={self.rows}", f"nColumns={len(MOT_COLUMNS) + 1}", "inDegrees=yes",
+                  "endheader", "\t".join(("time", *(column for column, _, _ in MOT_COLUMNS)))]
+        with self._body, atomic_path(self.path) as temporary, open(temporary, "w") as out:
+            out.write("\n".join(header) + "\n")
+            self._body.seek(0)
+            shutil.copyfileobj(self._body, out)
+
+    def __enter__(self) -> MotWriter:
+        return self
+
+    def __exit__(self, kind: type[BaseException] | None, *_: object) -> None:
+        if kind is None:
+            self.close()
+        else:
+            self._body.close()
+
+
+def write_mot(path: str | os.PathLike[str], records: Iterable[FrameRecord], name: str = "gaitrs") -> None:
+    """Write the posed ``records`` as an OpenSim ``.mot``; the file appears whole or not at all."""
+    with MotWriter(path, name) as mot:
+        for record in records:
+            mot.add(record)

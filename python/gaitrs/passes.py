@@ -18,8 +18,8 @@ way and faces the other, and the facing is what the tracker found from the image
 
 from __future__ import annotations
 
-from collections import Counter
-from collections.abc import Sequence
+from collections import Counter, deque
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -27,7 +27,8 @@ import numpy as np
 from gaitrs._native import JOINT_NAMES
 from gaitrs.results import FrameRecord
 
-__all__ = ["MAX_GAP_S", "MOVING_SPEED", "RANGE_PERCENTILES", "VELOCITY_WINDOW_S", "WalkingPass", "find_passes"]
+__all__ = ["MAX_GAP_S", "MOVING_SPEED", "RANGE_PERCENTILES", "VELOCITY_WINDOW_S", "PassFinder", "WalkingPass",
+           "find_passes"]
 
 MAX_GAP_S = 0.2
 """A gap without a pose up to this long (a dropped silhouette) does not end a pass."""
@@ -81,60 +82,10 @@ class WalkingPass:
         }
 
 
-def _runs(records: Sequence[FrameRecord], max_gap: int) -> list[tuple[int, int]]:
-    """(first, last) positions of the runs of posed records, bridging gaps up to ``max_gap``."""
-    posed = [i for i, record in enumerate(records) if record.pose is not None]
-    runs: list[tuple[int, int]] = []
-    for position in posed:
-        if runs and position - runs[-1][1] <= max_gap + 1:
-            runs[-1] = (runs[-1][0], position)
-        else:
-            runs.append((position, position))
-    return runs
-
-
-def _velocities(times: np.ndarray, xs: np.ndarray) -> np.ndarray:
-    """The x velocity at each time over :data:`VELOCITY_WINDOW_S`, centred, clipped to the run."""
-    half = VELOCITY_WINDOW_S / 2
-    before = np.maximum(times - half, times[0])
-    after = np.minimum(times + half, times[-1])
-    span = after - before
-    moved = np.interp(after, times, xs) - np.interp(before, times, xs)
-    return np.divide(moved, span, out=np.zeros_like(xs), where=span > 0)
-
-
-def _motions(run: Sequence[FrameRecord], moving: float) -> list[tuple[int, int]]:
-    """(position in ``run``, motion sign) of each posed record: 0 when standing, or when cut
-    by the border (its speed is then unknown)."""
-    whole = [(i, r) for i, r in enumerate(run) if r.pose is not None and not r.partial]
-    signs = {}
-    if whole:
-        times = np.array([r.time_s for _, r in whole])
-        xs = np.array([r.pose.x for _, r in whole])
-        for (i, _), v in zip(whole, _velocities(times, xs)):
-            signs[i] = int(np.sign(v)) if abs(v) >= moving else 0
-    return [(i, signs.get(i, 0)) for i, r in enumerate(run) if r.pose is not None]
-
-
-def _split(motions: list[tuple[int, int]], length: int) -> list[tuple[int, int]]:
-    """Split ``0 … length − 1`` where the motion reverses, halfway between the last frame moving
-    one way and the first moving the other."""
-    bounds, last = [0], None
-    for position, sign in motions:
-        if sign == 0:
-            continue
-        if last is not None and sign != last[1]:
-            bounds.append((last[0] + position + 1) // 2)
-        last = (position, sign)
-    bounds.append(length)
-    return [(a, b - 1) for a, b in zip(bounds, bounds[1:])]
-
-
-def _describe(frames: Sequence[FrameRecord], motions: list[int]) -> WalkingPass:
-    """A pass from its records and its posed frames' motion signs."""
+def _describe(frames: Sequence[FrameRecord], moving: Counter[int]) -> WalkingPass:
+    """A pass from its records (posed at both ends) and how many of its frames moved each way."""
     posed = [r for r in frames if r.pose is not None]
     whole = [r for r in posed if not r.partial] or posed
-    moving = Counter(m for m in motions if m != 0)
     facings = Counter(r.facing for r in posed if r.facing is not None)
     facing, count = facings.most_common(1)[0] if facings else (0, 0)
     ranges = {}
@@ -153,14 +104,115 @@ def _describe(frames: Sequence[FrameRecord], motions: list[int]) -> WalkingPass:
     )
 
 
-def find_passes(records: Sequence[FrameRecord], fps: float, stature: float) -> list[WalkingPass]:
+def _trimmed(frames: Sequence[FrameRecord]) -> Sequence[FrameRecord]:
+    """``frames`` from the first with a pose to the last."""
+    posed = [i for i, r in enumerate(frames) if r.pose is not None]
+    return frames[posed[0] : posed[-1] + 1] if posed else frames[:0]
+
+
+class PassFinder:
+    """Finds the walking passes of a person ``stature`` pixels tall filmed at ``fps`` frames
+    per second in records given one at a time, in order (:meth:`add`).
+
+    A pass ends when the run of posed frames does (a gap over :data:`MAX_GAP_S`) or the motion
+    reverses; the reversal is known :data:`VELOCITY_WINDOW_S` / 2 later, when the velocity at
+    the first frame moving the other way is. Only the current pass's records (and the whole
+    frames' positions of the last half window) are held: memory grows with a pass, not with the
+    video. :meth:`finish` ends the last pass and returns them all.
+    """
+
+    def __init__(self, fps: float, stature: float) -> None:
+        self.max_gap, self.moving = int(round(MAX_GAP_S * fps)), MOVING_SPEED * stature
+        self.passes: list[WalkingPass] = []
+        self._begin_run()
+
+    @property
+    def held(self) -> int:
+        """How many records are held now."""
+        return len(self._frames) + len(self._gap)
+
+    def add(self, record: FrameRecord) -> None:
+        """Take the next record."""
+        if record.pose is None:
+            if self._frames:
+                self._gap.append(record)
+                if len(self._gap) > self.max_gap:
+                    self._end_run()
+            return
+        for bridged in self._gap:
+            self._append(bridged)
+        self._gap = []
+        self._append(record)
+
+    def finish(self) -> list[WalkingPass]:
+        """Every pass found, in order, once the last record is in."""
+        if self._frames:
+            self._end_run()
+        return self.passes
+
+    def _begin_run(self) -> None:
+        self._frames: list[FrameRecord] = []  # the current pass's records, from its first
+        self._gap: list[FrameRecord] = []  # the records without a pose since the run's last posed one
+        self._offset = self._count = 0  # the run positions of _frames[0] and of the next record
+        self._whole: deque[tuple[float, float]] = deque()  # (time, x) of the whole frames velocities need
+        self._start = 0.0  # the run's first whole frame's time
+        self._waiting: deque[tuple[int, float]] = deque()  # (position, time) of whole frames yet to be signed
+        self._last: tuple[int, int] | None = None  # (position, sign) of the last frame moving
+        self._moving: Counter[int] = Counter()  # the current pass's frames moving each way
+
+    def _append(self, record: FrameRecord) -> None:
+        self._frames.append(record)
+        if record.pose is not None and not record.partial:
+            if not self._whole:
+                self._start = record.time_s
+            self._whole.append((record.time_s, record.pose.x))
+            self._waiting.append((self._count, record.time_s))
+            self._sign(ended=False)
+        self._count += 1
+
+    def _sign(self, ended: bool) -> None:
+        """Sign the motion of each waiting frame whose window (:func:`_velocity`) is complete:
+        its half window after it seen, or the run ``ended``."""
+        half = VELOCITY_WINDOW_S / 2
+        latest = self._whole[-1][0] if self._whole else 0.0
+        while self._waiting and (ended or self._waiting[0][1] + half <= latest):
+            position, time = self._waiting.popleft()
+            v = _velocity(self._whole, max(time - half, self._start), min(time + half, latest))
+            if abs(v) >= self.moving:
+                self._signed(position, int(np.sign(v)))
+            while len(self._whole) > 1 and self._waiting and self._whole[1][0] <= self._waiting[0][1] - half:
+                self._whole.popleft()
+
+    def _signed(self, position: int, sign: int) -> None:
+        """The frame at run ``position`` moves ``sign``: where it reverses the last frame
+        moving, the pass so far ends halfway between the two."""
+        if self._last is not None and sign != self._last[1]:
+            bound = (self._last[0] + position + 1) // 2 - self._offset
+            self.passes.append(_describe(_trimmed(self._frames[:bound]), self._moving))
+            self._frames, self._offset, self._moving = self._frames[bound:], self._offset + bound, Counter()
+        self._moving[sign] += 1
+        self._last = (position, sign)
+
+    def _end_run(self) -> None:
+        self._sign(ended=True)
+        if frames := _trimmed(self._frames):
+            self.passes.append(_describe(frames, self._moving))
+        self._begin_run()
+
+
+def _velocity(whole: Sequence[tuple[float, float]], before: float, after: float) -> float:
+    """The x velocity between times ``before`` and ``after``, the x at each interpolated
+    between the ``whole`` frames' (time, x); 0 over no time."""
+    if after <= before:
+        return 0.0
+    times, xs = np.array(whole).T
+    return float((np.interp(after, times, xs) - np.interp(before, times, xs)) / (after - before))
+
+
+def find_passes(records: Iterable[FrameRecord], fps: float, stature: float) -> list[WalkingPass]:
     """The walking passes in ``records`` (consecutive frames, in order), for a person
     ``stature`` pixels tall filmed at ``fps`` frames per second."""
-    passes = []
-    for first, last in _runs(records, int(round(MAX_GAP_S * fps))):
-        run = records[first : last + 1]
-        motions = _motions(run, MOVING_SPEED * stature)
-        for a, b in _split(motions, len(run)):
-            inside = [(position, sign) for position, sign in motions if a <= position <= b]
-            passes.append(_describe(run[inside[0][0] : inside[-1][0] + 1], [sign for _, sign in inside]))
-    return passes
+    finder = PassFinder(fps, stature)
+    for record in records:
+        finder.add(record)
+    return finder.finish()

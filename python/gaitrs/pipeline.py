@@ -9,7 +9,8 @@
 3. per frame, *decode* and *segmentation* (downscale, silhouette, edges) run in a thread ahead
    of *tracking* (:meth:`gaitrs.Tracker.track`, which sizes the body model to that stature and
    fits its build to the first frames) and *writing* (the overlay frame, drawn and encoded in a thread behind);
-4. the files, all in the output folder:
+4. the files, all in the output folder, written as the records come (:mod:`gaitrs.outputs`:
+   none is kept per frame):
 
    ``pose.csv``
        method.md §7's contract: one row per frame decoded in the range, ``frame`` the input's
@@ -49,7 +50,7 @@ import json
 import math
 import os
 import time
-from collections import Counter, deque
+from collections import deque
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -65,13 +66,11 @@ from gaitrs._threads import Sink, prefetch
 from gaitrs._timing import StageTimes
 from gaitrs.errors import InvalidInputError
 from gaitrs.frames import FrameSource, open_frames
-from gaitrs.mot import write_mot
 from gaitrs.observe import DEFAULT_RESIZE, Observed, Observer, estimate_stature
 from gaitrs.overlay import OverlayWriter
-from gaitrs.passes import WalkingPass, find_passes
-from gaitrs.plots import plot_angles
+from gaitrs.outputs import RecordOutputs
+from gaitrs.passes import WalkingPass
 from gaitrs.plots import preload as preload_plotting
-from gaitrs.posecsv import write_pose_csv
 from gaitrs.results import FrameRecord
 from gaitrs.tracking import Tracker
 
@@ -124,12 +123,12 @@ class TrackOptions:
 @dataclass(frozen=True)
 class TrackResult:
     """What :func:`track_video` did: the output folder, the files by role (``pose``,
-    ``summary``, ``overlay``, ``angles``, ``mot``), every frame's record, the walking passes,
-    the warnings (one line each) and the summary as written."""
+    ``summary``, ``overlay``, ``angles``, ``mot``), the walking passes, the warnings (one line
+    each) and the summary as written. Each frame's result is in ``pose.csv``
+    (:func:`gaitrs.posecsv.read_pose_csv`): none is kept in memory while tracking."""
 
     out_dir: Path
     files: dict[str, Path]
-    records: list[FrameRecord]
     passes: list[WalkingPass]
     warnings: list[str]
     summary: dict
@@ -216,24 +215,25 @@ class _Gate:
 
 
 def _track(observer: Observer, stature: float | None, model: BodyModel | None, overlay: OverlayWriter,
-           options: TrackOptions, times: StageTimes) -> tuple[list[FrameRecord], BodyModel | None]:
+           outputs: RecordOutputs, options: TrackOptions, times: StageTimes) -> BodyModel | None:
     """Track every frame with ``model`` (``None``: the build fitted by :meth:`Tracker.track` to
     the first frames, to ``stature`` measured on the frames sampled over the whole input, or
-    failing it to theirs), drawing each into ``overlay`` in a thread behind; the records and the
-    model used."""
+    failing it to theirs), drawing each into ``overlay`` and giving its record to ``outputs``
+    in a thread behind; the model used."""
     camera = Camera(*observer.size)
     tracker = Tracker(model, camera, options.config, stature)
     gate = _Gate(observer, stature, options.config.pef if options.config is not None else None)
     preload_plotting()
-    records: list[FrameRecord] = []
 
-    def draw(frame: tuple) -> None:
+    def write(frame: tuple) -> None:
+        image, record, pose, model = frame
         with times.timing("writing"):
-            overlay.write(*frame)
+            overlay.write(image, record, pose, model, camera)
+            outputs.add(record, None if model is None else model.stature / observer.scale)
 
     bar = tqdm(total=observer.source.expected, desc="tracking", unit="frame", leave=False, disable=not options.progress)
     results = tracker.track(gate)
-    with bar, Sink(draw) as drawing, contextlib.closing(results):
+    with bar, Sink(write) as writing, contextlib.closing(results):
         while True:
             waited = gate.waiting.wall["frames"], gate.waiting.cpu["frames"]
             with times.timing("tracking"):
@@ -248,33 +248,32 @@ def _track(observer: Observer, stature: float | None, model: BodyModel | None, o
             pose = result.pose
             record = FrameRecord(seen.index, seen.time_s, _in_input_pixels(pose, observer.scale), result.score,
                                  status or result.status, result.direction, partial)
-            drawing.put((seen.image, record, pose, tracker.model, camera))
-            records.append(record)
+            writing.put((seen.image, record, pose, tracker.model))
             bar.update()
-    if not records:
+    if outputs.frames == 0:
         raise InvalidInputError(f"{observer.source.path}: no frame decodes from frame {observer.source.start} on")
-    return records, tracker.model
+    return tracker.model
 
 
-def _warnings(source: FrameSource, records: list[FrameRecord]) -> list[str]:
+def _warnings(source: FrameSource, outputs: RecordOutputs) -> list[str]:
     """One line per thing the user should know although every file was written."""
     warnings = [str(source.truncation)] if source.truncation is not None else []
-    if all(record.pose is None for record in records):
-        warnings.append(f"no person was seen in any of the {len(records)} frames; pose.csv has only empty rows")
+    if not outputs.posed:
+        warnings.append(f"no person was seen in any of the {outputs.frames} frames; pose.csv has only empty rows")
     return warnings
 
 
 def _summary(source: FrameSource, observer: Observer, options: TrackOptions, model: BodyModel | None,
-             records: list[FrameRecord], passes: list[WalkingPass], warnings: list[str], files: dict[str, Path],
-             seconds: dict[str, float], cpu_seconds: dict[str, float]) -> dict:
+             outputs: RecordOutputs, warnings: list[str], files: dict[str, Path], seconds: dict[str, float],
+             cpu_seconds: dict[str, float]) -> dict:
     """``summary.json``'s content."""
     truncation = source.truncation
     return {
         "gaitrs": __version__,
         "input": str(source.path),
         "kind": source.kind,
-        "frames": len(records),
-        "frame_range": [records[0].index, records[-1].index],
+        "frames": outputs.frames,
+        "frame_range": [outputs.first, outputs.last],
         "fps": source.fps,
         "size": list(source.size),
         "processing": {"size": list(observer.size), "scale": round(observer.scale, 6)},
@@ -283,8 +282,8 @@ def _summary(source: FrameSource, observer: Observer, options: TrackOptions, mod
             "width": model.width,
             "from": "--stature" if options.stature is not None else "stature measured on frames sampled over the input, build fitted to the first frames",
         },
-        "statuses": dict(Counter(record.status for record in records)),
-        "passes": [walk.to_json() for walk in passes],
+        "statuses": dict(outputs.statuses),
+        "passes": [walk.to_json() for walk in outputs.passes],
         "truncated": None if truncation is None else {"stopped_at": truncation.stopped_at, "expected": truncation.expected},
         "warnings": warnings,
         "seconds": {name: round(value, 4) for name, value in seconds.items()},
@@ -307,23 +306,21 @@ def track_video(path: str | os.PathLike[str], out_dir: str | os.PathLike[str],
             observer, samples = Observer.prepare(source, options.resize, times, options.progress)
         stature = _stature(options, observer, samples)
         overlay = OverlayWriter(stage, observer.size, source.fps)
-        try:
-            given = BodyModel(stature) if options.stature is not None else None
-            records, model = _track(observer, stature, given, overlay, options, times)
-        finally:
+        files = {"pose": stage / "pose.csv", "summary": stage / "summary.json", "overlay": overlay.path,
+                 "angles": stage / "angles.png", "mot": stage / "pose.mot"}
+        with RecordOutputs(files, source.path.stem, source.fps, f"{source.path.name}: joint angles") as outputs:
+            try:
+                given = BodyModel(stature) if options.stature is not None else None
+                model = _track(observer, stature, given, overlay, outputs, options, times)
+            finally:
+                with times.timing("writing"):
+                    overlay.close()
             with times.timing("writing"):
-                overlay.close()
-        with times.timing("writing"):
-            overlay.verify()
-            warnings = _warnings(source, records)
-            passes = find_passes(records, source.fps, model.stature / observer.scale) if model is not None else []
-            files = {"pose": stage / "pose.csv", "summary": stage / "summary.json", "overlay": overlay.path,
-                     "angles": stage / "angles.png", "mot": stage / "pose.mot"}
-            write_pose_csv(files["pose"], (record.row() for record in records))
-            write_mot(files["mot"], records, name=source.path.stem)
-            plot_angles(files["angles"], records, passes, source.fps, f"{source.path.name}: joint angles")
+                overlay.verify()
+                outputs.finish()
+        warnings = _warnings(source, outputs)
         seconds = times.wall | {"total": time.perf_counter() - began}
         cpu_seconds = times.cpu | {"total": time.process_time() - cpu}
-        summary = _summary(source, observer, options, model, records, passes, warnings, files, seconds, cpu_seconds)
+        summary = _summary(source, observer, options, model, outputs, warnings, files, seconds, cpu_seconds)
         files["summary"].write_text(json.dumps(summary, indent=2, ensure_ascii=False) + "\n")
-    return TrackResult(out, {role: out / p.name for role, p in files.items()}, records, passes, warnings, summary)
+    return TrackResult(out, {role: out / p.name for role, p in files.items()}, outputs.passes, warnings, summary)

@@ -4,8 +4,10 @@ Five panels (hip, knee, ankle, shoulder, elbow) against time, the subject's left
 :data:`LEFT_COLOUR` and right in :data:`RIGHT_COLOUR`, gaps where no person is seen, and each
 walking pass shaded and labelled with its motion and facing. Frames where the silhouette is cut
 by the image's border (the person entering or leaving) are drawn faint and dotted, and the
-panels' scales are set by the other frames, as the model is then fitted to part of a body. Drawn with matplotlib's Agg
-canvas (no display, no pyplot state); matplotlib is imported only when a plot is drawn.
+panels' scales are set by the other frames, as the model is then fitted to part of a body. The
+curves are gathered a record at a time (:class:`AngleCurves`) into points whose number stops
+growing with the video. Drawn with matplotlib's Agg canvas (no display, no pyplot state);
+matplotlib is imported only when a plot is drawn.
 """
 
 from __future__ import annotations
@@ -23,7 +25,8 @@ from gaitrs._atomic import atomic_path
 from gaitrs.passes import WalkingPass
 from gaitrs.results import FrameRecord
 
-__all__ = ["JOINTS", "LEFT_COLOUR", "RIGHT_COLOUR", "plot_angles", "preload"]
+__all__ = ["CHUNK", "DRAWN_WHOLE", "JOINTS", "LEFT_COLOUR", "MAX_RUNS", "RIGHT_COLOUR", "AngleCurves", "Curve",
+           "plot_angles", "preload", "run_width"]
 
 JOINTS = ("hip", "knee", "ankle", "shoulder", "elbow")
 """The panels, top to bottom."""
@@ -34,11 +37,18 @@ LEFT_COLOUR = "#d62728"
 RIGHT_COLOUR = "#1f77b4"
 """The right side's curves (blue)."""
 
-MAX_RUNS = 250
-"""A curve of more than four times this many frames is drawn from its first, lowest, highest and
-last point (and first gap) in each of this many equal runs of frames, each under 4 of the
-panels' 900 pixel columns: the same picture, at a cost that stops growing with the video
-(drawn whole, 20,000 frames took 22 MB more memory than 1,000). Shorter curves are drawn whole."""
+DRAWN_WHOLE = 1000
+"""A curve of up to this many frames is drawn whole."""
+
+MAX_RUNS = 500
+"""A longer curve is drawn from the first, lowest, highest and last point, and the first gap, in
+each of at most this many runs of frames (their width a power of two, :func:`run_width`), each
+under 2 of the panels' 900 pixel columns: the same picture, from points whose number, and the
+memory they take, stop growing with the video (:class:`Curve`; drawn whole, 20,000 frames took
+22 MB more memory than 1,000)."""
+
+CHUNK = 1000
+"""Frames that :class:`AngleCurves` gathers before it reduces its curves."""
 
 _ARROWS = {1: "→", -1: "←", 0: "·"}
 
@@ -63,45 +73,109 @@ def _import_plotting() -> None:
             importlib.import_module(module)
 
 
-def _series(records: Sequence[FrameRecord], name: str, partial: bool) -> np.ndarray:
-    """One angle per frame for plotting, NaN (a gap in the line) where there is no pose or the
-    frame's ``partial`` flag differs."""
-    return np.fromiter((getattr(r.pose, name) if r.pose is not None and r.partial == partial else np.nan
-                        for r in records), float, len(records))
+def run_width(count: int) -> int:
+    """The width of the runs a curve of ``count`` frames is drawn from: 1 (drawn whole) up to
+    :data:`DRAWN_WHOLE` frames, else the least power of two making at most :data:`MAX_RUNS`."""
+    if count <= DRAWN_WHOLE:
+        return 1
+    width = 2
+    while -(-count // width) > MAX_RUNS:
+        width *= 2
+    return width
 
 
-def _reduced(values: np.ndarray, runs: int = MAX_RUNS) -> np.ndarray:
-    """The positions of ``values`` to draw (see :data:`MAX_RUNS`), in order; NaN is a gap."""
-    count = len(values)
-    if count <= 4 * runs:
-        return np.arange(count)
-    width = -(-count // runs)
-    grid = np.full(runs * width, np.nan)
-    grid[:count] = values
-    grid = grid.reshape(runs, width)
-    valid = ~np.isnan(grid)
-    picks = [valid.argmax(axis=1), width - 1 - valid[:, ::-1].argmax(axis=1),
-             np.where(valid, grid, np.inf).argmin(axis=1), np.where(valid, grid, -np.inf).argmax(axis=1)]
-    posed, gaps = valid.any(axis=1), (~valid).any(axis=1)
-    chosen = [np.flatnonzero(posed) * width + pick[posed] for pick in picks]
-    chosen.append(np.flatnonzero(gaps) * width + (~valid).argmax(axis=1)[gaps])
-    positions = np.unique(np.concatenate(chosen))
-    return positions[positions < count]
+def _firsts(keys: np.ndarray) -> np.ndarray:
+    """The positions in sorted ``keys`` where each key's stretch begins."""
+    return np.flatnonzero(np.r_[True, keys[1:] != keys[:-1]]) if keys.size else keys
 
 
-def _limits(records: Sequence[FrameRecord], joint: str) -> tuple[float, float] | None:
-    """A panel's y range: the whole-silhouette frames' angles, 10° beyond either way."""
-    values = [getattr(r.pose, f"{joint}_{side}") for r in records if r.pose is not None and not r.partial
-              for side in ("l", "r")]
-    return (min(values) - 10, max(values) + 10) if values else None
+def _lasts(keys: np.ndarray) -> np.ndarray:
+    """The positions in sorted ``keys`` where each key's stretch ends."""
+    return np.flatnonzero(np.r_[keys[1:] != keys[:-1], True]) if keys.size else keys
 
 
-def plot_angles(path: str | os.PathLike[str], records: Sequence[FrameRecord], passes: Sequence[WalkingPass],
-                fps: float, title: str) -> None:
-    """Draw the curves of ``records`` to the PNG ``path`` (whole or not at all)."""
+def _reduced(positions: np.ndarray, values: np.ndarray, width: int) -> np.ndarray:
+    """Which of the points (frame ``positions``, increasing; ``values``, NaN a gap) to draw
+    when the runs are ``width`` frames wide: in each run the first, last, lowest and highest
+    value and the first gap. Reducing what a narrower width (a divisor) kept gives the same."""
+    if width == 1:
+        return np.arange(len(positions))
+    runs = positions // width
+    valid = ~np.isnan(values)
+    gaps, posed = np.flatnonzero(~valid), np.flatnonzero(valid)
+    by_value = posed[np.lexsort((values[posed], runs[posed]))]
+    chosen = [gaps[_firsts(runs[gaps])], posed[_firsts(runs[posed])], posed[_lasts(runs[posed])],
+              by_value[_firsts(runs[by_value])], by_value[_lasts(runs[by_value])]]
+    return np.unique(np.concatenate(chosen))
+
+
+class Curve:
+    """One curve's points to draw, given a chunk of frames at a time (:meth:`extend`) and
+    reduced as it grows to those of :func:`run_width` for the frames so far: at most
+    5 × :data:`MAX_RUNS` (or :data:`DRAWN_WHOLE`) points, whatever the video's length."""
+
+    def __init__(self) -> None:
+        self.count = 0
+        self.times = self.values = np.empty(0)
+        self._positions = np.empty(0, np.int64)
+
+    def extend(self, times: np.ndarray, values: np.ndarray) -> None:
+        """Append the next frames' times and values (NaN: a gap)."""
+        positions = np.concatenate((self._positions, np.arange(self.count, self.count + len(values))))
+        self.count += len(values)
+        times, values = np.concatenate((self.times, times)), np.concatenate((self.values, values))
+        kept = _reduced(positions, values, run_width(self.count))
+        self._positions, self.times, self.values = positions[kept], times[kept], values[kept]
+
+
+class AngleCurves:
+    """The curves of ``angles.png`` gathered a record at a time (:meth:`add`): per angle, the
+    frames wholly in view and those cut by the border (drawn faint) as two :class:`Curve`, and
+    per joint the range of the first, which sets its panel's scale."""
+
+    def __init__(self) -> None:
+        self.curves = {(name, partial): Curve() for name in _ANGLES for partial in (False, True)}
+        self._low, self._high = np.full(len(_ANGLES), np.inf), np.full(len(_ANGLES), -np.inf)
+        self._pending: list[tuple[float, ...]] = []
+
+    def add(self, record: FrameRecord) -> None:
+        """Take the next frame's record."""
+        angles = (getattr(record.pose, name) for name in _ANGLES) if record.pose is not None else ()
+        self._pending.append((record.time_s, float(record.partial), *angles))
+        if len(self._pending) == CHUNK:
+            self.flush()
+
+    def flush(self) -> None:
+        """Reduce the curves with the records taken since the last flush."""
+        if not self._pending:
+            return
+        width = 2 + len(_ANGLES)
+        rows = np.array([row + (np.nan,) * (width - len(row)) for row in self._pending])
+        self._pending = []
+        whole = rows[:, 1] == 0
+        for column, name in enumerate(_ANGLES, start=2):
+            for partial, selected in ((False, whole), (True, ~whole)):
+                self.curves[name, partial].extend(rows[:, 0], np.where(selected, rows[:, column], np.nan))
+        seen = rows[whole & ~np.isnan(rows[:, 2]), 2:]
+        if len(seen):
+            self._low, self._high = np.minimum(self._low, seen.min(axis=0)), np.maximum(self._high, seen.max(axis=0))
+
+    def limits(self, joint: str) -> tuple[float, float] | None:
+        """A panel's y range: the whole-silhouette frames' angles, 10° beyond either way."""
+        sides = [_ANGLES.index(f"{joint}_{side}") for side in ("l", "r")]
+        low, high = self._low[sides].min(), self._high[sides].max()
+        return (float(low) - 10, float(high) + 10) if np.isfinite(low) else None
+
+
+_ANGLES = tuple(f"{joint}_{side}" for joint in JOINTS for side in ("l", "r"))
+
+
+def plot_angles(path: str | os.PathLike[str], curves: AngleCurves, passes: Sequence[WalkingPass], fps: float,
+                title: str) -> None:
+    """Draw ``curves`` (every record added) to the PNG ``path`` (whole or not at all)."""
     from matplotlib.figure import Figure
 
-    times = np.fromiter((r.time_s for r in records), float, len(records))
+    curves.flush()
     figure = Figure(figsize=(10, 11), dpi=100)
     figure.subplots_adjust(left=0.08, right=0.98, bottom=0.05, top=0.93, hspace=0.12)
     axes = figure.subplots(len(JOINTS), 1, sharex=True)
@@ -110,10 +184,10 @@ def plot_angles(path: str | os.PathLike[str], records: Sequence[FrameRecord], pa
             ax.broken_barh([(walk.first / fps, (walk.last - walk.first) / fps) for walk in alternate], (0, 1),
                            transform=ax.get_xaxis_transform(), color=shade, lw=0)
         for side, colour, label in (("l", LEFT_COLOUR, "left"), ("r", RIGHT_COLOUR, "right")):
-            whole, cut = (_series(records, f"{joint}_{side}", partial) for partial in (False, True))
-            ax.plot(times[kept := _reduced(whole)], whole[kept], color=colour, lw=1.2, label=label)
-            ax.plot(times[kept := _reduced(cut)], cut[kept], color=colour, lw=0.8, ls=":", alpha=0.5)
-        if (limits := _limits(records, joint)) is not None:
+            whole, cut = (curves.curves[f"{joint}_{side}", partial] for partial in (False, True))
+            ax.plot(whole.times, whole.values, color=colour, lw=1.2, label=label)
+            ax.plot(cut.times, cut.values, color=colour, lw=0.8, ls=":", alpha=0.5)
+        if (limits := curves.limits(joint)) is not None:
             ax.set_ylim(*limits)
         ax.axhline(0, color="0.5", lw=0.6)
         ax.set_ylabel(f"{joint} (°)")

@@ -7,17 +7,18 @@ says why. No field is ever NaN.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import math
 import os
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 
 from gaitrs._atomic import atomic_path
 from gaitrs._native import JOINT_NAMES, Pose
 from gaitrs.errors import InvalidInputError
 
-__all__ = ["POSE_COLUMNS", "PoseRow", "read_pose_csv", "write_pose_csv"]
+__all__ = ["POSE_COLUMNS", "PoseRow", "pose_csv_writer", "read_pose_csv", "write_pose_csv"]
 
 POSE_COLUMNS: tuple[str, ...] = ("frame", "time_s", "x", "y", *JOINT_NAMES, "pef", "status")
 """The columns of ``pose.csv``, in order."""
@@ -48,13 +49,21 @@ def _fields(row: PoseRow) -> list[str]:
     return [str(row.frame), _number(row.time_s, 6), *pose, _number(row.pef, 6), row.status]
 
 
-def write_pose_csv(path: str | os.PathLike[str], rows: Iterable[PoseRow]) -> None:
-    """Write ``rows`` to ``path`` in the contract's columns; the file appears whole or not at all."""
+@contextlib.contextmanager
+def pose_csv_writer(path: str | os.PathLike[str]) -> Iterator[Callable[[PoseRow], None]]:
+    """Yield a function that writes one row to ``path`` in the contract's columns, as the rows
+    come; the file appears whole when the block ends, or not at all if it raises."""
     with atomic_path(path) as temporary, open(temporary, "w", newline="") as out:
         writer = csv.writer(out, lineterminator="\n")
         writer.writerow(POSE_COLUMNS)
+        yield lambda row: writer.writerow(_fields(row))
+
+
+def write_pose_csv(path: str | os.PathLike[str], rows: Iterable[PoseRow]) -> None:
+    """Write ``rows`` to ``path`` in the contract's columns; the file appears whole or not at all."""
+    with pose_csv_writer(path) as write:
         for row in rows:
-            writer.writerow(_fields(row))
+            write(row)
 
 
 def _optional(text: str) -> float | None:

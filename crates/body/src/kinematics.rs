@@ -41,6 +41,8 @@ pub fn relative_angle(part: Part, pose: &Pose) -> f64 {
 /// The frames of all 14 parts for one pose, in camera coordinates.
 #[derive(Debug, Clone)]
 pub struct Skeleton {
+    root: Isometry3<f64>,
+    facing: Facing,
     frames: [Isometry3<f64>; PART_COUNT],
 }
 
@@ -53,17 +55,29 @@ impl Skeleton {
             Facing::Left => UnitQuaternion::from_axis_angle(&Vector3::y_axis(), std::f64::consts::PI),
         };
         let root = Isometry3::from_parts(Translation3::from(pelvis.coords), turn);
-        let mut frames = [root; PART_COUNT];
-        for part in Part::ALL {
+        let mut skeleton = Skeleton { root, facing, frames: [root; PART_COUNT] };
+        skeleton.repose(model, pose, &Part::ALL);
+        skeleton
+    }
+
+    /// Poses `parts` anew at `pose`, each after its parent (as [`Part::ALL`] and
+    /// [`Part::subtree`] list them), the other parts' frames kept: after a change of the
+    /// angles that turn `parts` alone, the same frames as [`Skeleton::new`]'s.
+    pub fn repose(&mut self, model: &BodyModel, pose: &Pose, parts: &[Part]) {
+        for &part in parts {
             let geometry = model.geometry(part);
             // Rz(−φ) turns local +y (down) to (sin φ, cos φ): the distal end forward for φ > 0.
             let rotation =
                 UnitQuaternion::from_axis_angle(&Vector3::z_axis(), -relative_angle(part, pose).to_radians());
             let local = Isometry3::from_parts(Translation3::from(geometry.joint_offset), rotation);
-            let parent = part.parent().map_or(root, |parent| frames[parent.index()]);
-            frames[part.index()] = parent * local;
+            let parent = part.parent().map_or(self.root, |parent| self.frames[parent.index()]);
+            self.frames[part.index()] = parent * local;
         }
-        Skeleton { frames }
+    }
+
+    /// Whether this skeleton stands with its pelvis at `pelvis`, facing `facing`.
+    pub fn is_at(&self, pelvis: Point3<f64>, facing: Facing) -> bool {
+        self.facing == facing && self.root.translation.vector == pelvis.coords
     }
 
     /// The frame of `part`: maps its local coordinates to camera coordinates.

@@ -48,24 +48,36 @@ impl Landmarks {
 
     /// Projects the landmarks of a posed skeleton.
     pub fn project(model: &BodyModel, skeleton: &Skeleton, camera: &Camera) -> Landmarks {
-        let image = |part: Part, local| camera.project(&skeleton.point(part, local));
-        let joint = |part: Part| camera.project(&skeleton.joint(part));
-        let side = |thigh, shank, foot, upper_arm, forearm| {
-            let foot_geometry = model.geometry(foot);
-            SideLandmarks {
-                hip: joint(thigh),
-                knee: joint(shank),
-                ankle: joint(foot),
-                heel: image(foot, &foot_geometry.start),
-                toe: image(foot, &foot_geometry.end),
-                shoulder: joint(upper_arm),
-                elbow: joint(forearm),
-                wrist: image(forearm, &model.geometry(forearm).distal),
+        let mut landmarks = Landmarks::default();
+        landmarks.update(model, skeleton, camera, &Part::ALL);
+        landmarks
+    }
+
+    /// Projects anew the landmarks on `parts` (a part holds its proximal joint and, for a foot,
+    /// the heel and toe, for a forearm the wrist), the others kept.
+    pub fn update(&mut self, model: &BodyModel, skeleton: &Skeleton, camera: &Camera, parts: &[Part]) {
+        for &part in parts {
+            let image = |local| camera.project(&skeleton.point(part, local));
+            let joint = || camera.project(&skeleton.joint(part));
+            let side = match part {
+                Part::ThighL | Part::ShankL | Part::FootL | Part::UpperArmL | Part::ForearmL => {
+                    &mut self.left
+                }
+                Part::ThighR | Part::ShankR | Part::FootR | Part::UpperArmR | Part::ForearmR => {
+                    &mut self.right
+                }
+                _ => continue,
+            };
+            match part {
+                Part::ThighL | Part::ThighR => side.hip = joint(),
+                Part::ShankL | Part::ShankR => side.knee = joint(),
+                Part::FootL | Part::FootR => {
+                    let foot = model.geometry(part);
+                    (side.ankle, side.heel, side.toe) = (joint(), image(&foot.start), image(&foot.end));
+                }
+                Part::UpperArmL | Part::UpperArmR => side.shoulder = joint(),
+                _ => (side.elbow, side.wrist) = (joint(), image(&model.geometry(part).distal)),
             }
-        };
-        Landmarks {
-            left: side(Part::ThighL, Part::ShankL, Part::FootL, Part::UpperArmL, Part::ForearmL),
-            right: side(Part::ThighR, Part::ShankR, Part::FootR, Part::UpperArmR, Part::ForearmR),
         }
     }
 

@@ -113,6 +113,7 @@ pub struct Projection {
     camera: Camera,
     facing: Facing,
     parts: [PartProjection; PART_COUNT],
+    skeleton: Option<Skeleton>,
     landmarks: Landmarks,
 }
 
@@ -123,6 +124,7 @@ impl Projection {
             camera: *camera,
             facing: Facing::Right,
             parts: Default::default(),
+            skeleton: None,
             landmarks: Landmarks::default(),
         }
     }
@@ -141,14 +143,26 @@ impl Projection {
     }
 
     /// Projects only `parts` of `model` at `pose` anew, facing as last drawn: after a change
-    /// of one joint angle, the part below the joint and its descendants are all that move.
+    /// of one joint angle, the part below the joint and its descendants are all that move, and
+    /// only their frames and landmarks are computed again (all of them where the pelvis moved).
     pub fn redraw(&mut self, model: &BodyModel, pose: &Pose, parts: &[Part]) {
         let pelvis = self.camera.pelvis_position(pose.x, pose.y, model.hip_half_spacing());
-        let skeleton = Skeleton::new(model, pose, self.facing, pelvis);
-        self.landmarks = Landmarks::project(model, &skeleton, &self.camera);
+        let skeleton = match self.skeleton.take() {
+            Some(mut skeleton) if skeleton.is_at(pelvis, self.facing) => {
+                skeleton.repose(model, pose, parts);
+                self.landmarks.update(model, &skeleton, &self.camera, parts);
+                skeleton
+            }
+            _ => {
+                let skeleton = Skeleton::new(model, pose, self.facing, pelvis);
+                self.landmarks = Landmarks::project(model, &skeleton, &self.camera);
+                skeleton
+            }
+        };
         for &part in parts {
             self.project_part(part, model, &skeleton);
         }
+        self.skeleton = Some(skeleton);
     }
 
     /// Projects one part's outline, rasterizes its region and measures it.

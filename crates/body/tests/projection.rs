@@ -234,6 +234,32 @@ fn redrawing_a_projection_equals_a_fresh_one() {
 }
 
 #[test]
+fn redrawing_the_parts_a_joint_turns_equals_drawing_them_all() {
+    let camera = Camera::new(352, 240).unwrap();
+    let model = BodyModel::new(150.0, 0.9).unwrap();
+    for facing in [Facing::Right, Facing::Left] {
+        let mut pose = walking_pose(170.0, 110.0);
+        let mut redrawn = Projection::render(&model, &pose, &camera, facing);
+        for (joint, change) in
+            [(Joint::HipL, 12.0), (Joint::KneeR, -9.0), (Joint::AnkleL, 7.0), (Joint::ShoulderR, 20.0)]
+        {
+            pose.set(joint, pose.get(joint) + change);
+            redrawn.redraw(&model, &pose, joint.part().subtree());
+            let fresh = Projection::render(&model, &pose, &camera, facing);
+            assert_eq!(redrawn.landmarks(), fresh.landmarks(), "{joint:?} facing {facing:?}");
+            assert_eq!(redrawn.labels(), fresh.labels(), "{joint:?} facing {facing:?}");
+            for part in Part::ALL {
+                assert_eq!(redrawn.part(part).centroid(), fresh.part(part).centroid(), "{part:?}");
+            }
+        }
+        // A moved pelvis moves every frame, whatever parts are named.
+        pose.x += 3.0;
+        redrawn.redraw(&model, &pose, &Part::ALL);
+        assert_eq!(redrawn.landmarks(), Projection::render(&model, &pose, &camera, facing).landmarks());
+    }
+}
+
+#[test]
 fn a_body_partly_outside_the_image_renders_what_is_inside() {
     let camera = Camera::new(100, 80).unwrap();
     let model = BodyModel::new(200.0, 1.0).unwrap();

@@ -50,6 +50,12 @@ memory they take, stop growing with the video (:class:`Curve`; drawn whole, 20,0
 CHUNK = 1000
 """Frames that :class:`AngleCurves` gathers before it reduces its curves."""
 
+LABEL_SPACING = 0.16
+"""A pass is labelled (its number, motion and facing) only if it begins this fraction of the
+time axis or more after the last pass labelled: a label is about an eighth of the axis wide, and
+the labels of a long video's hundreds of passes would pile up (and took 6 MB more memory for
+345 passes than for 17). Every pass is shaded; ``summary.json`` lists them all."""
+
 _ARROWS = {1: "→", -1: "←", 0: "·"}
 
 
@@ -131,15 +137,24 @@ class Curve:
 class AngleCurves:
     """The curves of ``angles.png`` gathered a record at a time (:meth:`add`): per angle, the
     frames wholly in view and those cut by the border (drawn faint) as two :class:`Curve`, and
-    per joint the range of the first, which sets its panel's scale."""
+    per joint the range of the first, which sets its panel's scale.
+
+    Attributes:
+        start, duration: the first record's time and the time since, seconds.
+        curves: the :class:`Curve` of each (angle, cut by the border).
+    """
 
     def __init__(self) -> None:
+        self.start: float | None = None
+        self.duration = 0.0
         self.curves = {(name, partial): Curve() for name in _ANGLES for partial in (False, True)}
         self._low, self._high = np.full(len(_ANGLES), np.inf), np.full(len(_ANGLES), -np.inf)
         self._pending: list[tuple[float, ...]] = []
 
     def add(self, record: FrameRecord) -> None:
         """Take the next frame's record."""
+        self.start = record.time_s if self.start is None else self.start
+        self.duration = record.time_s - self.start
         angles = (getattr(record.pose, name) for name in _ANGLES) if record.pose is not None else ()
         self._pending.append((record.time_s, float(record.partial), *angles))
         if len(self._pending) == CHUNK:
@@ -192,9 +207,13 @@ def plot_angles(path: str | os.PathLike[str], curves: AngleCurves, passes: Seque
         ax.axhline(0, color="0.5", lw=0.6)
         ax.set_ylabel(f"{joint} (°)")
         ax.grid(alpha=0.3)
+    labelled = -np.inf
     for number, walk in enumerate(passes, start=1):
+        if walk.first / fps < labelled + LABEL_SPACING * curves.duration:
+            continue
+        labelled = walk.first / fps
         label = f"{number}: moving {_ARROWS[walk.motion]} facing {_ARROWS[walk.facing]}"
-        axes[0].annotate(label, (walk.first / fps, 1.02), xycoords=("data", "axes fraction"), va="bottom", fontsize=7)
+        axes[0].annotate(label, (labelled, 1.02), xycoords=("data", "axes fraction"), va="bottom", fontsize=7)
     axes[0].legend(loc="upper right", fontsize=8)
     axes[-1].set_xlabel("time (s)")
     figure.suptitle(title)

@@ -51,11 +51,13 @@ BLOCK = 1000
 MEMORY_GROWTH = 10.0
 """MiB: see the module doc."""
 
-TRACK_GROWTH = 1.5
-"""KiB a frame: ``gaitrs track`` keeps each frame's record (its pose, S, status: 0.3 KiB) for the
-outputs it writes at the end (the walking passes, angles.png, pose.mot, pose.csv), and works
-them then: its peak grows by 0.77 KiB a frame (159.0, 162.1 and 173.2 MiB at 1,000, 5,000 and
-20,000 frames). A frame's image row or observation kept would pass the bound by far."""
+TRACK_GROWTH = 0.6
+"""KiB a frame: ``gaitrs track`` keeps nothing per frame (:mod:`gaitrs.outputs`), but its peak
+still grows by 0.39 KiB a frame (159.6 and 166.8 MiB after the background at 1,000 and 20,000
+frames of benchmarks/track_memory.py's video): 2.6 MiB while tracking, glibc's free pages (its
+live heap stays at 35–37 MiB, and ``malloc_trim`` returns them), and 2 MiB after it, the
+summary of the 345 walking passes that summary.json lists. A frame's record kept would pass the
+bound (0.79 KiB a frame), its image or observation by far."""
 
 
 def drift_bound(first: float) -> float:

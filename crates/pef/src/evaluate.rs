@@ -152,6 +152,16 @@ impl Evaluator {
         Score::combine(&boundary, &region, self.config.alpha_body, &self.config)
     }
 
+    /// The whole body's region match for `projection` as drawn, its outlines not loaded (not
+    /// counted as an evaluation). Its `α E_r` (α for the body) is a lower bound of the body's
+    /// S by [`Evaluator::body`] once loaded, the boundary's term being at least 0: a search
+    /// over whole poses can skip one whose bound already reaches the best S found.
+    pub fn body_region(&mut self, observation: &Observation, projection: &Projection) -> RegionMatch {
+        let regions = Part::ALL.map(|part| projection.part(part).region());
+        union_runs(&regions, &mut self.some_union);
+        RegionMatch::of_runs(observation, &self.some_union, (0, 0))
+    }
+
     /// The PEF of `parts` of the loaded projection taken together as the whole body is: their
     /// visible outline pixels, and the union of their regions, with α for the body. Over every
     /// part, the same as [`Evaluator::body`].

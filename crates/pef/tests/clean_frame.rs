@@ -296,3 +296,29 @@ fn a_subset_of_parts_is_scored_as_the_body_is() {
     assert!(body.score > 0.02, "the misplaced far arm shows in the body's S: {}", body.score);
     assert!(without_arm.score < 0.005, "the other parts fit: {}", without_arm.score);
 }
+
+#[test]
+fn the_region_alone_bounds_the_body_from_below() {
+    let mut scene = Scene::new();
+    let alpha = PefConfig::default().alpha_body;
+    for (dx, hip) in [(0.0, 0.0), (6.0, 0.0), (0.0, 25.0), (-40.0, -20.0), (150.0, 10.0)] {
+        let mut pose = scene.truth;
+        pose.x += dx;
+        pose.set(Joint::HipR, pose.get(Joint::HipR) + hip);
+        let projection = scene.project(&pose);
+        let region = scene.evaluator.body_region(&scene.observation, &projection);
+        let body = scene.body(&pose);
+        // The same region as the body's own, and α E_r at most its S; the evaluation not counted.
+        assert_eq!((region.error(), region.area), (body.region_error, body.area), "dx {dx}, hip {hip}");
+        assert!(
+            alpha * region.error() <= body.score,
+            "dx {dx}, hip {hip}: {} > {}",
+            alpha * region.error(),
+            body.score
+        );
+        if dx != 0.0 || hip != 0.0 {
+            assert!(alpha * region.error() > 0.5 * body.score.min(0.2), "a loose bound: dx {dx}, hip {hip}");
+        }
+    }
+    assert_eq!(scene.evaluator.evaluations(), 5);
+}

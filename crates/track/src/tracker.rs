@@ -213,7 +213,9 @@ impl Tracker {
         self.evaluator.body(observation, &self.projection, (0, 0))
     }
 
-    /// [`Tracker::initialize`] but for the rhythm, trying the key poses in `facings`.
+    /// [`Tracker::initialize`] but for the rhythm, trying the key poses in `facings`. A key
+    /// pose whose region match alone shows it cannot beat the best so far is not scored whole
+    /// ([`Evaluator::body_region`]): the same one is chosen, without its outlines taken.
     fn initialize_fit(&mut self, observation: &Observation, facings: &[Facing]) -> Step {
         let (Some(centroid), Some((_, bottom))) =
             (observation.foreground_centroid(), observation.foreground_rows())
@@ -224,11 +226,20 @@ impl Tracker {
         let camera = *self.projection.camera();
         let weight = coverage_weight(&self.config, observation);
         let mut best: Option<(f64, Pose, Facing)> = None;
+        let alpha = self.evaluator.config().alpha_body;
         for &facing in facings {
             for angles in &self.key_poses {
                 let mut pose = Pose { x: centroid.0, y: 0.0, angles: *angles };
                 pose.y = floor::pose_y_on_floor(&self.model, &pose, &camera, bottom as f64);
                 self.projection.draw(&self.model, &pose, facing);
+                // Whether the region alone rules the pose out, before its outlines are taken.
+                let region = self.evaluator.body_region(observation, &self.projection);
+                let bound = (alpha * region.error()).clamp(0.0, 1.0);
+                if best.is_some_and(|(s, _, _)| {
+                    explains(bound, region.error(), region.area, observation, weight) >= s
+                }) {
+                    continue;
+                }
                 self.evaluator.load(&self.projection);
                 let body = self.evaluator.body(observation, &self.projection, (0, 0));
                 let score = explained(&body, observation, weight);
@@ -522,12 +533,18 @@ fn coverage_weight(config: &TrackConfig, observation: &Observation) -> f64 {
 /// model's share outside the silhouette), so a pose with both legs drawn over one leg scores
 /// as well as one that also covers the other.
 fn explained(score: &Score, observation: &Observation, weight: f64) -> f64 {
+    explains(score.score, score.region_error, score.area, observation, weight)
+}
+
+/// [`explained`] from a whole-body S, region error and area; rising with S, so that a lower
+/// bound of S gives one of it.
+fn explains(score: f64, region_error: f64, area: u64, observation: &Observation, weight: f64) -> f64 {
     let foreground = observation.foreground_area() as f64;
     if weight <= 0.0 || foreground <= 0.0 {
-        return score.score;
+        return score;
     }
-    let covered = score.area as f64 * (1.0 - score.region_error);
-    score.score + weight * ((foreground - covered) / foreground).max(0.0)
+    let covered = area as f64 * (1.0 - region_error);
+    score + weight * ((foreground - covered) / foreground).max(0.0)
 }
 
 /// True when the foreground reaches the image's left or right edge: the walker is entering or

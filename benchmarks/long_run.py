@@ -53,11 +53,11 @@ MEMORY_GROWTH = 10.0
 
 TRACK_GROWTH = 0.6
 """KiB a frame: ``gaitrs track`` keeps nothing per frame (:mod:`gaitrs.outputs`), but its peak
-still grows by 0.39 KiB a frame (159.6 and 166.8 MiB after the background at 1,000 and 20,000
-frames of benchmarks/track_memory.py's video): 2.6 MiB while tracking, glibc's free pages (its
-live heap stays at 35–37 MiB, and ``malloc_trim`` returns them), and 2 MiB after it, the
-summary of the 345 walking passes that summary.json lists. A frame's record kept would pass the
-bound (0.79 KiB a frame), its image or observation by far."""
+still grows by 0.34–0.39 KiB a frame (159.6 and 166.8 MiB after the background at 1,000 and
+20,000 frames of benchmarks/track_memory.py's video): 2.6 MiB while tracking, OpenCV's mp4
+writer indexing every overlay frame until it closes (2.8 MiB for 20,000 frames written alone),
+and the rest after it, the 345 walking passes angles.png shades and summary.json lists. A
+frame's record kept would pass the bound (0.79 KiB a frame), its image or observation by far."""
 
 
 def drift_bound(first: float) -> float:

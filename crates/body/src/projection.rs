@@ -39,8 +39,8 @@ pub struct PartProjection {
     cone: ProjectedCone,
     joint: Point2<f64>,
     region: Spans,
-    area: usize,
-    centroid: Point2<f64>,
+    /// The image's width and height, which the region's moments are taken within.
+    image: (usize, usize),
 }
 
 impl Default for PartProjection {
@@ -50,8 +50,7 @@ impl Default for PartProjection {
             cone: ProjectedCone::new(origin, origin, 0.0, 0.0),
             joint: origin,
             region: Spans::default(),
-            area: 0,
-            centroid: origin,
+            image: (0, 0),
         }
     }
 }
@@ -83,15 +82,22 @@ impl PartProjection {
         self.cone.length()
     }
 
-    /// Number of image pixels in the filled region.
+    /// Number of image pixels in the filled region (counted on each call: a draw does not pay
+    /// for what only some of its callers ask).
     pub fn area(&self) -> usize {
-        self.area
+        self.region.moments(self.image.0, self.image.1).0 as usize
     }
 
     /// Centroid of the filled region within the image (the centre of the outline where none
-    /// of it is in the image).
+    /// of it is in the image), measured on each call as [`PartProjection::area`] is.
     pub fn centroid(&self) -> Point2<f64> {
-        self.centroid
+        // Integer sums: exact, as sums of these f64 terms are too.
+        let (area, twice_sum_x, sum_y) = self.region.moments(self.image.0, self.image.1);
+        if area > 0 {
+            Point2::new(twice_sum_x as f64 / 2.0 / area as f64, sum_y as f64 / area as f64)
+        } else {
+            Point2::from((self.cone.start().coords + self.cone.end().coords) / 2.0)
+        }
     }
 }
 
@@ -151,7 +157,7 @@ impl Projection {
         }
     }
 
-    /// Projects one part's outline, rasterizes its region and measures it.
+    /// Projects one part's outline and rasterizes its region.
     fn project_part(&mut self, part: Part, model: &BodyModel, skeleton: &Skeleton) {
         let geometry = model.geometry(part);
         let (start, end) = (skeleton.point(part, &geometry.start), skeleton.point(part, &geometry.end));
@@ -164,14 +170,7 @@ impl Projection {
         let (width, height) = (self.camera.width(), self.camera.height());
         let projection = &mut self.parts[part.index()];
         projection.region.rasterize(&cone, height);
-        // Integer sums: exact, as sums of these f64 terms are too.
-        let (area, twice_sum_x, sum_y) = projection.region.moments(width, height);
-        projection.centroid = if area > 0 {
-            Point2::new(twice_sum_x as f64 / 2.0 / area as f64, sum_y as f64 / area as f64)
-        } else {
-            Point2::from((cone.start().coords + cone.end().coords) / 2.0)
-        };
-        projection.area = area as usize;
+        projection.image = (width, height);
         projection.joint = self.camera.project(&skeleton.joint(part));
         projection.cone = cone;
     }

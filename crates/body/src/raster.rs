@@ -59,16 +59,17 @@ impl Spans {
         let last = floor(y_max.min(height as f64 + 1.0)).min(height as i64);
         self.y0 = first;
         self.runs.clear();
-        self.runs.resize((last - first + 1).max(0) as usize, EMPTY);
         // Rows, columns reached: kept in locals so that rows do not wait on one another.
         let (mut top, mut bottom, mut left, mut right) = (i64::MAX, i64::MIN, i64::MAX, i64::MIN);
-        for (y, run) in (first..).zip(&mut self.runs) {
-            *run = cone.row_span(y as f64).map_or(EMPTY, |(l, r)| (ceil(l), floor(r)));
+        // Extended from a range of known length, each run written once and no capacity checked.
+        self.runs.extend((first..last.max(first - 1) + 1).map(|y| {
+            let run = cone.row_span(y as f64).map_or(EMPTY, |(l, r)| (ceil(l), floor(r)));
             if run.0 <= run.1 {
                 (top, bottom) = (top.min(y), y);
                 (left, right) = (left.min(run.0), right.max(run.1));
             }
-        }
+            run
+        }));
         self.bounds = (top <= bottom).then_some(((top, bottom), (left, right)));
     }
 

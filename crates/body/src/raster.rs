@@ -31,9 +31,8 @@ const ROUNDING: f64 = 6_755_399_441_055_744.0;
 const FAST_RANGE: f64 = 1e9;
 
 /// `⌊x⌋` as an integer, saturating (0 for NaN). Without SSE4.1 `f64::floor` is a call into
-/// libm, and `as i64` checks its range and NaN (a fifth of rasterizing went there), so the
-/// nearest integer is read off the mantissa of `x + 1.5 · 2⁵²` and stepped down where it lies
-/// above `x`.
+/// libm, and `as i64` checks its range and NaN (a fifth of rasterizing went there), so within
+/// [`FAST_RANGE`] [`floor_in_range`] does it.
 #[inline]
 fn floor(x: f64) -> i64 {
     // Also NaN: the slow conversion takes it to 0.
@@ -41,6 +40,13 @@ fn floor(x: f64) -> i64 {
         let truncated = x as i64;
         return truncated.saturating_sub(i64::from((truncated as f64) > x));
     }
+    floor_in_range(x)
+}
+
+/// `⌊x⌋` as an integer for `|x| <` [`FAST_RANGE`]: the nearest integer is read off the
+/// mantissa of `x + 1.5 · 2⁵²` and stepped down where it lies above `x`.
+#[inline]
+fn floor_in_range(x: f64) -> i64 {
     let nearest = i64::from((x + ROUNDING).to_bits() as u32 as i32);
     nearest - i64::from(nearest as f64 > x)
 }
@@ -54,16 +60,28 @@ fn ceil(x: f64) -> i64 {
 impl Spans {
     /// The pixels of `cone` within rows `-1 ..= height`, reusing this buffer.
     pub fn rasterize(&mut self, cone: &ProjectedCone, height: usize) {
-        let (_, y_min, _, y_max) = cone.bounds();
+        let (x_min, y_min, x_max, y_max) = cone.bounds();
         let first = ceil(y_min.max(-2.0)).max(-1);
         let last = floor(y_max.min(height as f64 + 1.0)).min(height as i64);
+        // A row's ends lie within the cone's columns, to rounding: where those lie well inside
+        // the fast range (NaN does not), no end needs the range check.
+        if [x_min, x_max].iter().all(|x| x.abs() < FAST_RANGE / 2.0) {
+            self.rasterize_rows(cone, first, last, floor_in_range);
+        } else {
+            self.rasterize_rows(cone, first, last, floor);
+        }
+    }
+
+    /// Rows `first ..= last` of `cone`, each end rounded inward by `floor`.
+    #[inline(always)]
+    fn rasterize_rows(&mut self, cone: &ProjectedCone, first: i64, last: i64, floor: impl Fn(f64) -> i64) {
         self.y0 = first;
         self.runs.clear();
         // Rows, columns reached: kept in locals so that rows do not wait on one another.
         let (mut top, mut bottom, mut left, mut right) = (i64::MAX, i64::MIN, i64::MAX, i64::MIN);
         // Extended from a range of known length, each run written once and no capacity checked.
         self.runs.extend((first..last.max(first - 1) + 1).map(|y| {
-            let run = cone.row_span(y as f64).map_or(EMPTY, |(l, r)| (ceil(l), floor(r)));
+            let run = cone.row_span(y as f64).map_or(EMPTY, |(l, r)| (-floor(-l), floor(r)));
             if run.0 <= run.1 {
                 (top, bottom) = (top.min(y), y);
                 (left, right) = (left.min(run.0), right.max(run.1));
@@ -182,6 +200,20 @@ mod tests {
             (0, i64::MAX, i64::MIN)
         );
         assert_eq!((floor(-0.0), floor(1e9 - 0.5), floor(-1e9 + 0.5)), (0, 999_999_999, -1_000_000_000));
+    }
+
+    #[test]
+    fn cones_beyond_the_fast_range_are_rasterized_exactly_too() {
+        for x in [-3e12, 3e12] {
+            let cone = ProjectedCone::new(Point2::new(x, 10.0), Point2::new(x + 20.0, 15.0), 4.5, 3.0);
+            let spans = Spans::of(&cone, 30);
+            for (y, dx) in (-1..=30i64).flat_map(|y| (-10..=30i64).map(move |dx| (y, dx))) {
+                let p = Point2::new(x + dx as f64, y as f64);
+                if cone.signed_distance(&p).abs() > 1e-3 {
+                    assert_eq!(spans.contains(x as i64 + dx, y), cone.contains(&p), "({dx}, {y})");
+                }
+            }
+        }
     }
 
     proptest! {

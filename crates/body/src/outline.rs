@@ -5,8 +5,8 @@
 //!
 //! Two ways to the same pixels. [`Projection::visible_outline`] tests one part's outline row by
 //! row against the runs of the parts that may hide it, so it stays right after a partial
-//! redraw; [`Outlines::extract`] does every part at once from a label image of the drawn pose.
-//! A test holds the two equal.
+//! redraw; [`Outlines::extract`] does every part at once, near to far, from a bitmap of what
+//! the parts taken so far cover. A test holds the two equal.
 
 use nalgebra::Point2;
 
@@ -14,7 +14,7 @@ use crate::cone::ProjectedCone;
 use crate::hiders::{Hiders, RowHiders};
 use crate::joint_zones::JointZones;
 use crate::part::{PART_COUNT, Part};
-use crate::projection::{BACKGROUND, BoundaryPixel, PAINTER_ORDERS, Projection};
+use crate::projection::{BoundaryPixel, PAINTER_ORDERS, Projection};
 
 impl Projection {
     /// Writes `part`'s visible outline into `out` (cleared first): the pixels of its region
@@ -76,15 +76,16 @@ fn push_visible(
 #[derive(Debug, Clone)]
 pub struct Outlines {
     parts: [Vec<BoundaryPixel>; PART_COUNT],
-    /// Scratch: a label image of the drawn body's bounding box.
-    labels: Vec<u8>,
+    /// Scratch: which pixels of the drawn body's bounding box the parts taken so far cover, a
+    /// bit each, rows of whole words.
+    covered: Vec<u64>,
     /// Scratch: a row's hiders.
     row: RowHiders,
 }
 
 impl Default for Outlines {
     fn default() -> Self {
-        Outlines { parts: Default::default(), labels: Vec::new(), row: RowHiders::new() }
+        Outlines { parts: Default::default(), covered: Vec::new(), row: RowHiders::new() }
     }
 }
 
@@ -108,9 +109,10 @@ impl Outlines {
     }
 
     /// Extracts every part's visible outline of `projection`, the same pixels as
-    /// [`Projection::visible_outline`] gives part by part, from a label image of the drawn
-    /// body: a pixel is hidden where a nearer part's label covers it. Cheaper when all of them
-    /// are wanted: a label read per pixel, not a search of the nearer parts' runs per row.
+    /// [`Projection::visible_outline`] gives part by part, taking the parts near to far and
+    /// marking what each covers in a bitmap of the drawn body: a pixel is hidden where a part
+    /// taken before it covers it. Cheaper when all of them are wanted: a bit read per pixel and
+    /// a few words written per row, not a search of the nearer parts' runs per row.
     pub fn extract(&mut self, projection: &Projection) {
         for outline in &mut self.parts {
             outline.clear();
@@ -119,69 +121,53 @@ impl Outlines {
         let Some(((top, bottom), (left, right))) = body_bounds(projection, width, height) else {
             return;
         };
-        let stride = (right - left + 1) as usize;
-        // Not cleared: a part's outline pixels lie in its own region, painted below, and no
-        // other pixel is read.
-        let size = stride * (bottom - top + 1) as usize;
-        if self.labels.len() < size {
-            self.labels.resize(size, BACKGROUND);
-        }
-        let order = &PAINTER_ORDERS[projection.facing() as usize];
-        for &part in order {
-            let label = part.index() as u8 + 1;
-            for (y, x0, x1) in projection.part(part).region().clipped(width, height) {
-                let row = (y as i64 - top) as usize * stride;
-                let (a, b) = ((x0 as i64 - left) as usize, (x1 as i64 - left) as usize);
-                fill(&mut self.labels[row + a..=row + b], label);
-            }
-        }
+        let stride = (right - left) as usize / 64 + 1;
+        self.covered.clear();
+        self.covered.resize(stride * (bottom - top + 1) as usize, 0);
         let row = &mut self.row;
-        for &part in order {
-            // A zone of a nearer part hides only what that part's label does already.
+        for &part in PAINTER_ORDERS[projection.facing() as usize].iter().rev() {
+            // A zone of a nearer part hides only what that part covers already.
             let zones = JointZones::of(projection, part).without(projection.nearer(part));
-            let label = part.index() as u8 + 1;
-            let (labels, out) = (&self.labels, &mut self.parts[part.index()]);
+            let out = &mut self.parts[part.index()];
             let image = projection.part(part);
             let region = image.region();
             for i in region.image_rows(height) {
+                let y = region.row_at(i);
+                let (x0, x1) = region.run_at(i);
+                let (x0, x1) = (x0.max(0), x1.min(width as i64 - 1));
+                if x0 > x1 {
+                    continue;
+                }
+                let covered = &mut self.covered[(y - top) as usize * stride..][..stride];
                 let pieces = region.outline_pieces(i, width);
-                if pieces.iter().any(|(x0, x1)| x0 <= x1) {
-                    let y = region.row_at(i);
-                    let labels = &labels[(y - top) as usize * stride..];
-                    row.start(pieces);
-                    row.add_zones(&zones, projection, y);
-                    for (x0, x1) in pieces {
-                        for x in x0..x1 + 1 {
-                            if labels[(x - left) as usize] == label && !row.hides(x) {
-                                let direction =
-                                    image.cone().outward_direction(&Point2::new(x as f64, y as f64));
-                                out.push(BoundaryPixel { x: x as u32, y: y as u32, direction });
-                            }
+                row.start(pieces);
+                row.add_zones(&zones, projection, y);
+                for (p0, p1) in pieces {
+                    for x in p0..p1 + 1 {
+                        let bit = (x - left) as usize;
+                        if covered[bit / 64] >> (bit % 64) & 1 == 0 && !row.hides(x) {
+                            let direction = image.cone().outward_direction(&Point2::new(x as f64, y as f64));
+                            out.push(BoundaryPixel { x: x as u32, y: y as u32, direction });
                         }
                     }
                 }
+                cover(covered, (x0 - left) as usize, (x1 - left) as usize);
             }
         }
     }
 }
 
-/// Sets every byte of `bytes` to `label` by whole words: a call to `memset` costs more than
-/// the few words of a part's run.
+/// Sets bits `a ..= b` of the bitmap `words`.
 #[inline]
-fn fill(bytes: &mut [u8], label: u8) {
-    let word = [label; 8];
-    let n = bytes.len();
-    // Overlapping stores: the ends are written twice over, with the same label.
-    if n >= 8 {
-        for start in (0..n - 8).step_by(8) {
-            bytes[start..start + 8].copy_from_slice(&word);
-        }
-        bytes[n - 8..].copy_from_slice(&word);
-    } else if n >= 4 {
-        bytes[..4].copy_from_slice(&word[..4]);
-        bytes[n - 4..].copy_from_slice(&word[..4]);
-    } else if n > 0 {
-        (bytes[0], bytes[n / 2], bytes[n - 1]) = (label, label, label);
+fn cover(words: &mut [u64], a: usize, b: usize) {
+    let (first, last) = (a / 64, b / 64);
+    let (from_a, to_b) = (u64::MAX << (a % 64), u64::MAX >> (63 - b % 64));
+    if first == last {
+        words[first] |= from_a & to_b;
+    } else {
+        words[first] |= from_a;
+        words[first + 1..last].fill(u64::MAX);
+        words[last] |= to_b;
     }
 }
 
@@ -200,16 +186,20 @@ fn body_bounds(projection: &Projection, width: usize, height: usize) -> Option<(
 
 #[cfg(test)]
 mod tests {
-    use super::fill;
+    use super::cover;
 
     #[test]
-    fn fill_sets_every_byte_and_no_other() {
-        for n in 0..40 {
-            let mut bytes = vec![0u8; n + 2];
-            fill(&mut bytes[1..=n], 7);
-            assert_eq!(bytes[0], 0);
-            assert_eq!(bytes[n + 1], 0);
-            assert!(bytes[1..=n].iter().all(|&b| b == 7), "{n}");
+    fn cover_sets_the_bits_asked_and_no_other() {
+        for (a, b) in [(0, 0), (3, 9), (0, 63), (63, 64), (5, 130), (64, 127), (70, 191)] {
+            let mut words = [0u64; 3];
+            cover(&mut words, a, b);
+            for bit in 0..192 {
+                assert_eq!(
+                    words[bit / 64] >> (bit % 64) & 1 == 1,
+                    (a..=b).contains(&bit),
+                    "{a}..={b}: {bit}"
+                );
+            }
         }
     }
 }

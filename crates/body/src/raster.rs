@@ -146,6 +146,12 @@ impl Spans {
         first..end
     }
 
+    /// Run `i`, unclipped.
+    #[inline]
+    pub(crate) fn run_at(&self, i: usize) -> (i64, i64) {
+        self.runs[i]
+    }
+
     /// The row of run `i`.
     #[inline]
     pub(crate) fn row_at(&self, i: usize) -> i64 {

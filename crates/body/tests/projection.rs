@@ -256,7 +256,8 @@ mod outlines {
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(64))]
 
-        /// All outlines at once, from a label image, equal each part's from its covering runs.
+        /// All outlines at once, near to far over a coverage bitmap, equal each part's from its
+        /// covering runs.
         #[test]
         fn outlines_at_once_equal_outlines_part_by_part(
             x in -60.0..440.0f64, y in 40.0..250.0f64, stature in 60.0..260.0f64,

@@ -199,7 +199,9 @@ impl ProjectedCone {
     }
 
     /// The `x` interval where the horizontal line at height `y` crosses the shape.
-    #[inline]
+    // Inlined into both of rasterization's row loops: left to itself, the compiler calls it
+    // from them, and a draw costs 6 % more.
+    #[inline(always)]
     pub fn row_span(&self, y: f64) -> Option<(f64, f64)> {
         match &self.shape {
             Shape::Disc { centre, radius } => disc_span(centre, *radius, y),

@@ -58,6 +58,19 @@ impl Springs {
     }
 }
 
+/// Each direction's pixel step `(dx, dy)` as floats, by `Direction as usize`: read, not
+/// converted, per pixel.
+const STEPS: [[f64; 2]; 8] = {
+    let mut steps = [[0.0; 2]; 8];
+    let mut i = 0;
+    while i < 8 {
+        let (dx, dy) = Direction::ALL[i].step();
+        steps[i] = [dx as f64, dy as f64];
+        i += 1;
+    }
+    steps
+};
+
 /// Sums over a set of boundary pixels: errors and clipped springs.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct BoundaryMatch {
@@ -109,11 +122,11 @@ impl BoundaryMatch {
             let behind_nearer = behind < ahead;
             let spring = springs.get(out, ahead.min(behind));
             let pull = spring.pull[usize::from(behind_nearer)];
-            let (dx, dy) = out.step();
+            let [dx, dy] = STEPS[out as usize];
             // Adding the unmatched springs' zero leaves the sums as they are.
             error_sum += spring.error;
-            fx += dx as f64 * pull;
-            fy += dy as f64 * pull;
+            fx += dx * pull;
+            fy += dy * pull;
             matched += usize::from(spring.matched);
         }
         (self.error_sum, self.force_sum, self.matched) = (error_sum, Vector2::new(fx, fy), matched);

@@ -47,8 +47,10 @@ fn floor(x: f64) -> i64 {
 /// mantissa of `x + 1.5 · 2⁵²` and stepped down where it lies above `x`.
 #[inline]
 fn floor_in_range(x: f64) -> i64 {
-    let nearest = i64::from((x + ROUNDING).to_bits() as u32 as i32);
-    nearest - i64::from(nearest as f64 > x)
+    let shifted = x + ROUNDING;
+    // `shifted − ROUNDING` is the nearest integer as an `f64`, exactly: compared with `x`
+    // without waiting on a conversion from the integer.
+    i64::from(shifted.to_bits() as u32 as i32) - i64::from(shifted - ROUNDING > x)
 }
 
 /// `⌈x⌉` as an integer, saturating.

@@ -221,7 +221,8 @@ impl Observation {
     pub(crate) fn half_steps_both_ways(&self, x: i64, y: i64, direction: Direction) -> (u8, u8) {
         // Outside, the window's border: its first pixel is a corner, NONE in every plane.
         let i = self.searched_index(x as usize, y as usize).unwrap_or(0);
-        let (ahead, behind) = (direction as usize, direction.opposite() as usize);
+        // The opposite direction by arithmetic on the discriminant, not a look-up.
+        let (ahead, behind) = (direction as usize, (direction as usize + 4) % 8);
         (self.half_steps[ahead * self.plane + i], self.half_steps[behind * self.plane + i])
     }
 

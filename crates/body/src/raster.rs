@@ -31,8 +31,8 @@ const ROUNDING: f64 = 6_755_399_441_055_744.0;
 const FAST_RANGE: f64 = 1e9;
 
 /// `⌊x⌋` as an integer, saturating (0 for NaN). Without SSE4.1 `f64::floor` is a call into
-/// libm, and `as i64` checks its range and NaN (a fifth of rasterizing went there), so within
-/// [`FAST_RANGE`] [`floor_in_range`] does it.
+/// libm, and `as i64` checks its range and NaN (a fifth of rasterizing went there), so
+/// [`floor_in_range`] does it within [`FAST_RANGE`].
 #[inline]
 fn floor(x: f64) -> i64 {
     // Also NaN: the slow conversion takes it to 0.
@@ -79,7 +79,7 @@ impl Spans {
     fn rasterize_rows(&mut self, cone: &ProjectedCone, first: i64, last: i64, floor: impl Fn(f64) -> i64) {
         self.y0 = first;
         self.runs.clear();
-        // Rows, columns reached: kept in locals so that rows do not wait on one another.
+        // Rows, columns reached.
         let (mut top, mut bottom, mut left, mut right) = (i64::MAX, i64::MIN, i64::MAX, i64::MIN);
         // Extended from a range of known length, each run written once and no capacity checked.
         self.runs.extend((first..last.max(first - 1) + 1).map(|y| {

@@ -47,7 +47,7 @@ fn render(c: &mut Criterion) {
         })
     });
     let mut outlines = Outlines::new();
-    c.bench_function("full body: 14 parts, all outlines at once from a label image", |b| {
+    c.bench_function("full body: 14 parts, all outlines at once over a coverage bitmap", |b| {
         b.iter(|| {
             projection.draw(black_box(&model), black_box(&pose), Facing::Right);
             outlines.extract(&projection);

@@ -6,9 +6,10 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from gaitrs.blobs import MIN_PIECE, PIECE_REACH, RIVAL, fill_holes, select_walker
+from gaitrs.blobs import MIN_PIECE, PIECE_REACH, RIVAL, fill_holes, select_walker, walker_in_box
 from gaitrs.edges import edge_map
-from gaitrs.silhouette import SegmentConfig, Segmenter
+from gaitrs.halo import HaloTrim
+from gaitrs.silhouette import SHADOW_ROUNDS, SegmentConfig, Segmenter
 
 
 def reference_select_walker(mask, previous=None):
@@ -70,6 +71,62 @@ def reference_edge_map(mask, image, threshold):
     return edges
 
 
+def reference_halo(trim, mask, image, background):
+    """One round of :class:`HaloTrim` on the whole mask's box, every colour in float."""
+    x, y, w, h = cv2.boundingRect(mask)
+    if w == 0:
+        return mask
+    x0, y0 = max(x - 1, 0), max(y - 1, 0)
+    x1, y1 = min(x + w + 1, mask.shape[1]), min(y + h + 1, mask.shape[0])
+    inside = cv2.distanceTransform(np.where(mask[y0:y1, x0:x1] > 0, 1, 0).astype(np.uint8), cv2.DIST_L2, 5)
+    core = inside >= trim.core
+    if not core.any():
+        return mask
+    to_core, labels = cv2.distanceTransformWithLabels(
+        np.where(core, 0, 1).astype(np.uint8), cv2.DIST_L2, 5, labelType=cv2.DIST_LABEL_PIXEL
+    )
+    ys, xs = np.nonzero((inside > 0) & (inside <= trim.band) & (to_core <= trim.reach))
+    if ys.size == 0:
+        return mask
+    cy, cx = np.argwhere(core)[labels[ys, xs] - 1].T
+    crop, back = image[y0:y1, x0:x1].astype(np.float32), background[y0:y1, x0:x1].astype(np.float32)
+    change, walker = crop[ys, xs] - back[ys, xs], crop[cy, cx] - back[ys, xs]
+    contrast = (walker * walker).sum(axis=1)
+    blend = (change * walker).sum(axis=1) / np.maximum(contrast, 1e-6)
+    drop = (contrast >= trim.min_contrast**2) & (blend < trim.alpha)
+    trimmed = mask.copy()
+    trimmed[ys[drop] + y0, xs[drop] + x0] = 0
+    return trimmed
+
+
+def reference_suppress_shadows(segmenter, frame, blob):
+    """:meth:`Segmenter.suppress_shadows` with every test on each round's whole band and box."""
+    config = segmenter.config
+    for _ in range(SHADOW_ROUNDS):
+        x, y, w, h = blob.box
+        crop = blob.mask[y : y + h, x : x + w].copy()
+        shadow = np.zeros(crop.shape, bool)
+        if config.faint_shadow is not None:
+            shadow |= config.faint_shadow(frame[y : y + h, x : x + w], segmenter.background[y : y + h, x : x + w])
+        top = int(round((1 - config.shadow_band) * h))
+        if config.shadow is not None and top < h:
+            shadow[top:] |= config.shadow(frame[y + top : y + h, x : x + w], segmenter.background[y + top : y + h, x : x + w])
+        shadow &= crop > 0
+        if not shadow.any():
+            return blob
+        crop[shadow] = 0
+        crop = cv2.morphologyEx(crop, cv2.MORPH_OPEN, np.ones((config.open_size,) * 2, np.uint8))
+        if not crop.any():
+            return None
+        full = np.zeros(blob.mask.shape, np.uint8)
+        full[y : y + h, x : x + w] = crop
+        suppressed = walker_in_box(full, cv2.boundingRect(full), blob.centroid)
+        if suppressed.box == blob.box:
+            return suppressed
+        blob = suppressed
+    return blob
+
+
 @st.composite
 def masks(draw):
     """Binary masks of blobs, specks and holes, up to 64 × 64."""
@@ -117,3 +174,45 @@ def test_the_cleaning_is_an_opening_then_a_closing(mask, open_size, close_size):
     if close_size > 1:
         expected = cv2.morphologyEx(expected, cv2.MORPH_CLOSE, np.ones((close_size, close_size), np.uint8))
     np.testing.assert_array_equal(segmenter.clean(mask), expected)
+
+
+@st.composite
+def scenes(draw):
+    """A blurred frame of a few coloured boxes on a textured background, the background and a
+    mask of what changed: the halo's and the shadow's tests get blends, cores and shadows."""
+    rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
+    height, width = draw(st.integers(2, 64)), draw(st.integers(2, 64))
+    background = cv2.GaussianBlur(rng.integers(60, 230, (height, width, 3), dtype=np.uint8), (5, 5), 0)
+    image = background.copy()
+    for _ in range(draw(st.integers(1, 5))):
+        x, y = rng.integers(0, width), rng.integers(0, height)
+        box = (slice(y, y + rng.integers(1, 40)), slice(x, x + rng.integers(1, 25)))
+        image[box] = rng.integers(0, 256, 3) if rng.random() < 0.6 else image[box] * rng.uniform(0.6, 0.95)
+    image = cv2.GaussianBlur(image, (3, 3), 0)
+    changed = np.where(np.abs(image.astype(int) - background).max(axis=2) > 8, 255, 0).astype(np.uint8)
+    return image, background, changed
+
+
+@settings(max_examples=300, deadline=None)
+@given(scenes(), st.sampled_from([HaloTrim(), HaloTrim(band=1.0, core=2.0, reach=3.0, alpha=0.3, min_contrast=0.0)]),
+       st.booleans())
+def test_the_halo_trim_is_the_reference(scene, trim, boxed):
+    image, background, changed = scene
+    box = cv2.boundingRect(changed) if boxed else None
+    np.testing.assert_array_equal(trim(changed, image, background, box), reference_halo(trim, changed, image, background))
+
+
+@settings(max_examples=300, deadline=None)
+@given(scenes(), st.sampled_from([0.0, 0.3, 0.6, 1.0]), st.booleans())
+def test_the_shadow_rounds_are_the_reference(scene, band, faint):
+    image, background, changed = scene
+    config = SegmentConfig(shadow_band=band, faint_shadow=SegmentConfig().faint_shadow if faint else None)
+    segmenter = Segmenter(background, 0.01, config)
+    blob = select_walker(changed)
+    if blob is None:
+        return
+    got, expected = segmenter.suppress_shadows(image, blob), reference_suppress_shadows(segmenter, image, blob)
+    assert (got is None) == (expected is None)
+    if got is not None:
+        np.testing.assert_array_equal(got.mask, expected.mask)
+        assert got.box == expected.box and got.centroid == expected.centroid

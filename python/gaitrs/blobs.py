@@ -16,6 +16,7 @@ behind her, a panel passing in front), so that she is the one kept when the two 
 
 from __future__ import annotations
 
+import statistics
 from collections import deque
 from dataclasses import dataclass
 
@@ -162,8 +163,9 @@ class Trail:
         self.since = 0
 
     def size(self) -> float | None:
-        """Her usual area in pixels, ``None`` before three blobs."""
-        return float(np.median(self.areas)) if len(self.areas) >= 3 else None
+        """Her usual area in pixels, ``None`` before three blobs (``statistics.median``: as
+        ``np.median``, a twentieth of the time on so few)."""
+        return float(statistics.median(self.areas)) if len(self.areas) >= 3 else None
 
     def expected(self) -> tuple[float, float] | None:
         """Where her centroid is expected in the next frame, ``None`` when unknown."""

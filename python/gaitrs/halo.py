@@ -58,36 +58,41 @@ class HaloTrim:
                 and self.rounds >= 1):
             raise InvalidInputError(f"a halo trim needs 0 < band < core, reach > 0, 0 < alpha < 1, rounds >= 1; got {self}")
 
-    def __call__(self, mask: np.ndarray, image: np.ndarray, background: np.ndarray) -> np.ndarray:
+    def __call__(self, mask: np.ndarray, image: np.ndarray, background: np.ndarray,
+                 box: tuple[int, int, int, int] | None = None) -> np.ndarray:
         """``mask`` (uint8 ``H × W``, 255 on the walker) without its halo, for the BGR frame
-        ``image`` and its ``background`` (uint8 ``H × W × 3``)."""
+        ``image`` and its ``background`` (uint8 ``H × W × 3``). ``box``, when given, is the
+        mask's bounding box (``cv2.boundingRect``), found here otherwise."""
         for _ in range(self.rounds):
-            trimmed = self._once(mask, image, background)
+            trimmed = self._once(mask, image, background, box)
             if trimmed is mask:
                 break
-            mask = trimmed
+            mask, box = trimmed, None
         return mask
 
-    def _once(self, mask: np.ndarray, image: np.ndarray, background: np.ndarray) -> np.ndarray:
-        """One round of the test: ``mask`` itself when it removes nothing."""
-        x, y, w, h = cv2.boundingRect(mask)
+    def _once(self, mask: np.ndarray, image: np.ndarray, background: np.ndarray,
+              box: tuple[int, int, int, int] | None) -> np.ndarray:
+        """One round of the test: ``mask`` itself when it removes nothing. Only the mask's box,
+        grown by a pixel, is looked at, and the colours only of the pixels tested and their
+        core pixels (boolean arrays viewed as uint8 for OpenCV, pixels listed by
+        ``cv2.findNonZero``, in raster order as ``np.nonzero``)."""
+        x, y, w, h = cv2.boundingRect(mask) if box is None else box
         if w == 0:
             return mask
         x0, y0 = max(x - 1, 0), max(y - 1, 0)
         x1, y1 = min(x + w + 1, mask.shape[1]), min(y + h + 1, mask.shape[0])
-        inside = cv2.distanceTransform(np.where(mask[y0:y1, x0:x1] > 0, 1, 0).astype(np.uint8), cv2.DIST_L2, 5)
-        core = inside >= self.core
-        if not core.any():
+        inside = cv2.distanceTransform(np.greater(mask[y0:y1, x0:x1], 0).view(np.uint8), cv2.DIST_L2, 5)
+        not_core = np.less(inside, self.core)
+        if not_core.all():
             return mask
-        to_core, labels = cv2.distanceTransformWithLabels(
-            np.where(core, 0, 1).astype(np.uint8), cv2.DIST_L2, 5, labelType=cv2.DIST_LABEL_PIXEL
-        )
-        ys, xs = np.nonzero((inside > 0) & (inside <= self.band) & (to_core <= self.reach))
+        to_core, labels = cv2.distanceTransformWithLabels(not_core.view(np.uint8), cv2.DIST_L2, 5,
+                                                          labelType=cv2.DIST_LABEL_PIXEL)
+        ys, xs = _pixels((inside > 0) & (inside <= self.band) & (to_core <= self.reach))
         if ys.size == 0:
             return mask
-        cy, cx = np.argwhere(core)[labels[ys, xs] - 1].T  # labels number the core pixels in raster order
-        crop, back = image[y0:y1, x0:x1].astype(np.float32), background[y0:y1, x0:x1].astype(np.float32)
-        change, walker = crop[ys, xs] - back[ys, xs], crop[cy, cx] - back[ys, xs]
+        cx, cy = _points(np.logical_not(not_core))[labels[ys, xs] - 1].T  # labels number the core pixels in raster order
+        crop, back = image[y0:y1, x0:x1], background[y0:y1, x0:x1][ys, xs].astype(np.float32)
+        change, walker = crop[ys, xs].astype(np.float32) - back, crop[cy, cx].astype(np.float32) - back
         contrast = (walker * walker).sum(axis=1)
         blend = (change * walker).sum(axis=1) / np.maximum(contrast, 1e-6)
         drop = (contrast >= self.min_contrast**2) & (blend < self.alpha)
@@ -96,3 +101,15 @@ class HaloTrim:
         trimmed = mask.copy()
         trimmed[ys[drop] + y0, xs[drop] + x0] = 0
         return trimmed
+
+
+def _points(where: np.ndarray) -> np.ndarray:
+    """The ``(x, y)`` of each true pixel of a boolean image, ``N × 2``, in raster order."""
+    points = cv2.findNonZero(where.view(np.uint8))  # as np.nonzero, in a tenth of the time
+    return np.empty((0, 2), np.int32) if points is None else points.reshape(-1, 2)
+
+
+def _pixels(where: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The rows and columns of the true pixels of a boolean image, in raster order."""
+    points = _points(where)
+    return points[:, 1], points[:, 0]

@@ -206,26 +206,33 @@ class Segmenter:
         selected anew; ``None`` if nothing is left. Only the blob's box is looked at. Repeated
         while the blob's box shrinks, up to :data:`SHADOW_ROUNDS` times: a shadow or floor
         reflection below the feet makes the first box too tall, and its band too low to reach
-        the shadow between the feet."""
+        the shadow between the feet. A round after the first tests only the rows of its band
+        that no round has: the blob it starts from lies within the last one's, whose shadow
+        pixels are gone, so a pixel tested again would pass as before."""
+        tested = None
         for _ in range(SHADOW_ROUNDS):
-            suppressed = self._suppress_once(frame, blob)
+            suppressed, tested = self._suppress_once(frame, blob, tested)
             if suppressed is None or suppressed.box == blob.box:
                 return suppressed
             blob = suppressed
         return blob
 
-    def _suppress_once(self, frame: np.ndarray, blob: Blob) -> Blob | None:
-        """One round of :meth:`suppress_shadows`."""
+    def _suppress_once(self, frame: np.ndarray, blob: Blob, tested: int | None) -> tuple[Blob | None, int]:
+        """One round of :meth:`suppress_shadows`, after rounds whose band tests looked from
+        row ``tested`` down (``None``: the first); the blob left and the row its band tests
+        have now looked from."""
         x, y, w, h = blob.box
         cols = slice(x, x + w)
         found = []
-        if self.config.faint_shadow is not None:
+        if self.config.faint_shadow is not None and tested is None:
             found.append((0, self._shadow(self.config.faint_shadow, frame, blob, slice(y, y + h), cols)))
         top = int(round((1 - self.config.shadow_band) * h))
-        if self.config.shadow is not None and top < h:
-            found.append((top, self._shadow(self.config.shadow, frame, blob, slice(y + top, y + h), cols)))
+        untested = y + h if tested is None else min(y + h, tested)
+        if self.config.shadow is not None and y + top < untested:
+            found.append((top, self._shadow(self.config.shadow, frame, blob, slice(y + top, untested), cols)))
+        tested = y + top if tested is None else min(tested, y + top)
         if not any(ys.size for _, (ys, _) in found):
-            return blob
+            return blob, tested
         crop = blob.mask[y : y + h, cols].copy()
         for offset, (ys, xs) in found:
             crop[ys + offset, xs] = 0
@@ -233,10 +240,10 @@ class Segmenter:
             crop = cv2.morphologyEx(crop, cv2.MORPH_OPEN, self._open)
         left, upper, width, height = cv2.boundingRect(crop)
         if width == 0:
-            return None
+            return None, tested
         full = np.zeros(blob.mask.shape, np.uint8)
         full[y : y + h, cols] = crop
-        return walker_in_box(full, (x + left, y + upper, width, height), blob.centroid)
+        return walker_in_box(full, (x + left, y + upper, width, height), blob.centroid), tested
 
     def fill(self, blob: Blob) -> np.ndarray:
         """Step 5: the blob's mask with its holes up to ``max_hole`` of its area filled."""
@@ -246,16 +253,20 @@ class Segmenter:
 
     def trim_halo(self, frame: np.ndarray, mask: np.ndarray, box: tuple[int, int, int, int]
                   ) -> tuple[np.ndarray, tuple[int, int, int, int]]:
-        """Step 6: ``mask`` (its bounding box ``box``) without the boundary's blend pixels
+        """Step 6: ``mask`` (its bounding box ``box``, exactly) without the boundary's blend pixels
         (``halo``), the walker's blob selected again; the mask and its box (all 0 and an empty
         box if nothing is left)."""
         if self.config.halo is None:
             return mask, box
-        trimmed = self.config.halo(mask, frame, self.background)
+        trimmed = self.config.halo(mask, frame, self.background, box)
         if trimmed is mask:
             return mask, box
-        blob = select_walker(trimmed, self._previous)
-        return (blob.mask, blob.box) if blob is not None else (np.zeros_like(mask), (0, 0, 0, 0))
+        x, y, w, h = box
+        left, top, width, height = cv2.boundingRect(trimmed[y : y + h, x : x + w])  # it only removes
+        if width == 0:
+            return np.zeros_like(mask), (0, 0, 0, 0)
+        blob = walker_in_box(trimmed, (x + left, y + top, width, height), self._previous)
+        return blob.mask, blob.box
 
     def silhouette(self, frame: np.ndarray) -> np.ndarray:
         """Steps 1–6: the walker's mask, uint8 ``H × W``, 255 on the walker (all 0 if none).

@@ -1,10 +1,12 @@
 """The overlay's drawing against the plain numpy one it replaced (kept here as the reference)."""
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import gaitrs
+from gaitrs._native import draw_label_outline
 from gaitrs.overlay import _PALETTES, draw_outline
 
 
@@ -49,3 +51,25 @@ def test_a_rendered_walker_is_outlined_as_by_the_reference():
         draw_outline(image, labels, facing)
         np.testing.assert_array_equal(image, expected)
         assert (image != 90).any()
+
+
+def test_the_native_outline_refuses_what_it_cannot_draw_and_takes_any_layout():
+    labels = np.zeros((6, 8), np.uint8)
+    labels[1:4, 2:6] = 3
+    palette = _PALETTES[1]
+    for image, labels_, palette_ in (
+        (np.zeros((6, 7, 3), np.uint8), labels, palette),  # another size
+        (np.zeros((6, 8, 3), np.uint8), labels, palette[:, :2]),  # other channels
+        (np.zeros((6, 8, 3), np.uint8), labels, palette[:3]),  # label 3 has no colour
+        (np.zeros((6, 8, 3), np.uint8), labels.astype(np.int32), palette),
+    ):
+        with pytest.raises(gaitrs.InvalidInputError):
+            draw_label_outline(image, labels_, palette_)
+    with pytest.raises(TypeError):
+        draw_label_outline(np.zeros((6, 8, 3), np.float32), labels, palette)
+    wide = np.zeros((6, 16, 3), np.uint8)
+    draw_label_outline(wide[:, ::2], labels[:, ::-1][:, ::-1], palette)  # strided views
+    expected = np.zeros((6, 8, 3), np.uint8)
+    reference_draw_outline(expected, labels, 1)
+    np.testing.assert_array_equal(wide[:, ::2], expected)
+    assert not wide[:, 1::2].any()

@@ -92,6 +92,13 @@ def render(
 ) -> tuple[npt.NDArray[np.uint8], npt.NDArray[np.uint8]]:
     """(mask, labels), uint8 height × width; direction +1 faces image right, -1 image left."""
 
+def draw_label_outline(
+    image: npt.NDArray[np.uint8], labels: npt.NDArray[np.uint8], palette: npt.NDArray[np.uint8]
+) -> None:
+    """Colour, in place, each pixel of ``image`` (uint8 height × width × channels) on the
+    outline of ``labels`` (uint8 height × width: each nonzero pixel with a 4-neighbour of
+    another label inside the image) with ``palette[label]`` (uint8 labels × channels)."""
+
 def landmarks(
     model: BodyModel, pose: Pose, camera: Camera, direction: int = 1
 ) -> dict[str, tuple[float, float]]:

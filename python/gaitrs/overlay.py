@@ -14,7 +14,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from gaitrs._native import PART_NAMES, BodyModel, Camera, Pose, render
+from gaitrs._native import PART_NAMES, BodyModel, Camera, Pose, draw_label_outline, render
 from gaitrs.errors import GaitrsError, OutputError
 from gaitrs.frames import video_capture
 from gaitrs.results import FrameRecord
@@ -43,39 +43,11 @@ def _palette(facing: int) -> np.ndarray:
 
 _PALETTES = {facing: _palette(facing) for facing in (1, -1)}
 
-_CROSS = cv2.getStructuringElement(cv2.MORPH_CROSS, (3, 3))
-
-
 def draw_outline(image: np.ndarray, labels: np.ndarray, facing: int) -> None:
     """Draw, in place on BGR ``image``, the outline of each part of a label image: the pixels
-    of a part with a 4-neighbour of another label (or of none) inside the labels' box grown by
-    one pixel. A pixel has such a neighbour exactly when the greatest or the least label of
-    its cross (a dilation, an erosion; pixels past the box count as neither) is not its own."""
-    x, y, w, h = cv2.boundingRect(labels)
-    if w == 0:
-        return
-    rows, cols = slice(max(y - 1, 0), y + h + 1), slice(max(x - 1, 0), x + w + 1)
-    box, region = labels[rows, cols], image[rows, cols]
-    if box.size <= 4:  # OpenCV would take so small an array for a scalar
-        edge = _outline_by_shifts(box)
-        region[edge] = _PALETTES[facing][box[edge]]
-        return
-    differs = cv2.bitwise_or(cv2.compare(cv2.dilate(box, _CROSS), box, cv2.CMP_NE),
-                             cv2.compare(cv2.erode(box, _CROSS), box, cv2.CMP_NE))
-    points = cv2.findNonZero(cv2.bitwise_and(differs, cv2.threshold(box, 0, 255, cv2.THRESH_BINARY)[1]))
-    if points is not None:
-        xs, ys = points.reshape(-1, 2).T
-        region[ys, xs] = _PALETTES[facing][box[ys, xs]]
-
-
-def _outline_by_shifts(box: np.ndarray) -> np.ndarray:
-    """:func:`draw_outline`'s outline pixels of ``box``, by comparing shifted copies: bool."""
-    edge = np.zeros(box.shape, bool)
-    edge[:-1] |= box[:-1] != box[1:]
-    edge[1:] |= box[1:] != box[:-1]
-    edge[:, :-1] |= box[:, :-1] != box[:, 1:]
-    edge[:, 1:] |= box[:, 1:] != box[:, :-1]
-    return edge & (box > 0)
+    of a part with a 4-neighbour of another label (or of none) in the image
+    (:func:`gaitrs._native.draw_label_outline`, one pass in Rust)."""
+    draw_label_outline(image, labels, _PALETTES[facing])
 
 
 def draw_status(image: np.ndarray, record: FrameRecord) -> None:

@@ -10,6 +10,7 @@ mod evaluate;
 mod image;
 mod model;
 mod number;
+mod outline;
 mod pose;
 mod render;
 mod track;
@@ -34,6 +35,7 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(evaluate::evaluate, module)?)?;
     module.add_function(wrap_pyfunction!(build::fit_width, module)?)?;
     module.add_function(wrap_pyfunction!(render::render, module)?)?;
+    module.add_function(wrap_pyfunction!(outline::draw_label_outline, module)?)?;
     module.add_function(wrap_pyfunction!(render::landmarks, module)?)?;
     module.add_function(wrap_pyfunction!(render::place_on_floor, module)?)?;
     module.add_function(wrap_pyfunction!(errors::_panic_for_test, module)?)?;

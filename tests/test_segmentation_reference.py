@@ -3,11 +3,14 @@
 
 import cv2
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from gaitrs.blobs import MIN_PIECE, PIECE_REACH, RIVAL, fill_holes, select_walker, walker_in_box
 from gaitrs.edges import edge_map
+from gaitrs._native import halo_blends
+from gaitrs.errors import InvalidInputError
 from gaitrs.halo import HaloTrim
 from gaitrs.silhouette import SHADOW_ROUNDS, SegmentConfig, Segmenter
 
@@ -216,3 +219,20 @@ def test_the_shadow_rounds_are_the_reference(scene, band, faint):
     if got is not None:
         np.testing.assert_array_equal(got.mask, expected.mask)
         assert got.box == expected.box and got.centroid == expected.centroid
+
+
+def test_the_native_halo_test_refuses_maps_that_do_not_fit():
+    inside = np.zeros((4, 5), np.float32)
+    inside[1:3, 1:4] = (1, 2, 1)
+    inside[2, 2] = 3  # the one core pixel
+    labels = np.ones((4, 5), np.int32)
+    image = np.zeros((4, 5, 3), np.uint8)
+    settings = (2.0, 3.0, 5.0, 0.5, 0.0)
+    rows, columns = halo_blends(inside, inside, labels, image, image, settings)
+    assert rows.dtype == np.intp and rows.size == columns.size
+    for args in ((inside, inside[:3], labels, image, image), (inside, inside, labels, image[..., :2], image),
+                 (inside, inside, labels + 1, image, image), (inside, inside, labels - 1, image, image)):
+        with pytest.raises(InvalidInputError):
+            halo_blends(*args, settings)
+    with pytest.raises(TypeError):
+        halo_blends(inside.astype(np.float64), inside, labels, image, image, settings)

@@ -99,6 +99,16 @@ def draw_label_outline(
     outline of ``labels`` (uint8 height × width: each nonzero pixel with a 4-neighbour of
     another label inside the image) with ``palette[label]`` (uint8 labels × channels)."""
 
+def halo_blends(
+    inside: npt.NDArray[np.float32], to_core: npt.NDArray[np.float32], labels: npt.NDArray[np.int32],
+    image: npt.NDArray[np.uint8], background: npt.NDArray[np.uint8],
+    settings: tuple[float, float, float, float, float],
+) -> tuple[npt.NDArray[np.intp], npt.NDArray[np.intp]]:
+    """(rows, columns), in raster order, of the pixels ``gaitrs.halo.HaloTrim`` drops from a
+    crop: ``inside`` (distance to the background), ``to_core`` and ``labels`` (distance to and
+    number of the nearest core pixel) height × width, the crop of the frame and of the
+    background height × width × 3; ``settings`` (band, core, reach, alpha, min_contrast²)."""
+
 def landmarks(
     model: BodyModel, pose: Pose, camera: Camera, direction: int = 1
 ) -> dict[str, tuple[float, float]]:

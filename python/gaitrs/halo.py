@@ -27,6 +27,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from gaitrs._native import halo_blends
 from gaitrs.errors import InvalidInputError
 
 __all__ = ["HaloTrim"]
@@ -73,9 +74,8 @@ class HaloTrim:
     def _once(self, mask: np.ndarray, image: np.ndarray, background: np.ndarray,
               box: tuple[int, int, int, int] | None) -> np.ndarray:
         """One round of the test: ``mask`` itself when it removes nothing. Only the mask's box,
-        grown by a pixel, is looked at, and the colours only of the pixels tested and their
-        core pixels (boolean arrays viewed as uint8 for OpenCV, pixels listed by
-        ``cv2.findNonZero``, in raster order as ``np.nonzero``)."""
+        grown by a pixel, is looked at: OpenCV's distance transforms, then the test of each
+        pixel in one pass in Rust (:func:`gaitrs._native.halo_blends`, numpy's arithmetic)."""
         x, y, w, h = cv2.boundingRect(mask) if box is None else box
         if w == 0:
             return mask
@@ -87,29 +87,10 @@ class HaloTrim:
             return mask
         to_core, labels = cv2.distanceTransformWithLabels(not_core.view(np.uint8), cv2.DIST_L2, 5,
                                                           labelType=cv2.DIST_LABEL_PIXEL)
-        ys, xs = _pixels((inside > 0) & (inside <= self.band) & (to_core <= self.reach))
-        if ys.size == 0:
-            return mask
-        cx, cy = _points(np.logical_not(not_core))[labels[ys, xs] - 1].T  # labels number the core pixels in raster order
-        crop, back = image[y0:y1, x0:x1], background[y0:y1, x0:x1][ys, xs].astype(np.float32)
-        change, walker = crop[ys, xs].astype(np.float32) - back, crop[cy, cx].astype(np.float32) - back
-        contrast = (walker * walker).sum(axis=1)
-        blend = (change * walker).sum(axis=1) / np.maximum(contrast, 1e-6)
-        drop = (contrast >= self.min_contrast**2) & (blend < self.alpha)
-        if not drop.any():
+        settings = (self.band, self.core, self.reach, self.alpha, self.min_contrast**2)
+        rows, columns = halo_blends(inside, to_core, labels, image[y0:y1, x0:x1], background[y0:y1, x0:x1], settings)
+        if rows.size == 0:
             return mask
         trimmed = mask.copy()
-        trimmed[ys[drop] + y0, xs[drop] + x0] = 0
+        trimmed[rows + y0, columns + x0] = 0
         return trimmed
-
-
-def _points(where: np.ndarray) -> np.ndarray:
-    """The ``(x, y)`` of each true pixel of a boolean image, ``N × 2``, in raster order."""
-    points = cv2.findNonZero(where.view(np.uint8))  # as np.nonzero, in a tenth of the time
-    return np.empty((0, 2), np.int32) if points is None else points.reshape(-1, 2)
-
-
-def _pixels(where: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The rows and columns of the true pixels of a boolean image, in raster order."""
-    points = _points(where)
-    return points[:, 1], points[:, 0]

@@ -7,6 +7,7 @@ mod build;
 mod config;
 mod errors;
 mod evaluate;
+mod halo;
 mod image;
 mod model;
 mod number;
@@ -36,6 +37,7 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(build::fit_width, module)?)?;
     module.add_function(wrap_pyfunction!(render::render, module)?)?;
     module.add_function(wrap_pyfunction!(outline::draw_label_outline, module)?)?;
+    module.add_function(wrap_pyfunction!(halo::halo_blends, module)?)?;
     module.add_function(wrap_pyfunction!(render::landmarks, module)?)?;
     module.add_function(wrap_pyfunction!(render::place_on_floor, module)?)?;
     module.add_function(wrap_pyfunction!(errors::_panic_for_test, module)?)?;

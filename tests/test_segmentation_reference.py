@@ -9,9 +9,10 @@ from hypothesis import strategies as st
 
 from gaitrs.blobs import MIN_PIECE, PIECE_REACH, RIVAL, fill_holes, select_walker, walker_in_box
 from gaitrs.edges import edge_map
-from gaitrs._native import halo_blends
+from gaitrs._native import halo_blends, shadow_pixels
 from gaitrs.errors import InvalidInputError
 from gaitrs.halo import HaloTrim
+from gaitrs.shadow import ShadowTest
 from gaitrs.silhouette import SHADOW_ROUNDS, SegmentConfig, Segmenter
 
 
@@ -236,3 +237,15 @@ def test_the_native_halo_test_refuses_maps_that_do_not_fit():
             halo_blends(*args, settings)
     with pytest.raises(TypeError):
         halo_blends(inside.astype(np.float64), inside, labels, image, image, settings)
+
+
+def test_the_native_shadow_test_refuses_crops_that_do_not_fit():
+    image = np.full((4, 5, 3), 100, np.uint8)
+    low, high = ShadowTest().ratio_bounds(image)
+    mask = np.full((4, 5), 255, np.uint8)
+    rows, columns = shadow_pixels((image * 0.8).astype(np.uint8), (low, high), image, mask, 0.03)
+    assert rows.dtype == np.intp and rows.size == columns.size == 20
+    for args in ((image[:3], (low, high), image, mask), (image, (low[:, :4], high), image, mask),
+                 (image, (low, high), image, mask[:, :4]), (image[..., :2], (low[..., :2], high[..., :2]), image[..., :2], mask)):
+        with pytest.raises(InvalidInputError):
+            shadow_pixels(*args, 0.03)

@@ -109,6 +109,15 @@ def halo_blends(
     number of the nearest core pixel) height × width, the crop of the frame and of the
     background height × width × 3; ``settings`` (band, core, reach, alpha, min_contrast²)."""
 
+def shadow_pixels(
+    image: npt.NDArray[np.uint8], bounds: tuple[npt.NDArray[np.uint8], npt.NDArray[np.uint8]],
+    background: npt.NDArray[np.uint8], mask: npt.NDArray[np.uint8], chroma: float,
+) -> tuple[npt.NDArray[np.intp], npt.NDArray[np.intp]]:
+    """(rows, columns), in raster order, of a crop's pixels on the blob (``mask`` nonzero) that
+    ``gaitrs.shadow.ShadowTest`` calls shadow: every channel of ``image`` within ``bounds``
+    (low, high levels: its ratio test) and the chromaticity within ``chroma`` of
+    ``background``'s; colour crops height × width × 3, the mask height × width."""
+
 def landmarks(
     model: BodyModel, pose: Pose, camera: Camera, direction: int = 1
 ) -> dict[str, tuple[float, float]]:

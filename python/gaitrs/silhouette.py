@@ -38,6 +38,7 @@ import numpy as np
 from gaitrs.background import DEFAULT_SAMPLES, background_from_frames, sample_frames
 from gaitrs.blobs import Blob, Trail, fill_holes, select_walker, walker_in_box
 from gaitrs.edges import EDGE_THRESHOLD, edge_map
+from gaitrs._native import shadow_pixels
 from gaitrs._numbers import real
 from gaitrs.errors import InvalidInputError
 from gaitrs.extraction import unchanged_range
@@ -189,16 +190,11 @@ class Segmenter:
 
     def _shadow(self, test: ShadowTest, frame: np.ndarray, blob: Blob, rows: slice, cols: slice) -> tuple[np.ndarray, np.ndarray]:
         """Rows and columns, from ``(rows.start, cols.start)``, of the blob's pixels in
-        ``[rows, cols]`` that ``test`` calls shadow."""
+        ``[rows, cols]`` that ``test`` calls shadow (one pass in Rust,
+        :func:`gaitrs._native.shadow_pixels`, the test's arithmetic)."""
         low, high = self._shadow_bounds[test]
-        darker = cv2.bitwise_and(cv2.inRange(frame[rows, cols], low[rows, cols], high[rows, cols]), blob.mask[rows, cols])
-        points = cv2.findNonZero(darker)  # as np.nonzero, in a tenth of the time
-        if points is None:
-            return np.empty(0, np.intp), np.empty(0, np.intp)
-        points = points.reshape(-1, 2)  # (x, y) rows
-        ys, xs = points[:, 1], points[:, 0]
-        same = test.same_chromaticity(frame[rows, cols][ys, xs], self.background[rows, cols][ys, xs])
-        return ys[same], xs[same]
+        return shadow_pixels(frame[rows, cols], (low[rows, cols], high[rows, cols]), self.background[rows, cols],
+                             blob.mask[rows, cols], test.chroma)
 
     def suppress_shadows(self, frame: np.ndarray, blob: Blob) -> Blob | None:
         """Step 4: the blob without its shadow pixels (the ``shadow`` test in the lowest

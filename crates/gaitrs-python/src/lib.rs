@@ -14,6 +14,7 @@ mod number;
 mod outline;
 mod pose;
 mod render;
+mod shadow;
 mod track;
 
 /// The private native module under the `gaitrs` package.
@@ -38,6 +39,7 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(render::render, module)?)?;
     module.add_function(wrap_pyfunction!(outline::draw_label_outline, module)?)?;
     module.add_function(wrap_pyfunction!(halo::halo_blends, module)?)?;
+    module.add_function(wrap_pyfunction!(shadow::shadow_pixels, module)?)?;
     module.add_function(wrap_pyfunction!(render::landmarks, module)?)?;
     module.add_function(wrap_pyfunction!(render::place_on_floor, module)?)?;
     module.add_function(wrap_pyfunction!(errors::_panic_for_test, module)?)?;

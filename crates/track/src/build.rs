@@ -56,13 +56,24 @@ pub fn fit_width(
     if frames.is_empty() {
         return Ok(None);
     }
-    let mut evaluator = Evaluator::new(config).expect("a validated PEF config");
     let steps = ((WIDTH_SEARCH.1 - WIDTH_SEARCH.0) / WIDTH_STEP).round() as usize;
     let widths: Vec<f64> = (0..=steps).map(|i| WIDTH_SEARCH.0 + i as f64 * WIDTH_STEP).collect();
-    let mut overlaps = Vec::with_capacity(widths.len());
-    for &width in &widths {
-        overlaps.push(overlap(&BodyModel::new(stature, width)?, camera, frames, &mut evaluator));
-    }
+    // Each width's overlap on its own: the upper half in a second thread (the tracker waits
+    // for the build, and the pipeline's other core for the tracker), the same numbers.
+    let (lower, upper) = widths.split_at(widths.len() / 2);
+    let overlaps_of = |widths: &[f64]| -> Result<Vec<f64>, BodyError> {
+        let mut evaluator = Evaluator::new(config).expect("a validated PEF config");
+        widths
+            .iter()
+            .map(|&width| Ok(overlap(&BodyModel::new(stature, width)?, camera, frames, &mut evaluator)))
+            .collect()
+    };
+    let overlaps = std::thread::scope(|scope| {
+        let upper = scope.spawn(|| overlaps_of(upper));
+        let mut overlaps = overlaps_of(lower)?;
+        overlaps.extend(upper.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic))?);
+        Ok::<_, BodyError>(overlaps)
+    })?;
     let best = (0..widths.len()).max_by(|&a, &b| overlaps[a].total_cmp(&overlaps[b])).expect("widths");
     let offset = match (best.checked_sub(1), overlaps.get(best + 1)) {
         // The V fit looks for a least value: hand it the overlaps' complements.

@@ -9,6 +9,7 @@ A tracker pickles, so a long job can be split. Its measured accuracy is in the R
 
 from __future__ import annotations
 
+import concurrent.futures
 import itertools
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
@@ -199,21 +200,36 @@ class Tracker:
                 self._native = _Tracker(self._key_poses, model, self._camera, self._config)
         if not ENTRY_BACKWARD:
             start = 0
-        entry = self._entry(first, start)
-        yield from entry
-        for index, frame in enumerate(itertools.chain(first[start:], frames), start):
-            pose = self._step(frame)
-            if index >= len(entry):
-                yield TrackedFrame(index, pose, self.status, self.score, self.direction if pose is not None else None)
-
-    def _entry(self, frames: list[FrameInput], start: int) -> list[TrackedFrame]:
-        """``frames[: start + 1]`` tracked backward by a tracker of their own with this one's
-        model, from the last of ``frames`` (the whole-walker frames after ``start`` let it
-        settle, as a forward tracker does, before it reaches the entry); none when ``start`` is
-        0. The forward tracker, initialized on frame ``start``, has not yet settled there."""
         if start == 0:
-            return []
-        back = _Tracker(self._key_poses, self._native.model, self._camera, self._config)
+            for index, frame in enumerate(itertools.chain(first, frames)):
+                yield self._tracked(index, frame)
+            return
+        entry, ahead = self._entry_beside(first, start)
+        yield from entry
+        yield from ahead
+        for index, frame in enumerate(frames, len(first)):
+            yield self._tracked(index, frame)
+
+    def _tracked(self, index: int, frame: FrameInput) -> TrackedFrame:
+        """Frame ``index`` tracked forward."""
+        pose = self._step(frame)
+        return TrackedFrame(index, pose, self.status, self.score, self.direction if pose is not None else None)
+
+    def _entry_beside(self, frames: list[FrameInput], start: int) -> tuple[list[TrackedFrame], list[TrackedFrame]]:
+        """The entry (:meth:`_entry`) and the frames read ahead from ``start`` on tracked
+        forward (those after the entry's last), the entry in a thread of its own meanwhile: each
+        tracker runs in Rust with the GIL released, the two on two cores."""
+        with concurrent.futures.ThreadPoolExecutor(1, thread_name_prefix="gaitrs-entry") as pool:
+            entry = pool.submit(self._entry, frames, start, self._native.model)  # read here: the forward tracker is busy
+            ahead = [self._tracked(index, frame) for index, frame in enumerate(frames[start:], start)]
+            return entry.result(), ahead[1:]
+
+    def _entry(self, frames: list[FrameInput], start: int, model: BodyModel | None) -> list[TrackedFrame]:
+        """``frames[: start + 1]`` tracked backward by a tracker of their own with ``model``
+        (this one's), from the last of ``frames`` (the whole-walker frames after ``start`` let
+        it settle, as a forward tracker does, before it reaches the entry). The forward
+        tracker, initialized on frame ``start``, has not yet settled there."""
+        back = _Tracker(self._key_poses, model, self._camera, self._config)
         tracked = []
         for index in range(len(frames) - 1, -1, -1):
             pose = _step(back, frames[index])

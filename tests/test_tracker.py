@@ -157,6 +157,23 @@ def test_a_stature_given_is_kept_and_only_the_build_fitted():
     assert tracker.model.stature == 160.0 and tracker.model.width != 1.0
 
 
+@pytest.mark.parametrize("x0", [None, 30.0])
+def test_the_build_fitted_as_the_frames_are_read_is_fit_builds(x0):
+    """With the stature given, the first round is tracked while the frames are read ahead:
+    the model is fit_build's on the frames from the first whole one, exactly (entering cut by
+    the side or not), as are the poses of a tracker given that model."""
+    walker = synth.Walker(stature=150, width=1.2, gait="schwartz2008_free", **({} if x0 is None else {"x0": x0}))
+    frames = [observation for _, observation in clean_frames(walker, 40)]
+    start = next(i for i, (mask, _) in enumerate(frames) if not (mask[:, 0].any() or mask[:, -1].any()))
+    assert (start > 0) == (x0 is not None)
+    tracker = Tracker(stature=160.0)
+    results = list(tracker.track(frames))
+    model = gaitrs.fit_build(frames[start : start + 25], stature=160.0)
+    assert (tracker.model.stature, tracker.model.width) == (model.stature, model.width)
+    given = list(Tracker(model=model).track(frames))
+    assert [r.pose for r in results] == [r.pose for r in given] and [r.status for r in results] == [r.status for r in given]
+
+
 def test_a_walker_entering_cut_by_the_side_is_tracked_back_from_where_she_is_whole():
     """The first frames show a walker cut by the image's left side; they are tracked backward
     from the frames read ahead, in her facing, and all come out in frame order, the pose near

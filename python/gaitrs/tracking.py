@@ -192,10 +192,11 @@ class Tracker:
         first frame's size.
         """
         frames = map(_frame, frames)
-        first = _read_ahead(frames, STATURE_FRAMES)
+        first_round = _FirstRound.of(self._stature, self._camera, self._config) if self._native.model is None else None
+        first = _read_ahead(frames, STATURE_FRAMES, first_round)
         start = next((i for i, frame in enumerate(first) if _whole(frame)), 0)
         if self._native.model is None:
-            model = fit_build(first[start : start + STATURE_FRAMES], self._camera, self._config, self._stature)
+            model = _fit_build(first[start : start + STATURE_FRAMES], self._camera, self._config, self._stature, first_round)
             if model is not None:
                 self._native = _Tracker(self._key_poses, model, self._camera, self._config)
         if not ENTRY_BACKWARD:
@@ -255,12 +256,14 @@ def _whole(frame: FrameInput) -> bool:
     return not (mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any())
 
 
-def _read_ahead(frames: Iterator[FrameInput], wanted: int) -> list[FrameInput]:
+def _read_ahead(frames: Iterator[FrameInput], wanted: int, first_round: _FirstRound | None) -> list[FrameInput]:
     """Frames read until ``wanted`` of them show the whole walker, or :data:`LOOKAHEAD_FRAMES`
-    have been read."""
+    have been read, each handed to ``first_round`` (if any) as it comes."""
     first, whole = [], 0
     for frame in itertools.islice(frames, LOOKAHEAD_FRAMES):
         first.append(frame)
+        if first_round is not None:
+            first_round.add(frame)
         whole += _whole(frame)
         if whole == wanted:
             break
@@ -279,36 +282,82 @@ def fit_build(
     no frame shows the whole person at least ``STATURE_RANGE[0]`` pixels tall. Raises
     :class:`gaitrs.InvalidInputError` for a frame that is not a (mask, edges) pair of uint8
     ``H × W`` arrays or an observation (:data:`FrameInput`)."""
-    frames = [_frame(frame) for frame in frames]
+    return _fit_build([_frame(frame) for frame in frames], camera, config, stature, None)
+
+
+def _fit_build(
+    frames: list[FrameInput], camera: Camera | None, config: TrackConfig | None, stature: float | None,
+    first_round: _FirstRound | None,
+) -> BodyModel | None:
+    """:func:`fit_build` of checked frames, its first round taken from ``first_round`` when
+    that tracked these very frames with this model."""
     heights = [h for frame in frames if (h := silhouette_height(_mask(frame))) is not None and h >= STATURE_RANGE[0]]
     if not heights:
         return None
     model = BodyModel(float(np.median(heights)) if stature is None else float(stature))
+    done = first_round is not None and first_round.covers(frames, model)
     pef = config.pef if config is not None else None
     # each observation made once, for every round's tracker and fit
-    observations = [frame if isinstance(frame, Observation) else Observation(*frame, pef) for frame in frames]
+    observations = ([observation for observation, _, _ in first_round.tracked] if done else
+                    [frame if isinstance(frame, Observation) else Observation(*frame, pef) for frame in frames])
     wanted = _whole if any(_whole(o) for o in observations) else (lambda o: silhouette_height(o) is not None)
-    for _ in range(BUILD_ROUNDS):
-        model = _refit_width(model, observations, wanted, camera, config)
+    for round_ in range(BUILD_ROUNDS):
+        tracked = first_round.tracked if done and round_ == 0 else _track_round(model, observations, camera, config)
+        model = _refit_width(model, tracked, wanted, camera)
     return model
 
 
-def _refit_width(
-    model: BodyModel,
-    observations: list[Observation],
-    wanted: Callable[[Observation], bool],
-    camera: Camera | None,
-    config: TrackConfig | None,
-) -> BodyModel:
-    """``model`` with the width fitted to the poses a tracker with ``model`` finds in
-    ``observations``, on those that are ``wanted``."""
+_Tracked = list[tuple[Observation, Pose | None, int | None]]
+"""Frames a tracker went through: each observation, the pose found there and the facing."""
+
+
+def _track_round(model: BodyModel, observations: list[Observation], camera: Camera | None,
+                 config: TrackConfig | None) -> _Tracked:
+    """``observations`` tracked by a tracker of their own with ``model``."""
     tracker = _Tracker(np.asarray(key_poses.as_array(), dtype=float).tolist(), model, camera, config)
-    fitted, poses, directions = [], [], []
-    for observation in observations:
-        pose = tracker.step_observation(observation)
-        if pose is not None and wanted(observation):
-            fitted.append(observation)
-            poses.append(pose)
-            directions.append(tracker.direction)
+    return [(observation, tracker.step_observation(observation), tracker.direction) for observation in observations]
+
+
+def _refit_width(model: BodyModel, tracked: _Tracked, wanted: Callable[[Observation], bool], camera: Camera | None) -> BodyModel:
+    """``model`` with the width fitted to the poses ``tracked`` with it, on the frames that
+    are ``wanted``."""
+    kept = [(observation, pose, direction) for observation, pose, direction in tracked if pose is not None and wanted(observation)]
+    fitted, poses, directions = ([frame[i] for frame in kept] for i in range(3))
     width = fit_width(fitted, poses, directions, model.stature, camera)
     return BodyModel(model.stature, width if width is not None else model.width)
+
+
+class _FirstRound:
+    """:func:`fit_build`'s first round tracked while :meth:`Tracker.track` reads the frames
+    ahead (its thread would wait for them): from the first frame showing the whole walker,
+    :data:`STATURE_FRAMES` frames, with the generic build of the stature given; the same
+    tracker on the same frames as the round itself."""
+
+    def __init__(self, model: BodyModel, camera: Camera | None, config: TrackConfig | None) -> None:
+        self.model, self.pef = model, config.pef if config is not None else None
+        self.frames: list[FrameInput] = []
+        self.tracked: _Tracked = []
+        self._tracker = _Tracker(np.asarray(key_poses.as_array(), dtype=float).tolist(), model, camera, config)
+
+    @classmethod
+    def of(cls, stature: float | None, camera: Camera | None, config: TrackConfig | None) -> _FirstRound | None:
+        """The first round for a walker of ``stature``; ``None`` without one (the stature is
+        then measured on the frames) or for one no body model takes (:func:`fit_build` says so,
+        if it comes to a model)."""
+        if stature is None:
+            return None
+        try:
+            return cls(BodyModel(float(stature)), camera, config)
+        except InvalidInputError:
+            return None
+
+    def add(self, frame: FrameInput) -> None:
+        """Track the next frame read, if the round has started and is not yet done."""
+        if (self.frames or _whole(frame)) and len(self.frames) < STATURE_FRAMES:
+            observation = frame if isinstance(frame, Observation) else Observation(*frame, self.pef)
+            self.frames.append(frame)
+            self.tracked.append((observation, self._tracker.step_observation(observation), self._tracker.direction))
+
+    def covers(self, frames: list[FrameInput], model: BodyModel) -> bool:
+        """Whether this round tracked exactly ``frames`` with ``model``."""
+        return model == self.model and len(frames) == len(self.frames) and all(a is b for a, b in zip(frames, self.frames))

@@ -92,6 +92,32 @@ def render(
 ) -> tuple[npt.NDArray[np.uint8], npt.NDArray[np.uint8]]:
     """(mask, labels), uint8 height × width; direction +1 faces image right, -1 image left."""
 
+def draw_label_outline(
+    image: npt.NDArray[np.uint8], labels: npt.NDArray[np.uint8], palette: npt.NDArray[np.uint8]
+) -> None:
+    """Colour, in place, each pixel of ``image`` (uint8 height × width × channels) on the
+    outline of ``labels`` (uint8 height × width: each nonzero pixel with a 4-neighbour of
+    another label inside the image) with ``palette[label]`` (uint8 labels × channels)."""
+
+def halo_blends(
+    inside: npt.NDArray[np.float32], to_core: npt.NDArray[np.float32], labels: npt.NDArray[np.int32],
+    image: npt.NDArray[np.uint8], background: npt.NDArray[np.uint8],
+    settings: tuple[float, float, float, float, float],
+) -> tuple[npt.NDArray[np.intp], npt.NDArray[np.intp]]:
+    """(rows, columns), in raster order, of the pixels ``gaitrs.halo.HaloTrim`` drops from a
+    crop: ``inside`` (distance to the background), ``to_core`` and ``labels`` (distance to and
+    number of the nearest core pixel) height × width, the crop of the frame and of the
+    background height × width × 3; ``settings`` (band, core, reach, alpha, min_contrast²)."""
+
+def shadow_pixels(
+    image: npt.NDArray[np.uint8], bounds: tuple[npt.NDArray[np.uint8], npt.NDArray[np.uint8]],
+    background: npt.NDArray[np.uint8], mask: npt.NDArray[np.uint8], chroma: float,
+) -> tuple[npt.NDArray[np.intp], npt.NDArray[np.intp]]:
+    """(rows, columns), in raster order, of a crop's pixels on the blob (``mask`` nonzero) that
+    ``gaitrs.shadow.ShadowTest`` calls shadow: every channel of ``image`` within ``bounds``
+    (low, high levels: its ratio test) and the chromaticity within ``chroma`` of
+    ``background``'s; colour crops height × width × 3, the mask height × width."""
+
 def landmarks(
     model: BodyModel, pose: Pose, camera: Camera, direction: int = 1
 ) -> dict[str, tuple[float, float]]:

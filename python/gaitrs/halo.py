@@ -27,6 +27,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from gaitrs._native import halo_blends
 from gaitrs.errors import InvalidInputError
 
 __all__ = ["HaloTrim"]
@@ -58,41 +59,38 @@ class HaloTrim:
                 and self.rounds >= 1):
             raise InvalidInputError(f"a halo trim needs 0 < band < core, reach > 0, 0 < alpha < 1, rounds >= 1; got {self}")
 
-    def __call__(self, mask: np.ndarray, image: np.ndarray, background: np.ndarray) -> np.ndarray:
+    def __call__(self, mask: np.ndarray, image: np.ndarray, background: np.ndarray,
+                 box: tuple[int, int, int, int] | None = None) -> np.ndarray:
         """``mask`` (uint8 ``H × W``, 255 on the walker) without its halo, for the BGR frame
-        ``image`` and its ``background`` (uint8 ``H × W × 3``)."""
+        ``image`` and its ``background`` (uint8 ``H × W × 3``). ``box``, when given, is the
+        mask's bounding box (``cv2.boundingRect``), found here otherwise."""
         for _ in range(self.rounds):
-            trimmed = self._once(mask, image, background)
+            trimmed = self._once(mask, image, background, box)
             if trimmed is mask:
                 break
-            mask = trimmed
+            mask, box = trimmed, None
         return mask
 
-    def _once(self, mask: np.ndarray, image: np.ndarray, background: np.ndarray) -> np.ndarray:
-        """One round of the test: ``mask`` itself when it removes nothing."""
-        x, y, w, h = cv2.boundingRect(mask)
+    def _once(self, mask: np.ndarray, image: np.ndarray, background: np.ndarray,
+              box: tuple[int, int, int, int] | None) -> np.ndarray:
+        """One round of the test: ``mask`` itself when it removes nothing. Only the mask's box,
+        grown by a pixel, is looked at: OpenCV's distance transforms, then the test of each
+        pixel in one pass in Rust (:func:`gaitrs._native.halo_blends`, numpy's arithmetic)."""
+        x, y, w, h = cv2.boundingRect(mask) if box is None else box
         if w == 0:
             return mask
         x0, y0 = max(x - 1, 0), max(y - 1, 0)
         x1, y1 = min(x + w + 1, mask.shape[1]), min(y + h + 1, mask.shape[0])
-        inside = cv2.distanceTransform(np.where(mask[y0:y1, x0:x1] > 0, 1, 0).astype(np.uint8), cv2.DIST_L2, 5)
-        core = inside >= self.core
-        if not core.any():
+        inside = cv2.distanceTransform(np.greater(mask[y0:y1, x0:x1], 0).view(np.uint8), cv2.DIST_L2, 5)
+        not_core = np.less(inside, self.core)
+        if not_core.all():
             return mask
-        to_core, labels = cv2.distanceTransformWithLabels(
-            np.where(core, 0, 1).astype(np.uint8), cv2.DIST_L2, 5, labelType=cv2.DIST_LABEL_PIXEL
-        )
-        ys, xs = np.nonzero((inside > 0) & (inside <= self.band) & (to_core <= self.reach))
-        if ys.size == 0:
-            return mask
-        cy, cx = np.argwhere(core)[labels[ys, xs] - 1].T  # labels number the core pixels in raster order
-        crop, back = image[y0:y1, x0:x1].astype(np.float32), background[y0:y1, x0:x1].astype(np.float32)
-        change, walker = crop[ys, xs] - back[ys, xs], crop[cy, cx] - back[ys, xs]
-        contrast = (walker * walker).sum(axis=1)
-        blend = (change * walker).sum(axis=1) / np.maximum(contrast, 1e-6)
-        drop = (contrast >= self.min_contrast**2) & (blend < self.alpha)
-        if not drop.any():
+        to_core, labels = cv2.distanceTransformWithLabels(not_core.view(np.uint8), cv2.DIST_L2, 5,
+                                                          labelType=cv2.DIST_LABEL_PIXEL)
+        settings = (self.band, self.core, self.reach, self.alpha, self.min_contrast**2)
+        rows, columns = halo_blends(inside, to_core, labels, image[y0:y1, x0:x1], background[y0:y1, x0:x1], settings)
+        if rows.size == 0:
             return mask
         trimmed = mask.copy()
-        trimmed[ys[drop] + y0, xs[drop] + x0] = 0
+        trimmed[rows + y0, columns + x0] = 0
         return trimmed

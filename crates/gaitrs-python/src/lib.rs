@@ -7,11 +7,14 @@ mod build;
 mod config;
 mod errors;
 mod evaluate;
+mod halo;
 mod image;
 mod model;
 mod number;
+mod outline;
 mod pose;
 mod render;
+mod shadow;
 mod track;
 
 /// The private native module under the `gaitrs` package.
@@ -34,6 +37,9 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(evaluate::evaluate, module)?)?;
     module.add_function(wrap_pyfunction!(build::fit_width, module)?)?;
     module.add_function(wrap_pyfunction!(render::render, module)?)?;
+    module.add_function(wrap_pyfunction!(outline::draw_label_outline, module)?)?;
+    module.add_function(wrap_pyfunction!(halo::halo_blends, module)?)?;
+    module.add_function(wrap_pyfunction!(shadow::shadow_pixels, module)?)?;
     module.add_function(wrap_pyfunction!(render::landmarks, module)?)?;
     module.add_function(wrap_pyfunction!(render::place_on_floor, module)?)?;
     module.add_function(wrap_pyfunction!(errors::_panic_for_test, module)?)?;

@@ -279,6 +279,24 @@ def test_the_halo_trim_leaves_a_wide_blend_coloured_region_and_empty_masks_alone
         HaloTrim(band=3.0, core=2.0)
 
 
+def test_the_halo_trim_keeps_another_material_at_the_boundary():
+    """A black trouser leg (25) on a floor of 80 with a light shoe (140) at its foot, two pixels
+    thin, as on the real indoor video: the shoe's pixels are tested against the black leg's core
+    colour, but they changed the other way from the floor, are no blend of the two and stay
+    (before, 70 % of them were trimmed as halo)."""
+    leg, shoe = np.zeros((60, 60), np.uint8), np.zeros((60, 60), np.uint8)
+    leg[5:45, 24:36] = 255
+    shoe[45:47, 16:36] = 255
+    sharp = np.full((60, 60, 3), 80, np.float32)
+    sharp[leg > 0], sharp[shoe > 0] = 25, 140
+    image = np.clip(np.rint(cv2.GaussianBlur(sharp, (0, 0), 0.5)), 0, 255).astype(np.uint8)
+    background = np.full_like(image, 80)
+    changed = np.where(np.abs(image.astype(int) - 80).max(axis=2) > 8, 255, 0).astype(np.uint8)
+    trimmed = HaloTrim()(changed, image, background)
+    assert (trimmed[shoe > 0] > 0).mean() > 0.95
+    assert iou(trimmed, np.maximum(leg, shoe)) > 0.95
+
+
 def test_the_shadow_below_and_between_the_feet_goes_and_stays_out():
     """Two legs on a floor with a shadow 30 px below the feet (as the real indoor video's glossy
     floor reflects her) and between them, darkened to 80 %: the first band (20 % of a box

@@ -9,15 +9,18 @@ than the walker, and the body model fitted to it broader. :class:`HaloTrim` puts
 where the blend is half walker: within ``band`` pixels of the silhouette's boundary, a pixel is
 dropped when its colour lies less than ``alpha`` of the way from the background to the colour
 of the nearest *core* pixel (at least ``core`` pixels inside, so past the smear), the walker's
-colour there. Only a narrow band is tested, as only it is a blend: wider regions that look like
-a blend (grey clothes on a white wall are black blended with white) are left alone, and so is a
-boundary where the core's colour is within ``min_contrast`` of the background's (nothing to
-measure ``α`` against). The test can be repeated on what it leaves (``rounds``): where the smear is
-wider than ``core``, the first core pixels are themselves blends, too light a measure of the
-walker's colour, and a blend pixel or so stays. **Decision:** one round. A second took the
-synthetic test bar exactly to its edge, but on the real indoor video (three processing widths)
-the legs were then put the wrong way round in 21 of 154 frames against 17 with one (a
-difference within the spread between the widths).
+colour there, and less than ``alpha`` of it the other way. A pixel changed further away from the
+walker's colour is another material, no blend of the two: on the real indoor video her light
+shoes (grey level ≈ 140 on a floor of ≈ 80) border her black trousers at a fraction of about −1,
+and were trimmed away as halo, taking the toes out of the silhouette. Only a narrow band is
+tested, as only it is a blend: wider regions that look like a blend (grey clothes on a white
+wall are black blended with white) are left alone, and so is a boundary where the core's colour
+is within ``min_contrast`` of the background's (nothing to measure ``α`` against). The test can
+be repeated on what it leaves (``rounds``): where the smear is wider than ``core``, the first core
+pixels are themselves blends, too light a measure of the walker's colour, and a blend pixel or so
+stays. **Decision:** one round. A second took the synthetic test bar exactly to its edge, but on
+the real indoor video (three processing widths) the legs were then put the wrong way round in 21
+of 154 frames against 17 with one (a difference within the spread between the widths).
 """
 
 from __future__ import annotations
@@ -40,7 +43,8 @@ class HaloTrim:
         band: pixels at most this far inside the boundary are tested (the boundary pixel is 1).
         core: pixels at least this far inside give the walker's colour.
         reach: a tested pixel's nearest core pixel must be within this distance, pixels.
-        alpha: the least blend fraction kept.
+        alpha: the least blend fraction kept (and, negated, the most a pixel may have changed the
+            other way and still be a blend).
         min_contrast: the least distance between the core's colour and the background's, grey
             levels (Euclidean over the channels), for the test to apply.
         rounds: the most times the test is applied, each on what the last left.
@@ -90,7 +94,7 @@ class HaloTrim:
         change, walker = crop[ys, xs] - back[ys, xs], crop[cy, cx] - back[ys, xs]
         contrast = (walker * walker).sum(axis=1)
         blend = (change * walker).sum(axis=1) / np.maximum(contrast, 1e-6)
-        drop = (contrast >= self.min_contrast**2) & (blend < self.alpha)
+        drop = (contrast >= self.min_contrast**2) & (-self.alpha < blend) & (blend < self.alpha)
         if not drop.any():
             return mask
         trimmed = mask.copy()

@@ -58,7 +58,9 @@ pub struct BodyModel {
 
 impl BodyModel {
     /// The generic model scaled to `stature` pixels (top of head to sole, standing, at the
-    /// walking plane) with every radius and lateral offset multiplied by `width`.
+    /// walking plane) with every radius and lateral offset multiplied by `width`, but the
+    /// head's and the feet's: a build is girth, flesh and clothes, and the skull and the shoe
+    /// keep their size (the feet: a decision, measured on the real indoor video).
     pub fn new(stature: f64, width: f64) -> Result<BodyModel, BodyError> {
         check_range("stature", stature, STATURE_RANGE.0, STATURE_RANGE.1)?;
         check_range("width", width, WIDTH_RANGE.0, WIDTH_RANGE.1)?;
@@ -147,7 +149,7 @@ fn generic_geometry(part: Part, h: f64, w: f64) -> PartGeometry {
         Part::ShankL | Part::ShankR => {
             along_y(y(p::THIGH_LENGTH), p::SHANK_LENGTH * h, r(radius::SHANK), p::SHANK_LENGTH * h)
         }
-        Part::FootL | Part::FootR => foot_geometry(h, w),
+        Part::FootL | Part::FootR => foot_geometry(h),
         Part::UpperArmL | Part::UpperArmR => along_y(
             Vector3::new(0.0, p::UPPER_TORSO_LENGTH * h, shoulder),
             p::UPPER_ARM_LENGTH * h,
@@ -166,8 +168,17 @@ fn generic_geometry(part: Part, h: f64, w: f64) -> PartGeometry {
 /// The foot: its frame's `+y` runs heel → toe and its sole side is local `−x`; the heel
 /// sphere is placed so that a flat foot's sole lies `ANKLE_HEIGHT` below the ankle and the
 /// back of the heel `HEEL_BEHIND_ANKLE` behind it.
-fn foot_geometry(h: f64, w: f64) -> PartGeometry {
-    let (heel_radius, toe_radius) = (radius::FOOT.0 * h * w, radius::FOOT.1 * h * w);
+///
+/// Its radii follow the stature alone, not the build (**decision**): a foot's length and
+/// height scale with stature, and a broad figure or loose clothes widen the legs, not the shoe.
+/// Scaled by the build, the real indoor video's walker (build 1.6, at the fit's cap) had feet
+/// 60 % thicker than her shoes under the trouser hem wherever they were put, so the foot's S
+/// hardly told its angle: an ankle sat at its +35° limit in 31 % and 35 % of the two passes'
+/// frames, 20 % and 19 % with this and the halo trim's fix (`gaitrs.halo`). On
+/// benchmarks/track_accuracy.py's walkers every leg figure fell or held (with the failure
+/// threshold measured again, `gaitrs_track::TrackConfig::failure_score`).
+fn foot_geometry(h: f64) -> PartGeometry {
+    let (heel_radius, toe_radius) = (radius::FOOT.0 * h, radius::FOOT.1 * h);
     let sole_drop = p::ANKLE_HEIGHT * h - heel_radius;
     let heel = Vector3::new(-sole_drop, heel_radius - p::HEEL_BEHIND_ANKLE * h, 0.0);
     let axis_length = p::FOOT_LENGTH * h - heel_radius - toe_radius;
@@ -192,6 +203,15 @@ mod tests {
         assert!(matches!(BodyModel::new(2.0, 1.0), Err(BodyError::OutOfRange { .. })));
         assert!(matches!(BodyModel::new(200.0, 0.0), Err(BodyError::OutOfRange { .. })));
         assert!(BodyModel::new(200.0, 1.2).is_ok());
+    }
+
+    #[test]
+    fn the_build_leaves_the_feet_and_the_head_as_they_are() {
+        let slim = BodyModel::new(180.0, 1.0).unwrap();
+        let broad = BodyModel::new(180.0, 1.6).unwrap();
+        for part in [Part::FootR, Part::FootL, Part::Head] {
+            assert_eq!(slim.geometry(part), broad.geometry(part), "{part:?}");
+        }
     }
 
     #[test]

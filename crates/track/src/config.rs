@@ -23,8 +23,16 @@ pub struct ConfigError {
 const PASSES_DEFAULT: u32 = 2;
 
 /// The failure threshold: measured with benchmarks/track_accuracy.py, lower is more accurate
-/// and slower; at 0.02 the near knee is 2.9° against 28.6° without recovery.
-const FAILURE_DEFAULT: f64 = 0.02;
+/// and slower; at 0.02 the near knee is 2.9° against 28.6° without recovery. Measured again at
+/// 0.018 when the feet stopped growing with the build (`gaitrs_body::BodyModel`): the walkers'
+/// S fell (median 0.0218 to 0.0213 on the 24 walkers), 7 % fewer frames passed 0.02 and were
+/// initialized again, and the near arm, which recovery resets, drifted longer (near elbow 3.49°
+/// to 3.75° on 72 walkers). At 0.018 every figure on the 72 walkers is below the old model's at
+/// 0.02 (near / far hip 0.67 / 0.89°, knee 1.36 / 1.64°, ankle 2.33 / 2.37°, shoulder 2.24 /
+/// 3.94°, elbow 3.33 / 5.08°, against 0.69 / 0.91°, 1.47 / 1.73°, 2.39 / 2.50°, 2.44 / 4.07°,
+/// 3.49 / 5.29°), for 8 % more PEF evaluations per frame (442 against 410); 0.019 left the
+/// elbows 0.1° worse.
+const FAILURE_DEFAULT: f64 = 0.018;
 
 /// The constants of the hierarchical search (method.md §5; the paper's Sec. 5). The paper
 /// gives none of their values; ours are stated with each field.
@@ -63,7 +71,7 @@ pub struct TrackConfig {
     /// the frame's PEF evaluations.
     pub arm_passes: u32,
     /// Failure threshold (Sec. 5.3): a tracked frame whose whole-body S exceeds it is
-    /// initialized again from the key poses, and the better of the two kept. Ours: 0.02.
+    /// initialized again from the key poses, and the better of the two kept. Ours: 0.018.
     pub failure_score: f64,
     /// The failure threshold relative to how well the walker is usually fitted: when above 0,
     /// a frame is initialized again only if its S also exceeds this times the median S of the

@@ -172,8 +172,8 @@ fn generic_geometry(part: Part, h: f64, w: f64) -> PartGeometry {
 /// Its radii follow the stature alone, not the build (**decision**): a foot's length and
 /// height scale with stature, and a broad figure or loose clothes widen the legs, not the shoe.
 /// Scaled by the build, the real indoor video's walker (build 1.6, at the fit's cap) had feet
-/// 60 % thicker than her shoes under the trouser hem wherever they were put, so the foot's S
-/// hardly told its angle: an ankle sat at its +35° limit in 31 % and 35 % of the two passes'
+/// 60 % thicker than a foot of her stature, over her shoe and her trouser hem wherever they were
+/// put, so the foot's S hardly told its angle: an ankle sat at its +35° limit in 31 % and 35 % of the two passes'
 /// frames, 20 % and 19 % with this and the halo trim's fix (`gaitrs.halo`). On
 /// benchmarks/track_accuracy.py's walkers every leg figure fell or held (with the failure
 /// threshold measured again, `gaitrs_track::TrackConfig::failure_score`).

@@ -97,7 +97,7 @@ def reference_halo(trim, mask, image, background):
     change, walker = crop[ys, xs] - back[ys, xs], crop[cy, cx] - back[ys, xs]
     contrast = (walker * walker).sum(axis=1)
     blend = (change * walker).sum(axis=1) / np.maximum(contrast, 1e-6)
-    drop = (contrast >= trim.min_contrast**2) & (blend < trim.alpha)
+    drop = (contrast >= trim.min_contrast**2) & (-trim.alpha < blend) & (blend < trim.alpha)
     trimmed = mask.copy()
     trimmed[ys[drop] + y0, xs[drop] + x0] = 0
     return trimmed

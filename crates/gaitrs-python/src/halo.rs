@@ -15,7 +15,8 @@ type Pixels<'py> = (Bound<'py, PyArray1<isize>>, Bound<'py, PyArray1<isize>>);
 
 /// The `(rows, columns)` of the pixels `HaloTrim` drops from a crop, in raster order: those
 /// with `0 < inside <= band` and `to_core <= reach` whose colour in `image` lies less than
-/// `alpha` of the way from `background`'s to that of their nearest core pixel (`labels`
+/// `alpha` of the way from `background`'s to that of their nearest core pixel, and less than
+/// `alpha` of it the other way (a pixel changed further away is another material; `labels`
 /// numbers the core pixels, `inside >= core`, from 1 in raster order), where that core pixel
 /// differs from the background by `min_contrast` or more (its square is the last setting). `inside` and `to_core` are float32
 /// and `labels` int32 `height × width`, `image` and `background` uint8 `height × width × 3`;
@@ -91,7 +92,8 @@ impl Maps<'_> {
                 contrast += walker * walker;
                 dot += change * walker;
             }
-            if contrast >= min_contrast && dot / contrast.max(1e-6) < alpha {
+            let blend = dot / contrast.max(1e-6);
+            if contrast >= min_contrast && -alpha < blend && blend < alpha {
                 rows.push(y as isize);
                 columns.push(x as isize);
             }

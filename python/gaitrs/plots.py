@@ -56,6 +56,9 @@ time axis or more after the last pass labelled: a label is about an eighth of th
 the labels of a long video's hundreds of passes would pile up (and took 6 MB more memory for
 345 passes than for 17). Every pass is shaded; ``summary.json`` lists them all."""
 
+GRID_COLOUR = "#b0b0b0"
+"""The grid lines' colour (matplotlib's default)."""
+
 _ARROWS = {1: "→", -1: "←", 0: "·"}
 
 
@@ -185,6 +188,23 @@ class AngleCurves:
 _ANGLES = tuple(f"{joint}_{side}" for joint in JOINTS for side in ("l", "r"))
 
 
+def _share_time(axes: Sequence) -> None:
+    """Give the panels the bottom one's time range and grid, its tick labels alone. The upper
+    panels get no time ticks of their own (under matplotlib's shared axis each still makes its
+    own, a third of the drawing's time): their grid lines are drawn at the bottom panel's."""
+    from matplotlib.ticker import NullLocator
+
+    bottom = axes[-1]
+    low, high = min(ax.get_xlim()[0] for ax in axes), max(ax.get_xlim()[1] for ax in axes)
+    bottom.set_xlim(low, high)
+    bottom.grid(alpha=0.3, axis="x")
+    times = [t for t in bottom.get_xticks() if low <= t <= high]
+    for ax in axes[:-1]:
+        ax.set_xlim(low, high)
+        ax.xaxis.set_major_locator(NullLocator())
+        ax.vlines(times, 0, 1, transform=ax.get_xaxis_transform(), colors=GRID_COLOUR, lw=0.8, alpha=0.3)
+
+
 def plot_angles(path: str | os.PathLike[str], curves: AngleCurves, passes: Sequence[WalkingPass], fps: float,
                 title: str) -> None:
     """Draw ``curves`` (every record added) to the PNG ``path`` (whole or not at all)."""
@@ -193,7 +213,7 @@ def plot_angles(path: str | os.PathLike[str], curves: AngleCurves, passes: Seque
     curves.flush()
     figure = Figure(figsize=(10, 11), dpi=100)
     figure.subplots_adjust(left=0.08, right=0.98, bottom=0.05, top=0.93, hspace=0.12)
-    axes = figure.subplots(len(JOINTS), 1, sharex=True)
+    axes = figure.subplots(len(JOINTS), 1)
     for ax, joint in zip(axes, JOINTS):
         for shade, alternate in (("0.93", passes[0::2]), ("0.86", passes[1::2])):  # one shape each, not one a pass
             ax.broken_barh([(walk.first / fps, (walk.last - walk.first) / fps) for walk in alternate], (0, 1),
@@ -206,7 +226,8 @@ def plot_angles(path: str | os.PathLike[str], curves: AngleCurves, passes: Seque
             ax.set_ylim(*limits)
         ax.axhline(0, color="0.5", lw=0.6)
         ax.set_ylabel(f"{joint} (°)")
-        ax.grid(alpha=0.3)
+        ax.grid(alpha=0.3, axis="y")
+    _share_time(axes)
     labelled = -np.inf
     for number, walk in enumerate(passes, start=1):
         if walk.first / fps < labelled + LABEL_SPACING * curves.duration:

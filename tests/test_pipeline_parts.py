@@ -3,6 +3,7 @@ outputs written as the records come."""
 
 import os
 
+import numpy as np
 import pytest
 
 from gaitrs import InvalidInputError, Pose
@@ -52,6 +53,16 @@ def test_facing_is_the_majority_and_ranges_are_percentiles():
     assert walk.facing == -1 and walk.facing_share == pytest.approx(29 / 30)
     assert walk.angle_ranges["hip_l"] == pytest.approx((1.4, 27.6), abs=0.11)
     assert walk.statuses == {"tracked": 29, "recovered": 1}
+
+
+def test_frames_not_seen_whole_are_left_out_of_the_angle_ranges():
+    walk_records = records([100 + 3 * i for i in range(30)], partial=range(5))
+    for i in (20, 21):  # marked uncertain, their hips far off
+        walk_records[i] = FrameRecord(i, i / FPS, Pose(160 + i, 150, hip_l=80.0), 0.3, "uncertain", -1)
+    (walk,) = find_passes(walk_records, FPS, STATURE)
+    seen = [float(i % 30) for i in range(5, 30) if i not in (20, 21)]
+    assert walk.angle_ranges["hip_l"] == pytest.approx(tuple(np.percentile(seen, (5, 95))), abs=0.051)
+    assert walk.statuses == {"tracked": 28, "uncertain": 2}
 
 
 def test_prefetch_yields_in_order_and_hands_on_an_error():

@@ -52,14 +52,15 @@ def test_a_long_curve_keeps_each_runs_extremes_ends_and_gaps(count, chunks):
         assert posed[0] in kept and posed[-1] in kept
 
 
-def test_angle_curves_split_whole_and_cut_frames_and_scale_by_the_whole_ones():
+def test_angle_curves_split_frames_seen_whole_from_the_rest_and_scale_by_the_first():
     curves = AngleCurves()
     for i in range(30):
         pose = None if i % 10 == 9 else Pose(100, 150, knee_l=float(i), knee_r=-float(i))
-        curves.add(FrameRecord(i, i / 25, pose, 0.1, "tracked" if pose else "no person", -1, partial=i < 5))
+        status = "no person" if pose is None else "uncertain" if i == 28 else "tracked"
+        curves.add(FrameRecord(i, i / 25, pose, 0.1, status, -1, partial=i < 5))
     curves.flush()
     whole, cut = curves.curves["knee_l", False], curves.curves["knee_l", True]
-    assert np.array_equal(cut.values, [0, 1, 2, 3, 4] + [np.nan] * 25, equal_nan=True)
-    assert np.isnan(whole.values[[0, 4, 9, 19, 29]]).all() and whole.values[28] == 28
-    assert curves.limits("knee") == (-28 - 10, 28 + 10) and curves.limits("hip") == (-10, 10)
+    assert np.array_equal(cut.values, [0, 1, 2, 3, 4] + [np.nan] * 23 + [28, np.nan], equal_nan=True)
+    assert np.isnan(whole.values[[0, 4, 9, 19, 28, 29]]).all() and whole.values[27] == 27
+    assert curves.limits("knee") == (-27 - 10, 27 + 10) and curves.limits("hip") == (-10, 10)
     assert AngleCurves().limits("knee") is None

@@ -5,9 +5,11 @@ one do not end it), split where the motion reverses. The motion is the sign of t
 x velocity, taken over :data:`VELOCITY_WINDOW_S` seconds on the frames whose silhouette lies
 wholly inside the image (one cut by the border moves with what is in view, not with the
 person); below :data:`MOVING_SPEED` statures per second the person counts as standing, and a
-run that reverses after standing still is split halfway through the stand. The angle ranges,
-too, are taken over the whole-silhouette frames (over all posed ones where there are none). The motion is *not* the facing: someone walking backward moves one
-way and faces the other, and the facing is what the tracker found from the image.
+run that reverses after standing still is split halfway through the stand. The angle ranges
+are taken over the frames where the walker is seen whole (:attr:`FrameRecord.seen_whole`: not
+cut by the border, not marked ``uncertain``; over all posed ones where there are none). The
+motion is *not* the facing: someone walking backward moves one way and faces the other, and the
+facing is what the tracker found from the image.
 
 >>> from gaitrs import Pose
 >>> from gaitrs.results import FrameRecord
@@ -57,7 +59,7 @@ class WalkingPass:
         statuses: frames per status (``tracked``, ``initialized``, ``recovered``, ``no person`` …).
         partial: how many of its posed frames have a silhouette cut by the image's border.
         angle_ranges: per joint, the :data:`RANGE_PERCENTILES` of its angle over the pass's
-            whole-silhouette frames.
+            frames where the walker is seen whole.
     """
 
     first: int
@@ -85,7 +87,7 @@ class WalkingPass:
 def _describe(frames: Sequence[FrameRecord], moving: Counter[int]) -> WalkingPass:
     """A pass from its records (posed at both ends) and how many of its frames moved each way."""
     posed = [r for r in frames if r.pose is not None]
-    whole = [r for r in posed if not r.partial] or posed
+    whole = [r for r in posed if r.seen_whole] or posed
     facings = Counter(r.facing for r in posed if r.facing is not None)
     facing, count = facings.most_common(1)[0] if facings else (0, 0)
     ranges = {}

@@ -2,9 +2,11 @@
 
 Five panels (hip, knee, ankle, shoulder, elbow) against time, the subject's left side in
 :data:`LEFT_COLOUR` and right in :data:`RIGHT_COLOUR`, gaps where no person is seen, and each
-walking pass shaded and labelled with its motion and facing. Frames where the silhouette is cut
-by the image's border (the person entering or leaving) are drawn faint and dotted, and the
-panels' scales are set by the other frames, as the model is then fitted to part of a body. The
+walking pass shaded and labelled with its motion and facing. Frames where the walker is not
+seen whole (:attr:`gaitrs.results.FrameRecord.seen_whole`: her silhouette cut by the image's
+border as she enters or leaves, or the frame marked ``uncertain``) are drawn faint and dotted,
+and the panels' scales are set by the other frames, as the model is then fitted to part of a
+body. The
 curves are gathered a record at a time (:class:`AngleCurves`) into points whose number stops
 growing with the video. Drawn with matplotlib's Agg canvas (no display, no pyplot state);
 matplotlib is imported only when a plot is drawn.
@@ -139,7 +141,7 @@ class Curve:
 
 class AngleCurves:
     """The curves of ``angles.png`` gathered a record at a time (:meth:`add`): per angle, the
-    frames wholly in view and those cut by the border (drawn faint) as two :class:`Curve`, and
+    frames where the walker is seen whole and the others (drawn faint) as two :class:`Curve`, and
     per joint the range of the first, which sets its panel's scale.
 
     Attributes:
@@ -159,7 +161,7 @@ class AngleCurves:
         self.start = record.time_s if self.start is None else self.start
         self.duration = record.time_s - self.start
         angles = (getattr(record.pose, name) for name in _ANGLES) if record.pose is not None else ()
-        self._pending.append((record.time_s, float(record.partial), *angles))
+        self._pending.append((record.time_s, float(not record.seen_whole), *angles))
         if len(self._pending) == CHUNK:
             self.flush()
 

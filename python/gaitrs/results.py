@@ -46,6 +46,13 @@ class FrameRecord:
     facing: int | None
     partial: bool = False
 
+    @property
+    def seen_whole(self) -> bool:
+        """Whether the walker was seen whole: her silhouette not cut by the image's border and
+        the frame not marked ``uncertain`` (hidden in part, or a fit gone wrong). The walking
+        passes' angle ranges and the plot's solid curves are of these frames alone."""
+        return not self.partial and self.status != "uncertain"
+
     def row(self) -> PoseRow:
         """The frame as a row of ``pose.csv``."""
         return PoseRow(self.index, self.time_s, self.pose, self.pef, self.status)

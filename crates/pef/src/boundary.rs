@@ -23,9 +23,9 @@ struct Spring {
 }
 
 /// Every spring a boundary pixel can have, by whether its direction is a diagonal and by the
-/// half steps to its edge (all 256 counts; [`NONE`] never matches): Eq. (2)–(4) worked out
-/// once per configuration, so that matching a pixel takes a look-up in the observation and
-/// one here.
+/// half steps to its edge (all 256 counts; 255, no edge within range, never matches): Eq.
+/// (2)–(4) worked out once per configuration, so that matching a pixel takes a look-up in the
+/// observation and one here.
 #[derive(Debug, Clone)]
 pub struct Springs {
     table: Box<[[Spring; 256]; 2]>,

@@ -14,7 +14,7 @@ use crate::refine::angle_step;
 /// frames, every other joint true); where the forearm is shows the shoulder angle better.
 /// Measured with benchmarks/track_accuracy.py (24 sequences), near shoulder / elbow error:
 /// weight 1: 3.8° / 5.1°; 0.1: 3.4° / 3.9°; 0: 3.1° / 4.6°.
-const UPPER_ARM_WEIGHT: f64 = 0.1;
+pub const UPPER_ARM_WEIGHT: f64 = 0.1;
 
 /// What Algorithm 1 minimizes for one joint, and how its force turns the joint.
 ///

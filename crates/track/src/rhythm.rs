@@ -25,10 +25,10 @@ const ANTI_CORRELATION: f64 = -0.6;
 
 /// How many of the last frames' scores [`Rhythm::typical_score`] takes the median of: a gait
 /// cycle at 25 frames/s.
-const SCORE_WINDOW: usize = 25;
+pub const SCORE_WINDOW: usize = 25;
 
 /// The fewest scores [`Rhythm::typical_score`] gives a median of.
-const FEWEST_SCORES: usize = 5;
+pub const FEWEST_SCORES: usize = 5;
 
 /// The poses of the last consecutive frames with the walker, oldest first, all in one facing,
 /// with their whole-body S.

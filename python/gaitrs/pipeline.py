@@ -226,10 +226,10 @@ def _track(observer: Observer, stature: float | None, model: BodyModel | None, o
     preload_plotting()
 
     def write(frame: tuple) -> None:
-        image, record, pose, model = frame
+        image, record, pose, body = frame  # the tracker's model when the frame was tracked
         with times.timing("writing"):
-            overlay.write(image, record, pose, model, camera)
-            outputs.add(record, None if model is None else model.stature / observer.scale)
+            overlay.write(image, record, pose, body, camera)
+            outputs.add(record, None if body is None else body.stature / observer.scale)
 
     bar = tqdm(total=observer.source.expected, desc="tracking", unit="frame", leave=False, disable=not options.progress)
     results = tracker.track(gate)

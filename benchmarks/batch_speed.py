@@ -3,11 +3,15 @@
 Renders ``--videos`` synthetic walks (384×288, 25 frames/s, walkers 150–200 px of the eight
 real gaits, both directions, textured scene, blur and noise) of ``--frames`` frames each into a
 tree, then runs ``gaitrs batch TREE -o OUT --workers N --quiet`` as a user does (a fresh output
-folder each time, so nothing is skipped), alternating one and two workers, ``--repeats`` times
-each. Prints every run's wall-clock seconds, with the 1-minute load average and the cores free
-before it (two processes spin for half a second of CPU each: the shares of a core they got), the best and the median per worker count, the speed-up (best over best, median over
-median), and checks that every run wrote the same pose.csv files, byte for byte. The machine may
-be shared: a speed-up means something only where about two cores were free.
+folder each time, so nothing is skipped), ``--repeats`` times each of: one worker as by default
+(its stages side by side in threads), one worker with ``--no-threaded`` (its stages in turn, as
+each of two workers runs them by default) and two workers as by default. Prints every run's
+wall-clock seconds, with the 1-minute load average and the cores free before it (two processes
+spin for half a second of CPU each: the shares of a core they got), the best and the median per
+configuration, and two speed-ups (best over best, median over median): the pool's, two workers
+against one worker running the same way, and the batch's, two workers against one worker as
+each runs by default. Checks that every run wrote the same pose.csv files, byte for byte. The
+machine may be shared: a speed-up means something only where about two cores were free.
 
     python benchmarks/batch_speed.py [--videos 8] [--frames 150] [--repeats 3]
 """
@@ -52,11 +56,15 @@ def free_cores() -> float:
     return sum(float(spinner.communicate()[0]) for spinner in spinners)
 
 
-def run_batch(tree: Path, out: Path, workers: int) -> float:
+RUNS = {"1 worker, threaded": (1, []), "1 worker, in turn": (1, ["--no-threaded"]), "2 workers": (2, [])}
+"""The configurations run: workers and extra arguments."""
+
+
+def run_batch(tree: Path, out: Path, workers: int, extra: list[str]) -> float:
     """Wall-clock seconds of one ``gaitrs batch`` run."""
     start = time.perf_counter()
     result = subprocess.run([sys.executable, "-m", "gaitrs", "batch", str(tree), "-o", str(out), "--workers",
-                             str(workers), "--quiet"], capture_output=True, text=True)
+                             str(workers), "--quiet", *extra], capture_output=True, text=True)
     seconds = time.perf_counter() - start
     if result.returncode != 0:
         raise SystemExit(f"gaitrs batch failed ({result.returncode}): {result.stderr}")
@@ -76,26 +84,27 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as folder:
         tree = Path(folder) / "tree"
         render_tree(tree, args.videos, args.frames)
-        times: dict[int, list[float]] = {1: [], 2: []}
+        times: dict[str, list[float]] = {name: [] for name in RUNS}
         reference = None
         for repeat in range(args.repeats):
-            for workers in (1, 2):
+            for number, (name, (workers, extra)) in enumerate(RUNS.items()):
                 load, free = os.getloadavg()[0], free_cores()
-                out = Path(folder) / f"out-{workers}-{repeat}"
-                seconds = run_batch(tree, out, workers)
-                times[workers].append(seconds)
+                out = Path(folder) / f"out-{number}-{repeat}"
+                seconds = run_batch(tree, out, workers, extra)
+                times[name].append(seconds)
                 files = pose_files(out)
                 reference = reference or files
                 same = "same pose.csv" if files == reference else "DIFFERENT pose.csv"
-                print(f"run {repeat + 1}, {workers} worker{'s' if workers > 1 else ' '}: {seconds:6.2f} s "
+                print(f"run {repeat + 1}, {name:18}: {seconds:6.2f} s "
                       f"(load {load:.2f}, {free:.1f} cores free before; {same})", flush=True)
     total = args.videos * args.frames
     print(f"{args.videos} videos × {args.frames} frames (384×288) = {total} frames, {os.cpu_count()} cores")
-    for workers, runs in times.items():
-        print(f"  {workers} worker(s): best {min(runs):6.2f} s ({total / min(runs):5.1f} frames/s), "
+    for name, runs in times.items():
+        print(f"  {name:18}: best {min(runs):6.2f} s ({total / min(runs):5.1f} frames/s), "
               f"median {statistics.median(runs):6.2f} s")
-    print(f"  speed-up with two workers: {min(times[1]) / min(times[2]):.2f}× best over best, "
-          f"{statistics.median(times[1]) / statistics.median(times[2]):.2f}× median over median")
+    for what, one in (("the pool's", "1 worker, in turn"), ("the batch's", "1 worker, threaded")):
+        print(f"  {what} speed-up, 2 workers over {one}: {min(times[one]) / min(times['2 workers']):.2f}× best over "
+              f"best, {statistics.median(times[one]) / statistics.median(times['2 workers']):.2f}× median over median")
 
 
 if __name__ == "__main__":

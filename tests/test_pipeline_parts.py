@@ -2,16 +2,18 @@
 outputs written as the records come."""
 
 import os
+import threading
 
 import numpy as np
 import pytest
 
-from gaitrs import InvalidInputError, Pose
+from gaitrs import InvalidInputError, Pose, synth
 from gaitrs._staging import staged_folder
 from gaitrs._threads import Sink, prefetch
 from gaitrs.mot import write_mot
 from gaitrs.outputs import RecordOutputs
 from gaitrs.passes import find_passes
+from gaitrs.pipeline import TrackOptions, track_video
 from gaitrs.posecsv import write_pose_csv
 from gaitrs.results import FrameRecord
 
@@ -65,18 +67,20 @@ def test_frames_not_seen_whole_are_left_out_of_the_angle_ranges():
     assert walk.statuses == {"tracked": 28, "uncertain": 2}
 
 
-def test_prefetch_yields_in_order_and_hands_on_an_error():
-    assert list(prefetch(range(50), depth=2)) == list(range(50))
+@pytest.mark.parametrize("threaded", [True, False])
+def test_prefetch_yields_in_order_and_hands_on_an_error(threaded):
+    assert list(prefetch(range(50), depth=2, threaded=threaded)) == list(range(50))
 
     def failing():
         yield 1
         raise InvalidInputError("bad frame")
 
     with pytest.raises(InvalidInputError, match="bad frame"):
-        list(prefetch(failing()))
+        list(prefetch(failing(), threaded=threaded))
 
 
-def test_leaving_a_prefetch_early_closes_its_producer():
+@pytest.mark.parametrize("threaded", [True, False])
+def test_leaving_a_prefetch_early_closes_its_producer(threaded):
     closed = []
 
     def endless():
@@ -86,14 +90,17 @@ def test_leaving_a_prefetch_early_closes_its_producer():
         finally:
             closed.append(True)
 
-    for _ in prefetch(endless()):
+    frames = prefetch(endless(), threaded=threaded)
+    for _ in frames:
         break
+    frames.close()  # as the loop's frame going away does, at once in CPython
     assert closed == [True]
 
 
-def test_a_sink_consumes_everything_and_hands_on_an_error():
+@pytest.mark.parametrize("threaded", [True, False])
+def test_a_sink_consumes_everything_and_hands_on_an_error(threaded):
     seen = []
-    with Sink(seen.append, depth=2) as sink:
+    with Sink(seen.append, depth=2, threaded=threaded) as sink:
         for item in range(20):
             sink.put(item)
     assert seen == list(range(20))
@@ -101,8 +108,25 @@ def test_a_sink_consumes_everything_and_hands_on_an_error():
     def consume(item):
         raise OSError("disk full")
 
-    with pytest.raises(OSError, match="disk full"), Sink(consume) as sink:
+    with pytest.raises(OSError, match="disk full"), Sink(consume, threaded=threaded) as sink:
         sink.put(1)
+
+
+def test_without_threads_the_pipeline_starts_none_and_writes_the_same_files(tmp_path, monkeypatch):
+    """``threaded=False`` (a batch worker beside others): every stage in the caller's thread,
+    and pose.csv, pose.mot and the summary's passes as with the threads. She enters cut by the
+    image's side, so that the entry is tracked backward (beside the forward tracker, or not)."""
+    video = tmp_path / "walk.avi"
+    walker = synth.Walker(stature=120, direction=-1, x0=330)
+    synth.write_sequence(tmp_path, walker, synth.Scene(width=320, height=240, seed=2), 40, video_name=video.name)
+    threaded = track_video(video, tmp_path / "threaded")
+    started = []
+    monkeypatch.setattr(threading.Thread, "start", lambda thread: started.append(thread.name))
+    alone = track_video(video, tmp_path / "alone", TrackOptions(threaded=False))
+    assert started == []
+    for name in ("pose.csv", "pose.mot"):
+        assert (tmp_path / "alone" / name).read_bytes() == (tmp_path / "threaded" / name).read_bytes(), name
+    assert alone.summary["passes"] == threaded.summary["passes"] and alone.summary["statuses"]["tracked"] > 20
 
 
 def test_a_failed_job_leaves_the_output_folder_as_it_was(tmp_path):

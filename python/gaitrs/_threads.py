@@ -1,6 +1,7 @@
 """Work in background threads, so that on two cores decoding and segmentation, tracking, and
 drawing and encoding the overlay run side by side (OpenCV and the tracker release the GIL for
-their per-pixel work).
+their per-pixel work). Both also run without a thread (``threaded=False``), for a process
+that shares the cores with others doing the same (``gaitrs batch``'s workers).
 
 :func:`prefetch` runs an iterator ahead of its consumer; :class:`Sink` runs a consumer behind
 its producer. Both hold at most ``depth`` items in between, so memory stays bounded, and both
@@ -46,10 +47,15 @@ def _produce(items: Iterable[T], out: queue.Queue, stop: threading.Event) -> Non
         _put(out, (_END, error), stop)
 
 
-def prefetch(items: Iterable[T], depth: int = 4) -> Iterator[T]:
-    """Yield ``items``, produced in a background thread at most ``depth`` ahead. An error in
-    the producer is raised here; leaving the loop early (or an error here) stops the producer
-    and closes ``items``."""
+def prefetch(items: Iterable[T], depth: int = 4, threaded: bool = True) -> Iterator[T]:
+    """Yield ``items``, produced in a background thread at most ``depth`` ahead (``threaded``
+    false: produced here, as each is asked for). An error in the producer is raised here;
+    leaving the loop early (or an error here) stops the producer and closes ``items``."""
+    if not threaded:
+        iterator = iter(items)
+        with contextlib.closing(iterator) if hasattr(iterator, "close") else contextlib.nullcontext():
+            yield from iterator
+        return
     out: queue.Queue = queue.Queue(maxsize=depth)
     stop = threading.Event()
     thread = threading.Thread(target=_produce, args=(items, out, stop), name="gaitrs-prefetch", daemon=True)
@@ -69,14 +75,16 @@ def prefetch(items: Iterable[T], depth: int = 4) -> Iterator[T]:
 
 class Sink(Generic[T]):
     """Calls ``consume`` on each item :meth:`put` to it, in a background thread, at most
-    ``depth`` items behind. Use as a context manager: leaving it waits for the last item (or,
-    on an error, drops the rest) and raises an error ``consume`` raised."""
+    ``depth`` items behind (``threaded`` false: in :meth:`put` itself). Use as a context
+    manager: leaving it waits for the last item (or, on an error, drops the rest) and raises an
+    error ``consume`` raised."""
 
-    def __init__(self, consume: Callable[[T], None], depth: int = 4) -> None:
+    def __init__(self, consume: Callable[[T], None], depth: int = 4, threaded: bool = True) -> None:
         self._consume, self._queue = consume, queue.Queue(maxsize=depth)
         self._stop, self._error = threading.Event(), None
-        self._thread = threading.Thread(target=self._run, name="gaitrs-sink", daemon=True)
-        self._thread.start()
+        self._thread = threading.Thread(target=self._run, name="gaitrs-sink", daemon=True) if threaded else None
+        if self._thread is not None:
+            self._thread.start()
 
     def _run(self) -> None:
         while (item := self._queue.get()) is not _END:
@@ -90,12 +98,17 @@ class Sink(Generic[T]):
         """Hand ``item`` to the thread; raises an error ``consume`` raised on an earlier one."""
         if self._error is not None:
             raise self._error
-        self._queue.put(item)
+        if self._thread is None:
+            self._consume(item)
+        else:
+            self._queue.put(item)
 
     def __enter__(self) -> Sink[T]:
         return self
 
     def __exit__(self, kind: type | None, *_: object) -> None:
+        if self._thread is None:
+            return
         if kind is not None:
             self._stop.set()
         self._queue.put(_END)

@@ -13,9 +13,11 @@ Staging folders a killed run left beside the output folders are removed first. F
 tried again on every run. Delete an output folder to have it redone.
 
 *Where.* Locally, a pool of ``workers`` processes (:mod:`gaitrs._pool`), each tracking one input
-at a time; or, given a scheduler's address, on an existing Dask cluster
-(``pip install 'gaitrs[cluster]'``), whose workers must have gaitrs installed and see the input
-and output folders at the same paths (a shared file system).
+at a time (with as many workers as cores each runs its stages in turn, ``TrackOptions.threaded``
+false: the pool alone keeps the cores busy, and more threads would only contend for them); or,
+given a scheduler's address, on an existing Dask cluster (``pip install 'gaitrs[cluster]'``),
+whose workers must have gaitrs installed and see the input and output folders at the same paths
+(a shared file system).
 
 *Index.* ``OUTPUT_DIR/index.csv`` (:data:`INDEX_COLUMNS`), one row per input in the tree's order,
 written whole at the end (also after Ctrl-C): ``status`` is ``done`` (tracked by this run),
@@ -34,7 +36,7 @@ import re
 import shutil
 import sys
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from tqdm import tqdm
@@ -127,10 +129,12 @@ def _write_index(path: Path, rows: Sequence[tuple[Path, Path, Outcome]]) -> None
 
 def run_batch(input_dir: str | os.PathLike[str], output_dir: str | os.PathLike[str],
               options: TrackOptions = TrackOptions(), workers: int | None = None, scheduler: str | None = None,
-              progress: bool = False) -> BatchResult:
+              progress: bool = False, threaded: bool | None = None) -> BatchResult:
     """Track every input below ``input_dir`` into ``output_dir`` (see the module doc) with
     ``workers`` local processes (``None``: one per core) or on the Dask cluster whose scheduler
-    is at ``scheduler``; write the index. Ctrl-C stops the workers' jobs (their files are not
+    is at ``scheduler``; write the index. ``threaded`` overrides ``options.threaded`` (``None``:
+    each input's stages in threads on a cluster or with fewer workers than cores, in turn with
+    as many workers as cores, where the pool alone keeps the cores busy). Ctrl-C stops the workers' jobs (their files are not
     kept), writes the index and raises :class:`KeyboardInterrupt`.
 
     Raises :class:`gaitrs.InvalidInputError` when ``input_dir`` is no folder or holds no input,
@@ -146,6 +150,10 @@ def run_batch(input_dir: str | os.PathLike[str], output_dir: str | os.PathLike[s
     if not inputs:
         raise InvalidInputError(f"{input_dir}: no video ({', '.join(VIDEO_SUFFIXES)}) or folder of frames in it")
     client = _pool.connect(scheduler) if scheduler is not None else None
+    workers = workers or _pool.cores()
+    if threaded is None:
+        threaded = client is not None or workers < _pool.cores()
+    options = replace(options, threaded=threaded)
     outcomes: dict[int, Outcome] = {}
     jobs: dict[int, Job] = {}
     for number, relative in enumerate(inputs):
@@ -170,7 +178,7 @@ def run_batch(input_dir: str | os.PathLike[str], output_dir: str | os.PathLike[s
             if client is not None:
                 _pool.run_on_cluster(jobs, client, report)
             else:
-                _pool.run_local(jobs, workers or _pool.cores(), report)
+                _pool.run_local(jobs, workers, report)
     finally:
         rows = [(relative, relative, outcomes.get(number, Outcome("not run"))) for number, relative in enumerate(inputs)]
         _write_index(out / INDEX_NAME, rows)
@@ -189,6 +197,9 @@ def add_parser(commands: argparse._SubParsersAction) -> argparse.ArgumentParser:
                        help="run on the Dask cluster whose scheduler is at ADDRESS (e.g. tcp://host:8786) instead")
     batch.add_argument("--resize", type=int, default=DEFAULT_RESIZE, metavar="WIDTH",
                        help=f"as for gaitrs track (default {DEFAULT_RESIZE})")
+    batch.add_argument("--threaded", action=argparse.BooleanOptionalAction, default=None,
+                       help="run each input's decoding, tracking and writing side by side in threads (default: on a "
+                            "cluster and with fewer workers than cores; as many workers as cores keep them busy alone)")
     batch.add_argument("--quiet", action="store_true", help="no progress bar")
     return batch
 
@@ -199,7 +210,7 @@ def run(arguments: argparse.Namespace) -> list[str]:
     if arguments.workers is not None and arguments.workers < 1:
         raise InvalidInputError(f"--workers must be at least 1; got {arguments.workers}")
     result = run_batch(arguments.input, arguments.output, TrackOptions(resize=arguments.resize), arguments.workers,
-                       arguments.scheduler, progress=not arguments.quiet)
+                       arguments.scheduler, progress=not arguments.quiet, threaded=arguments.threaded)
     done, skipped, failed = (result.count(status) for status in ("done", "skipped", "failed"))
     print(f"{len(result.outcomes)} inputs in {arguments.input}: {done} tracked, {skipped} done before, "
           f"{failed} failed; index {result.index}")

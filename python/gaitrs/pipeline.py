@@ -101,6 +101,10 @@ class TrackOptions:
             fits stature and build to the first frames (:meth:`gaitrs.Tracker.track`).
         resize: frames wider than this are downscaled to it; ``None`` or 0 keeps the size.
         progress: show progress bars on stderr.
+        threaded: run decoding and segmentation, tracking, and writing side by side in threads
+            (and the entry's backward tracking beside the forward one); ``False`` runs them in
+            turn in the caller's thread, for a process sharing the cores with others (``gaitrs
+            batch``'s workers). The outputs are the same.
         config: the tracker's constants (:class:`gaitrs.TrackConfig`), ``None`` for ours.
     """
 
@@ -111,6 +115,7 @@ class TrackOptions:
     stature: float | None = None
     resize: int | None = DEFAULT_RESIZE
     progress: bool = False
+    threaded: bool = True
     config: TrackConfig | None = None
 
     def __post_init__(self) -> None:
@@ -185,8 +190,8 @@ class _Gate:
     ahead), and the seconds spent waiting for frames, which are not the tracker's (``waiting``,
     a stage of its own)."""
 
-    def __init__(self, observer: Observer, stature: float | None, pef: PefConfig | None) -> None:
-        self.observer, self.stature, self.pef = observer, stature, pef
+    def __init__(self, observer: Observer, stature: float | None, pef: PefConfig | None, threaded: bool) -> None:
+        self.observer, self.stature, self.pef, self.threaded = observer, stature, pef, threaded
         self.pending: deque[tuple[Observed, str | None, bool]] = deque()
         self.waiting = StageTimes(("frames",))
 
@@ -203,7 +208,7 @@ class _Gate:
             yield seen, status, _touches_border(box, seen.mask.shape), observation
 
     def __iter__(self) -> Iterator[Observation]:
-        frames = iter(prefetch(self._judged()))
+        frames = iter(prefetch(self._judged(), threaded=self.threaded))
         with contextlib.closing(frames):
             while True:
                 with self.waiting.timing("frames"):
@@ -222,7 +227,7 @@ def _track(observer: Observer, stature: float | None, model: BodyModel | None, o
     in a thread behind; the model used."""
     camera = Camera(*observer.size)
     tracker = Tracker(model, camera, options.config, stature)
-    gate = _Gate(observer, stature, options.config.pef if options.config is not None else None)
+    gate = _Gate(observer, stature, options.config.pef if options.config is not None else None, options.threaded)
     preload_plotting()
 
     def write(frame: tuple) -> None:
@@ -232,8 +237,8 @@ def _track(observer: Observer, stature: float | None, model: BodyModel | None, o
             outputs.add(record, None if body is None else body.stature / observer.scale)
 
     bar = tqdm(total=observer.source.expected, desc="tracking", unit="frame", leave=False, disable=not options.progress)
-    results = tracker.track(gate)
-    with bar, Sink(write) as writing, contextlib.closing(results):
+    results = tracker.track(gate, options.threaded)
+    with bar, Sink(write, threaded=options.threaded) as writing, contextlib.closing(results):
         while True:
             waited = gate.waiting.wall["frames"], gate.waiting.cpu["frames"]
             with times.timing("tracking"):

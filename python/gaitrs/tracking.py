@@ -176,7 +176,7 @@ class Tracker:
         """The body model in use."""
         return self._native.model
 
-    def track(self, frames: Iterable[FrameInput]) -> Iterator[TrackedFrame]:
+    def track(self, frames: Iterable[FrameInput], threaded: bool = True) -> Iterator[TrackedFrame]:
         """Track every (mask, edges) of ``frames`` (or its :class:`gaitrs.Observation`, see
         :data:`FrameInput`), yielding a :class:`TrackedFrame` each, in order.
 
@@ -185,7 +185,8 @@ class Tracker:
         given) is fitted to those from the first such frame on (:func:`fit_build`). The walker
         is initialized on that first whole frame and tracked forward from it; the frames up to
         it, where the walker enters cut by the image's side (or is too small), are tracked
-        backward, from the last frame read ahead (:data:`ENTRY_BACKWARD`).
+        backward, from the last frame read ahead (:data:`ENTRY_BACKWARD`), in a thread beside
+        the forward tracker unless ``threaded`` is false (the poses are the same).
 
         Raises :class:`gaitrs.InvalidInputError` at an item that is not a (mask, edges) pair of
         uint8 ``H × W`` arrays (or an observation with the tracker's PEF constants) of the
@@ -205,7 +206,7 @@ class Tracker:
             for index, frame in enumerate(itertools.chain(first, frames)):
                 yield self._tracked(index, frame)
             return
-        entry, ahead = self._entry_beside(first, start)
+        entry, ahead = self._entry_beside(first, start, threaded)
         yield from entry
         yield from ahead
         for index, frame in enumerate(frames, len(first)):
@@ -216,10 +217,14 @@ class Tracker:
         pose = self._step(frame)
         return TrackedFrame(index, pose, self.status, self.score, self.direction if pose is not None else None)
 
-    def _entry_beside(self, frames: list[FrameInput], start: int) -> tuple[list[TrackedFrame], list[TrackedFrame]]:
+    def _entry_beside(self, frames: list[FrameInput], start: int,
+                      threaded: bool) -> tuple[list[TrackedFrame], list[TrackedFrame]]:
         """The entry (:meth:`_entry`) and the frames read ahead from ``start`` on tracked
-        forward (those after the entry's last), the entry in a thread of its own meanwhile: each
-        tracker runs in Rust with the GIL released, the two on two cores."""
+        forward (those after the entry's last), the entry in a thread of its own meanwhile if
+        ``threaded``: each tracker runs in Rust with the GIL released, the two on two cores."""
+        if not threaded:
+            ahead = [self._tracked(index, frame) for index, frame in enumerate(frames[start:], start)]
+            return self._entry(frames, start, self._native.model), ahead[1:]
         with concurrent.futures.ThreadPoolExecutor(1, thread_name_prefix="gaitrs-entry") as pool:
             entry = pool.submit(self._entry, frames, start, self._native.model)  # read here: the forward tracker is busy
             ahead = [self._tracked(index, frame) for index, frame in enumerate(frames[start:], start)]

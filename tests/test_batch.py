@@ -116,6 +116,19 @@ def test_two_workers_write_the_same_poses_bit_for_bit(tree, one_worker):
     assert {k: r["status"] for k, r in index(tree.parent / "two").items()} == {k: r["status"] for k, r in index(out).items()}
 
 
+@pytest.mark.parametrize("workers, given, threaded", [(1, None, True), (2, None, False), (4, None, False),
+                                                      (2, True, True), (1, False, False)])
+def test_workers_as_many_as_the_cores_run_their_stages_in_turn(tree, tmp_path, monkeypatch, workers, given, threaded):
+    """The pool alone keeps the cores busy once it has a worker per core: then each worker's
+    pipeline runs without threads (``--threaded`` / ``--no-threaded`` say otherwise)."""
+    ran = []
+    monkeypatch.setattr("gaitrs._pool.cores", lambda: 2)
+    monkeypatch.setattr("gaitrs._pool.run_local", lambda jobs, count, report: ran.append((count, jobs)))
+    run_batch(tree, tmp_path / "out", workers=workers, threaded=given)
+    ((count, jobs),) = ran
+    assert count == workers and {job.options.threaded for job in jobs.values()} == {threaded}
+
+
 def test_a_second_run_skips_finished_outputs_and_redoes_half_finished_ones(tree, one_worker, tmp_path):
     """A run killed while moving walk0's files in left them without summary.json, and a
     staging folder; a run killed mid-job left a staging folder beside a finished output."""

@@ -6,9 +6,10 @@ into a ``failed`` :class:`Outcome` so that one input never stops the others.
 :func:`run_local` keeps at most ``workers`` jobs in flight in spawned processes, each tracking
 one input at a time with one :class:`gaitrs.Tracker`. The Rust side runs each call on the
 caller's thread with the GIL released (the build fit alone, once per input, adds a second for
-a few hundredths of a second while the tracker waits for it); each process runs the
-pipeline's own threads (decode and segmentation ahead of tracking, the overlay behind,
-:mod:`gaitrs._threads`) and OpenCV's, which is limited to the process's share of the cores
+a few hundredths of a second while the tracker waits for it). With fewer workers than cores a
+process runs the pipeline's own threads (decode and segmentation ahead of tracking, the overlay
+behind, :mod:`gaitrs._threads`); with as many, its stages in turn (:mod:`gaitrs.batch` sets
+``TrackOptions.threaded``). OpenCV's threads are limited to the process's share of the cores
 (:func:`opencv_threads`), so that the workers do not oversubscribe the machine. A job that kills
 its process (a crash in a decoder) breaks the pool: the jobs then in flight are run again, one
 at a time, and the one that kills its process alone is ``failed``. Ctrl-C interrupts the

@@ -140,13 +140,15 @@ class Segmenter:
         self._trail = Trail()
 
     @classmethod
-    def from_frames(cls, images: Sequence[np.ndarray], config: SegmentConfig = SegmentConfig()) -> Segmenter:
+    def from_frames(cls, images: Sequence[np.ndarray], config: SegmentConfig = SegmentConfig(),
+                    threads: int = 1) -> Segmenter:
         """A segmenter whose background and automatic threshold come from ``images`` (uint8
-        BGR, spread over the sequence), matched to one light (:func:`gaitrs.light.match_samples`)."""
+        BGR, spread over the sequence), matched to one light (:func:`gaitrs.light.match_samples`),
+        computed in up to ``threads`` threads (the same segmenter)."""
         images = match_samples(images)
-        background = background_from_frames(images)
+        background = background_from_frames(images, threads)
         levels = np.clip(np.rint(background), 0, 255).astype(np.uint8)
-        return cls(levels, automatic_threshold(images, levels, config.noise_multiple), config)
+        return cls(levels, automatic_threshold(images, levels, config.noise_multiple, threads), config)
 
     @classmethod
     def from_source(cls, source: FrameSource, samples: int = DEFAULT_SAMPLES, config: SegmentConfig = SegmentConfig()) -> Segmenter:

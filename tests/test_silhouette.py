@@ -13,7 +13,6 @@ from hypothesis import strategies as st
 import gaitrs
 from gaitrs import InvalidInputError, synth
 from gaitrs.background import background_from_frames, lmeds, sample_indices, sorting_network
-from gaitrs.threshold import noise_level
 from gaitrs.blobs import fill_holes, select_walker
 from gaitrs.edges import edge_map
 from gaitrs.extraction import EXTRACTION_TABLE, extraction, extraction_image, unchanged_range
@@ -65,24 +64,6 @@ def test_the_sorting_network_sorts_and_lmeds_of_uint8_is_that_of_a_sort_per_pixe
         ordered[[i, j]] = np.sort(ordered[[i, j]], axis=0)
     assert np.array_equal(ordered, np.sort(samples, axis=0))
     assert np.array_equal(lmeds(samples), lmeds(samples.astype(np.int16)))  # the network, and a sort per pixel
-
-
-@settings(max_examples=100, deadline=None)
-@given(st.integers(1, 45), st.integers(1, 40), st.integers(1, 3), st.integers(1, 9), st.integers(1, 600),
-       st.integers(0, 2**32 - 1))
-def test_the_background_and_the_noise_level_in_threads_are_the_same_numbers(n, height, channels, threads, chunk, seed):
-    """Split into runs per thread, each in chunks (``_CHUNK`` made small to have many), the
-    background is that of one thread and of a sort per pixel, and so is the noise level."""
-    rng = np.random.default_rng(seed)
-    images = [rng.integers(0, 256, (height, 7, channels), dtype=np.uint8) for _ in range(n)]
-    one = background_from_frames(images)
-    with pytest.MonkeyPatch.context() as patch:
-        patch.setattr("gaitrs.background._CHUNK", chunk)
-        assert np.array_equal(background_from_frames(images, threads), one)
-    assert np.array_equal(one.reshape(height, 7, channels), lmeds(np.stack(images).astype(np.int16)))
-    levels = np.clip(np.rint(one), 0, 255).astype(np.uint8)
-    if channels == 3:
-        assert noise_level(images, levels, threads) == noise_level(images, levels)
 
 
 def test_lmeds_ignores_a_walker_in_fewer_than_half_the_samples():

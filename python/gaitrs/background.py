@@ -15,7 +15,6 @@ covering a pixel in fewer than half the samples therefore leaves no trace in the
 from __future__ import annotations
 
 from collections.abc import Sequence
-from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
@@ -117,35 +116,19 @@ def lmeds(samples: np.ndarray) -> np.ndarray:
     return out.reshape(samples.shape[1:])
 
 
-def _lmeds_uint8(images: Sequence[np.ndarray], threads: int = 1) -> np.ndarray:
+def _lmeds_uint8(images: Sequence[np.ndarray]) -> np.ndarray:
     """:func:`lmeds` of uint8 samples of one shape, fewer than :data:`_NETWORK_LIMIT`, given
     one array each: each chunk of pixel-channels gathered from them into one buffer, sorted
-    there by :func:`_lmeds_columns` (the samples are never stacked: a third of the memory).
-    With ``threads`` above 1 the pixel-channels are split into as many runs, each sorted in a
-    thread of its own (numpy releases the GIL) in chunks as many times smaller: the same
-    working memory, the same numbers."""
+    there by :func:`_lmeds_columns` (the samples are never stacked: a third of the memory)."""
     pixels = [np.ascontiguousarray(image).reshape(-1) for image in images]
     size = pixels[0].size
     out = np.empty(size, np.float32)
-    threads = max(1, min(threads, size))
-    most = max(1, _CHUNK // threads)
-
-    def run(begin: int, end: int) -> None:
-        chunk_size = -(-(end - begin) // -(-(end - begin) // most))  # the run in equal chunks, each at most `most`
-        chunk = np.empty((len(pixels), chunk_size), np.uint8)
-        for start in range(begin, end, chunk_size):
-            width = min(chunk_size, end - start)
-            for row, image in zip(chunk, pixels):
-                row[:width] = image[start : start + width]
-            out[start : start + width] = _lmeds_columns(chunk[:, :width])
-
-    bounds = [size * part // threads for part in range(threads + 1)]
-    if threads == 1:
-        run(0, size)
-    else:
-        with ThreadPoolExecutor(threads, thread_name_prefix="gaitrs-lmeds") as pool:
-            for done in [pool.submit(run, begin, end) for begin, end in zip(bounds, bounds[1:])]:
-                done.result()
+    chunk = np.empty((len(pixels), min(_CHUNK, size)), np.uint8)
+    for begin in range(0, size, _CHUNK):
+        width = min(_CHUNK, size - begin)
+        for row, image in zip(chunk, pixels):
+            row[:width] = image[begin : begin + width]
+        out[begin : begin + width] = _lmeds_columns(chunk[:, :width])
     return out.reshape(np.shape(images[0]))
 
 
@@ -171,12 +154,12 @@ def sample_frames(source: FrameSource, samples: int = DEFAULT_SAMPLES) -> list[n
     return [frame.image for frame in source.frames_at(set(sample_indices(count, samples)))]
 
 
-def background_from_frames(images: Sequence[np.ndarray], threads: int = 1) -> np.ndarray:
+def background_from_frames(images: Sequence[np.ndarray]) -> np.ndarray:
     """The LMedS background of the given frames (uint8, all one shape, ``H × W`` or
-    ``H × W × C``): float32 of that shape, computed in up to ``threads`` threads."""
+    ``H × W × C``): float32 of that shape."""
     if len(images) == 0:
         raise InvalidInputError("the background needs at least one frame")
     if any(not isinstance(image, np.ndarray) or image.shape != images[0].shape or image.dtype != np.uint8
            for image in images) or images[0].ndim < 2 or images[0].size == 0:
         raise InvalidInputError("background frames must all be non-empty uint8 numpy arrays of one shape")
-    return _lmeds_uint8(images, threads) if len(images) < _NETWORK_LIMIT else lmeds(np.stack(images))
+    return _lmeds_uint8(images) if len(images) < _NETWORK_LIMIT else lmeds(np.stack(images))

@@ -85,16 +85,16 @@ class Observer:
 
     @classmethod
     def prepare(cls, source: FrameSource, resize: int | None, times: StageTimes, progress: bool = False,
-                config: SegmentConfig = SegmentConfig(), threads: int = 1) -> tuple[Observer, list[np.ndarray]]:
+                config: SegmentConfig = SegmentConfig()) -> tuple[Observer, list[np.ndarray]]:
         """An observer of ``source`` and the silhouettes of some frames it sampled (for the
         stature, every :data:`STATURE_STRIDE`-th). One pass over the input, with a progress
-        bar if ``progress``; the background made in up to ``threads`` threads."""
+        bar if ``progress``."""
         size, scale = processing_size(source.size, resize)
         observer = cls(source, size, scale, None, times)
         samples = observer._samples(progress)
         if source.kind == "silhouettes":
             return observer, [observer._silhouette(image) for image in samples]
-        observer.segmenter = Segmenter.from_frames(samples, config, threads)
+        observer.segmenter = Segmenter.from_frames(samples, config)
         masks = [observer.segmenter(image)[0] for image in samples[::STATURE_STRIDE]]
         observer.segmenter.reset()
         return observer, masks

@@ -306,9 +306,8 @@ def track_video(path: str | os.PathLike[str], out_dir: str | os.PathLike[str],
     source = open_frames(path, options.kind, options.start, options.end, options.fps)
     out = Path(out_dir)
     with staged_folder(out, last=("summary.json",)) as stage:
-        with times.timing("background", process=True):  # in threads of its own, and OpenCV's
-            observer, samples = Observer.prepare(source, options.resize, times, options.progress,
-                                                 threads=2 if options.threaded else 1)
+        with times.timing("background", process=True):  # OpenCV runs some of its calls on threads of its own
+            observer, samples = Observer.prepare(source, options.resize, times, options.progress)
         stature = _stature(options, observer, samples)
         panels = preload_plotting() if options.threaded else None  # made while the build is fitted
         overlay = OverlayWriter(stage, observer.size, source.fps)

@@ -140,15 +140,13 @@ class Segmenter:
         self._trail = Trail()
 
     @classmethod
-    def from_frames(cls, images: Sequence[np.ndarray], config: SegmentConfig = SegmentConfig(),
-                    threads: int = 1) -> Segmenter:
+    def from_frames(cls, images: Sequence[np.ndarray], config: SegmentConfig = SegmentConfig()) -> Segmenter:
         """A segmenter whose background and automatic threshold come from ``images`` (uint8
-        BGR, spread over the sequence), matched to one light (:func:`gaitrs.light.match_samples`),
-        computed in up to ``threads`` threads (the same segmenter)."""
+        BGR, spread over the sequence), matched to one light (:func:`gaitrs.light.match_samples`)."""
         images = match_samples(images)
-        background = background_from_frames(images, threads)
+        background = background_from_frames(images)
         levels = np.clip(np.rint(background), 0, 255).astype(np.uint8)
-        return cls(levels, automatic_threshold(images, levels, config.noise_multiple, threads), config)
+        return cls(levels, automatic_threshold(images, levels, config.noise_multiple), config)
 
     @classmethod
     def from_source(cls, source: FrameSource, samples: int = DEFAULT_SAMPLES, config: SegmentConfig = SegmentConfig()) -> Segmenter:

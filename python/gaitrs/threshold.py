@@ -20,7 +20,6 @@ one multiple suited both.)
 from __future__ import annotations
 
 from collections.abc import Sequence
-from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
@@ -47,28 +46,18 @@ _NOISE_FRAMES = 9
 """Frames :func:`noise_level` looks at (evenly spread over those given)."""
 
 
-def noise_level(images: Sequence[np.ndarray], background: np.ndarray, threads: int = 1) -> float:
+def noise_level(images: Sequence[np.ndarray], background: np.ndarray) -> float:
     """The median over frames of each frame's :data:`NOISE_QUANTILE` of ``f`` against
-    ``background`` (uint8 grey levels, as ``images``), the frames taken in up to ``threads``
-    threads (numpy and OpenCV release the GIL; the same number)."""
+    ``background`` (uint8 grey levels, as ``images``)."""
     if len(images) == 0:
         raise InvalidInputError("the noise level needs at least one frame")
     step = max(1, len(images) // _NOISE_FRAMES)
-
-    def level(image: np.ndarray) -> float:
-        return np.quantile(extraction_image(image, background), NOISE_QUANTILE)
-
-    if threads <= 1:
-        return float(np.median([level(image) for image in images[::step]]))
-    with ThreadPoolExecutor(threads, thread_name_prefix="gaitrs-noise") as pool:
-        return float(np.median(list(pool.map(level, images[::step]))))
+    return float(np.median([np.quantile(extraction_image(image, background), NOISE_QUANTILE) for image in images[::step]]))
 
 
-def automatic_threshold(images: Sequence[np.ndarray], background: np.ndarray, multiple: float = NOISE_MULTIPLE,
-                        threads: int = 1) -> float:
-    """``T = max(MIN_THRESHOLD, multiple² · noise_level(images, background))``, in up to
-    ``threads`` threads."""
+def automatic_threshold(images: Sequence[np.ndarray], background: np.ndarray, multiple: float = NOISE_MULTIPLE) -> float:
+    """``T = max(MIN_THRESHOLD, multiple² · noise_level(images, background))``."""
     multiple = real(multiple)
     if not (0 < multiple <= MAX_NOISE_MULTIPLE):
         raise InvalidInputError(f"the noise multiple must lie in (0, {MAX_NOISE_MULTIPLE:g}]; got {multiple}")
-    return max(MIN_THRESHOLD, multiple**2 * noise_level(images, background, threads))
+    return max(MIN_THRESHOLD, multiple**2 * noise_level(images, background))

@@ -304,12 +304,12 @@ def track_video(path: str | os.PathLike[str], out_dir: str | os.PathLike[str],
     began, cpu = time.perf_counter(), time.process_time()
     times = StageTimes(STAGES)
     source = open_frames(path, options.kind, options.start, options.end, options.fps)
+    panels = preload_plotting() if options.threaded else None  # beside the background's numpy and the build fit
     out = Path(out_dir)
     with staged_folder(out, last=("summary.json",)) as stage:
-        with times.timing("background", process=True):  # OpenCV runs some of its calls on threads of its own
+        with times.timing("background", process=True):  # its LMedS runs in a pool of threads
             observer, samples = Observer.prepare(source, options.resize, times, options.progress)
         stature = _stature(options, observer, samples)
-        panels = preload_plotting() if options.threaded else None  # made while the build is fitted
         overlay = OverlayWriter(stage, observer.size, source.fps)
         files = {"pose": stage / "pose.csv", "summary": stage / "summary.json", "overlay": overlay.path,
                  "angles": stage / "angles.png", "mot": stage / "pose.mot"}

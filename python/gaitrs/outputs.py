@@ -12,12 +12,11 @@ from __future__ import annotations
 
 import contextlib
 from collections import Counter
-from concurrent.futures import Future
 from pathlib import Path
 
 from gaitrs.mot import MotWriter
 from gaitrs.passes import PassFinder, WalkingPass
-from gaitrs.plots import AngleCurves, plot_angles
+from gaitrs.plots import AngleCurves, plot_angles, preload
 from gaitrs.posecsv import pose_csv_writer
 from gaitrs.results import FrameRecord
 
@@ -27,8 +26,8 @@ __all__ = ["RecordOutputs"]
 class RecordOutputs(contextlib.ExitStack):
     """Writes ``pose`` (``pose.csv``) and ``mot`` (``pose.mot``, its header naming ``name``)
     from the records given to :meth:`add`, in order, and at :meth:`finish` draws ``angles``
-    (``angles.png``) of a video at ``fps`` frames per second titled ``title``, on the ``panels``
-    made meanwhile in a thread if given (:func:`gaitrs.plots.preload`). A context manager:
+    (``angles.png``) of a video at ``fps`` frames per second titled ``title``, on panels made
+    meanwhile in a thread if ``threaded`` (:func:`gaitrs.plots.preload`). A context manager:
     leaving it on an error removes what it had written.
 
     Attributes:
@@ -39,9 +38,9 @@ class RecordOutputs(contextlib.ExitStack):
         passes: the walking passes, once :meth:`finish` has run.
     """
 
-    def __init__(self, files: dict[str, Path], name: str, fps: float, title: str, panels: Future | None = None) -> None:
+    def __init__(self, files: dict[str, Path], name: str, fps: float, title: str, threaded: bool = True) -> None:
         super().__init__()
-        self._panels = panels
+        self._panels = preload() if threaded else None
         self.files, self.fps, self.title = files, fps, title
         self.frames, self.first, self.last, self.posed = 0, None, None, False
         self.statuses: Counter[str] = Counter()

@@ -70,7 +70,6 @@ from gaitrs.observe import DEFAULT_RESIZE, Observed, Observer, estimate_stature
 from gaitrs.overlay import OverlayWriter
 from gaitrs.outputs import RecordOutputs
 from gaitrs.passes import WalkingPass
-from gaitrs.plots import preload as preload_plotting
 from gaitrs.results import FrameRecord
 from gaitrs.tracking import Tracker
 
@@ -304,7 +303,6 @@ def track_video(path: str | os.PathLike[str], out_dir: str | os.PathLike[str],
     began, cpu = time.perf_counter(), time.process_time()
     times = StageTimes(STAGES)
     source = open_frames(path, options.kind, options.start, options.end, options.fps)
-    panels = preload_plotting() if options.threaded else None  # beside the background's numpy and the build fit
     out = Path(out_dir)
     with staged_folder(out, last=("summary.json",)) as stage:
         with times.timing("background", process=True):  # its LMedS runs in a pool of threads
@@ -314,7 +312,7 @@ def track_video(path: str | os.PathLike[str], out_dir: str | os.PathLike[str],
         files = {"pose": stage / "pose.csv", "summary": stage / "summary.json", "overlay": overlay.path,
                  "angles": stage / "angles.png", "mot": stage / "pose.mot"}
         title = f"{source.path.name}: joint angles"
-        with RecordOutputs(files, source.path.stem, source.fps, title, panels) as outputs:
+        with RecordOutputs(files, source.path.stem, source.fps, title, options.threaded) as outputs:
             try:
                 given = BodyModel(stature) if options.stature is not None else None
                 model = _track(observer, stature, given, overlay, outputs, options, times)

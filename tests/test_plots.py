@@ -1,14 +1,11 @@
 """angles.png's curves of long videos: gathered a chunk at a time into a bounded number of points
 that keep each run's extremes, ends and every gap, checked against the whole curve."""
 
-from concurrent.futures import Future
-
 import numpy as np
 import pytest
 
 from gaitrs import Pose
-from gaitrs.passes import WalkingPass
-from gaitrs.plots import DRAWN_WHOLE, MAX_RUNS, AngleCurves, Curve, plot_angles, preload, run_width
+from gaitrs.plots import DRAWN_WHOLE, MAX_RUNS, AngleCurves, Curve, run_width
 from gaitrs.results import FrameRecord
 
 
@@ -67,26 +64,3 @@ def test_angle_curves_split_frames_seen_whole_from_the_rest_and_scale_by_the_fir
     assert np.isnan(whole.values[[0, 4, 9, 19, 28, 29]]).all() and whole.values[27] == 27
     assert curves.limits("knee") == (-27 - 10, 27 + 10) and curves.limits("hip") == (-10, 10)
     assert AngleCurves().limits("knee") is None
-
-
-@pytest.mark.parametrize("frames", [40, 3000])
-def test_panels_made_ahead_draw_the_same_picture_as_panels_made_at_the_end(frames, tmp_path):
-    """:func:`preload`'s panels (made in a thread while tracking, their tick marks made ahead)
-    give angles.png byte for byte as panels made when drawing, short video and long; a failed
-    preload falls back to panels made there."""
-    def curves():
-        gathered = AngleCurves()
-        for i in range(frames):
-            pose = None if i % 97 == 50 else Pose(100, 150, hip_l=30 * np.sin(i / 7), knee_r=60 + 0.01 * i)
-            gathered.add(FrameRecord(i, i / 25, pose, 0.1, "tracked" if pose else "no person", -1))
-        return gathered
-
-    walk = WalkingPass(3, frames - 3, -1, -1, 1.0, {"tracked": frames - 6}, 0, {})
-    plot_angles(tmp_path / "fresh.png", curves(), [walk], 25.0, "title")
-    plot_angles(tmp_path / "ahead.png", curves(), [walk], 25.0, "title", preload())
-    failed = Future()
-    failed.set_exception(ImportError("no matplotlib"))
-    plot_angles(tmp_path / "failed.png", curves(), [walk], 25.0, "title", failed)
-    picture = (tmp_path / "fresh.png").read_bytes()
-    assert len(picture) > 20_000
-    assert (tmp_path / "ahead.png").read_bytes() == picture and (tmp_path / "failed.png").read_bytes() == picture

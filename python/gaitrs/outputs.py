@@ -16,7 +16,7 @@ from pathlib import Path
 
 from gaitrs.mot import MotWriter
 from gaitrs.passes import PassFinder, WalkingPass
-from gaitrs.plots import AngleCurves, plot_angles, preload
+from gaitrs.plots import AngleCurves, plot_angles
 from gaitrs.posecsv import pose_csv_writer
 from gaitrs.results import FrameRecord
 
@@ -26,9 +26,8 @@ __all__ = ["RecordOutputs"]
 class RecordOutputs(contextlib.ExitStack):
     """Writes ``pose`` (``pose.csv``) and ``mot`` (``pose.mot``, its header naming ``name``)
     from the records given to :meth:`add`, in order, and at :meth:`finish` draws ``angles``
-    (``angles.png``) of a video at ``fps`` frames per second titled ``title``, on panels made
-    meanwhile in a thread if ``threaded`` (:func:`gaitrs.plots.preload`). A context manager:
-    leaving it on an error removes what it had written.
+    (``angles.png``) of a video at ``fps`` frames per second titled ``title``. A context
+    manager: leaving it on an error removes what it had written.
 
     Attributes:
         frames: the records taken.
@@ -38,9 +37,8 @@ class RecordOutputs(contextlib.ExitStack):
         passes: the walking passes, once :meth:`finish` has run.
     """
 
-    def __init__(self, files: dict[str, Path], name: str, fps: float, title: str, threaded: bool = True) -> None:
+    def __init__(self, files: dict[str, Path], name: str, fps: float, title: str) -> None:
         super().__init__()
-        self._panels = preload() if threaded else None
         self.files, self.fps, self.title = files, fps, title
         self.frames, self.first, self.last, self.posed = 0, None, None, False
         self.statuses: Counter[str] = Counter()
@@ -69,5 +67,5 @@ class RecordOutputs(contextlib.ExitStack):
     def finish(self) -> None:
         """After the last record: the passes, the plot, and ``pose.csv`` and ``pose.mot`` closed."""
         self.passes = self._finder.finish() if self._finder is not None else []
-        plot_angles(self.files["angles"], self._curves, self.passes, self.fps, self.title, self._panels)
+        plot_angles(self.files["angles"], self._curves, self.passes, self.fps, self.title)
         self.close()

@@ -70,6 +70,7 @@ from gaitrs.observe import DEFAULT_RESIZE, Observed, Observer, estimate_stature
 from gaitrs.overlay import OverlayWriter
 from gaitrs.outputs import RecordOutputs
 from gaitrs.passes import WalkingPass
+from gaitrs.plots import preload as preload_plotting
 from gaitrs.results import FrameRecord
 from gaitrs.tracking import Tracker
 
@@ -227,6 +228,7 @@ def _track(observer: Observer, stature: float | None, model: BodyModel | None, o
     camera = Camera(*observer.size)
     tracker = Tracker(model, camera, options.config, stature)
     gate = _Gate(observer, stature, options.config.pef if options.config is not None else None, options.threaded)
+    preload_plotting()
 
     def write(frame: tuple) -> None:
         image, record, pose, body = frame  # the tracker's model when the frame was tracked
@@ -311,8 +313,7 @@ def track_video(path: str | os.PathLike[str], out_dir: str | os.PathLike[str],
         overlay = OverlayWriter(stage, observer.size, source.fps)
         files = {"pose": stage / "pose.csv", "summary": stage / "summary.json", "overlay": overlay.path,
                  "angles": stage / "angles.png", "mot": stage / "pose.mot"}
-        title = f"{source.path.name}: joint angles"
-        with RecordOutputs(files, source.path.stem, source.fps, title, options.threaded) as outputs:
+        with RecordOutputs(files, source.path.stem, source.fps, f"{source.path.name}: joint angles") as outputs:
             try:
                 given = BodyModel(stature) if options.stature is not None else None
                 model = _track(observer, stature, given, overlay, outputs, options, times)

@@ -14,21 +14,18 @@ matplotlib is imported only when a plot is drawn.
 
 from __future__ import annotations
 
+import contextlib
+import importlib
 import os
+import sys
 import threading
 from collections.abc import Sequence
-from concurrent.futures import Future
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from gaitrs._atomic import atomic_path
 from gaitrs.passes import WalkingPass
 from gaitrs.results import FrameRecord
-
-if TYPE_CHECKING:
-    from matplotlib.axes import Axes
-    from matplotlib.figure import Figure
 
 __all__ = ["CHUNK", "DRAWN_WHOLE", "JOINTS", "LEFT_COLOUR", "MAX_RUNS", "RIGHT_COLOUR", "AngleCurves", "Curve",
            "plot_angles", "preload", "run_width"]
@@ -67,47 +64,24 @@ GRID_COLOUR = "#b0b0b0"
 _ARROWS = {1: "→", -1: "←", 0: "·"}
 
 
-def preload() -> Future:
+def preload() -> None:
     """Import what :func:`plot_angles` needs (matplotlib's figure and Agg canvas, PIL's PNG
-    writer) and make its figure's panels (:func:`_panels`) in a background thread: a third of a
-    second in a fresh process for the imports, and a third of the plot's time for the panels,
-    which :func:`gaitrs.track_video` spends while the tracker runs (in Rust, without the GIL),
-    not after the tracking. The future is for :func:`plot_angles`; should it have failed (an
-    import), :func:`plot_angles` makes the panels itself, and raises there."""
-    made: Future = Future()
-
-    def make() -> None:
-        try:
-            made.set_result(_panels())
-        except BaseException as error:  # raised again where the panels are made afresh
-            made.set_exception(error)
-
-    threading.Thread(target=make, name="gaitrs-preload", daemon=True).start()
-    return made
+    writer) in a background thread, unless done: a third of a second in a fresh process, which
+    :func:`gaitrs.track_video` spends while the tracker fits the body model (in Rust, without
+    the GIL), not after the tracking. :func:`plot_angles` imports them anyway: an import still
+    running makes it wait, one that failed is tried again there and raises there."""
+    if _PRELOADED.issubset(sys.modules):
+        return
+    threading.Thread(target=_import_plotting, name="gaitrs-preload", daemon=True).start()
 
 
-PRESET_TICKS = 12
-"""Tick marks :func:`_panels` makes ahead on each value axis and the time axis: their number
-depends on no data, the scale each gets does (matplotlib makes one a tick mark drawn, at most
-ten or so on these panels, and any missing when drawing)."""
+_PRELOADED = frozenset({"matplotlib.figure", "matplotlib.backends.backend_agg", "PIL.PngImagePlugin"})
 
 
-def _panels() -> tuple[Figure, Sequence[Axes]]:
-    """angles.png's figure and its panels, as far as no curve is needed: the axes, their labels
-    and grids, and their tick marks made (:data:`PRESET_TICKS`)."""
-    from matplotlib.figure import Figure
-
-    figure = Figure(figsize=(10, 11), dpi=100)
-    figure.subplots_adjust(left=0.08, right=0.98, bottom=0.05, top=0.93, hspace=0.12)
-    axes = figure.subplots(len(JOINTS), 1)
-    for ax, joint in zip(axes, JOINTS):
-        ax.set_ylabel(f"{joint} (°)")
-        ax.grid(alpha=0.3, axis="y")
-        ax.yaxis.get_major_ticks(PRESET_TICKS)
-    axes[-1].set_xlabel("time (s)")
-    axes[-1].grid(alpha=0.3, axis="x")
-    axes[-1].xaxis.get_major_ticks(PRESET_TICKS)
-    return figure, axes
+def _import_plotting() -> None:
+    with contextlib.suppress(Exception):
+        for module in sorted(_PRELOADED):
+            importlib.import_module(module)
 
 
 def run_width(count: int) -> int:
@@ -225,6 +199,7 @@ def _share_time(axes: Sequence) -> None:
     bottom = axes[-1]
     low, high = min(ax.get_xlim()[0] for ax in axes), max(ax.get_xlim()[1] for ax in axes)
     bottom.set_xlim(low, high)
+    bottom.grid(alpha=0.3, axis="x")
     times = [t for t in bottom.get_xticks() if low <= t <= high]
     for ax in axes[:-1]:
         ax.set_xlim(low, high)
@@ -232,22 +207,15 @@ def _share_time(axes: Sequence) -> None:
         ax.vlines(times, 0, 1, transform=ax.get_xaxis_transform(), colors=GRID_COLOUR, lw=0.8, alpha=0.3)
 
 
-def _made(panels: Future | None) -> tuple[Figure, Sequence[Axes]]:
-    """The panels ``panels`` holds, or made here if none (or if making them failed there)."""
-    if panels is not None:
-        try:
-            return panels.result()
-        except Exception:  # made again here, where the error is raised
-            pass
-    return _panels()
-
-
 def plot_angles(path: str | os.PathLike[str], curves: AngleCurves, passes: Sequence[WalkingPass], fps: float,
-                title: str, panels: Future | None = None) -> None:
-    """Draw ``curves`` (every record added) to the PNG ``path`` (whole or not at all), on the
-    panels :func:`preload` made if given (each future once)."""
+                title: str) -> None:
+    """Draw ``curves`` (every record added) to the PNG ``path`` (whole or not at all)."""
+    from matplotlib.figure import Figure
+
     curves.flush()
-    figure, axes = _made(panels)
+    figure = Figure(figsize=(10, 11), dpi=100)
+    figure.subplots_adjust(left=0.08, right=0.98, bottom=0.05, top=0.93, hspace=0.12)
+    axes = figure.subplots(len(JOINTS), 1)
     for ax, joint in zip(axes, JOINTS):
         for shade, alternate in (("0.93", passes[0::2]), ("0.86", passes[1::2])):  # one shape each, not one a pass
             ax.broken_barh([(walk.first / fps, (walk.last - walk.first) / fps) for walk in alternate], (0, 1),
@@ -259,6 +227,8 @@ def plot_angles(path: str | os.PathLike[str], curves: AngleCurves, passes: Seque
         if (limits := curves.limits(joint)) is not None:
             ax.set_ylim(*limits)
         ax.axhline(0, color="0.5", lw=0.6)
+        ax.set_ylabel(f"{joint} (°)")
+        ax.grid(alpha=0.3, axis="y")
     _share_time(axes)
     labelled = -np.inf
     for number, walk in enumerate(passes, start=1):
@@ -268,6 +238,7 @@ def plot_angles(path: str | os.PathLike[str], curves: AngleCurves, passes: Seque
         label = f"{number}: moving {_ARROWS[walk.motion]} facing {_ARROWS[walk.facing]}"
         axes[0].annotate(label, (labelled, 1.02), xycoords=("data", "axes fraction"), va="bottom", fontsize=7)
     axes[0].legend(loc="upper right", fontsize=8)
+    axes[-1].set_xlabel("time (s)")
     figure.suptitle(title)
     with atomic_path(path) as temporary:
         figure.savefig(temporary, format="png", pil_kwargs={"compress_level": 1})  # 20 ms less, 8 % larger

@@ -228,7 +228,8 @@ def _track(observer: Observer, stature: float | None, model: BodyModel | None, o
     camera = Camera(*observer.size)
     tracker = Tracker(model, camera, options.config, stature)
     gate = _Gate(observer, stature, options.config.pef if options.config is not None else None, options.threaded)
-    preload_plotting()
+    if options.threaded:
+        preload_plotting()
 
     def write(frame: tuple) -> None:
         image, record, pose, body = frame  # the tracker's model when the frame was tracked

@@ -134,8 +134,9 @@ def run_batch(input_dir: str | os.PathLike[str], output_dir: str | os.PathLike[s
     ``workers`` local processes (``None``: one per core) or on the Dask cluster whose scheduler
     is at ``scheduler``; write the index. ``threaded`` overrides ``options.threaded`` (``None``:
     each input's stages in threads on a cluster or with fewer workers than cores, in turn with
-    as many workers as cores, where the pool alone keeps the cores busy). Ctrl-C stops the workers' jobs (their files are not
-    kept), writes the index and raises :class:`KeyboardInterrupt`.
+    as many workers as cores, where the pool alone keeps the cores busy). Ctrl-C stops the
+    workers' jobs (their files are not kept), writes the index and raises
+    :class:`KeyboardInterrupt`.
 
     Raises :class:`gaitrs.InvalidInputError` when ``input_dir`` is no folder or holds no input,
     :class:`gaitrs.GaitrsError` when the cluster cannot be reached or Dask is not installed."""

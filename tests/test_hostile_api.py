@@ -230,6 +230,7 @@ TRACK_COUNTS = {"search_radius": (0, 50), "max_iterations": (0, 1000), "polish_r
                 "arm_passes": (0, 20), "particles": (0, 100_000), "particle_layers": (1, 50)}
 TRACK_REALS = {"gamma": (0.0, 10.0), "epsilon": (0.0, 10.0), "delta": (0.0, 1.0), "polish_step": (0.0, 45.0),
                "failure_score": (0.0, 1.0), "failure_ratio": (0.0, 100.0), "coverage_weight": (0.0, 10.0),
+               "change_window": (0.0, 100.0),
                "arm_rhythm": (0.0, 1.0), "particle_spread": (0.0, 90.0)}
 
 

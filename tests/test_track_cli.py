@@ -284,14 +284,16 @@ def ankle_at_limit(rows: dict[int, dict], frames: tuple[int, int]) -> float:
 
 def test_the_real_indoor_video_gives_two_passes_facing_left(tmp_path):
     """She walks right→left, stops, walks backward left→right, facing left all the while.
-    Measured at the default 640 px (README): the legs the wrong way round in 5 of the forward
-    pass's 62 window frames and 13 of the backward pass's 92 (before the silhouette's halo and
-    floor shadow were removed and whole poses compared by how much silhouette they explain, 12
-    and 22; main's tracker of commit eb30ba8, 5 and 14); facing left in 100 % of both passes'
-    frames (99 % and 100 % at eb30ba8; 71 % and 100 % before that: her entry, cut by the image's
-    side, was fitted facing right); an ankle at its limit in 20 % and 19 % of the passes' frames
-    (31 % and 35 % at eb30ba8: her shoes were trimmed from the silhouette as halo and the model's
-    feet were as broad as her build); hip 5th–95th percentiles within −27…+30°, knee −9…+69°
+    Measured at the default 640 px (README): the legs the wrong way round in 3 of the forward
+    pass's 62 window frames and 10 of the backward pass's 92 (before each tracked joint was kept
+    within its window of the last frame and the ankles polished only, 5 and 13; before the
+    silhouette's halo and floor shadow were removed and whole poses compared by how much
+    silhouette they explain, 12 and 22; main's tracker of commit eb30ba8, 5 and 14); facing left
+    in 100 % of both passes' frames (99 % and 100 % at eb30ba8; 71 % and 100 % before that: her
+    entry, cut by the image's side, was fitted facing right); an ankle at its limit in 9 % and
+    14 % of the passes' frames (20 % and 19 % before the window and the ankles' polish; 31 %
+    and 35 % at eb30ba8: her shoes were trimmed from the silhouette as halo and the model's feet
+    were as broad as her build); hip 5th–95th percentiles within −28…+30°, knee −10…+69°
     (normal walking: about −15…+35° and 0…70° from the pelvis, some 10° less for the hip from
     the vertical; before, knee to +88°)."""
     video = shared_data() / "video" / "sidewalk_indoor.mp4"
@@ -310,11 +312,11 @@ def test_the_real_indoor_video_gives_two_passes_facing_left(tmp_path):
     for walk_pass in passes:
         for side in ("l", "r"):
             hip, knee = walk_pass["angle_ranges"][f"hip_{side}"], walk_pass["angle_ranges"][f"knee_{side}"]
-            assert -30 <= hip[0] and hip[1] <= 33 and hip[1] - hip[0] >= 25, (walk_pass["frames"], side, hip)
-            assert -12 <= knee[0] and knee[1] <= 72 and knee[1] - knee[0] >= 40, (walk_pass["frames"], side, knee)
+            assert -30 <= hip[0] and hip[1] <= 32 and hip[1] - hip[0] >= 25, (walk_pass["frames"], side, hip)
+            assert -12 <= knee[0] and knee[1] <= 71 and knee[1] - knee[0] >= 40, (walk_pass["frames"], side, knee)
     with open(tmp_path / "out" / "pose.csv", newline="") as table:
         rows = {int(row["frame"]): row for row in csv.DictReader(table)}
     for walk_pass in passes:
-        assert ankle_at_limit(rows, walk_pass["frames"]) <= 0.25, walk_pass["frames"]
-    assert wrong_leg_ahead(rows, STRIDE_WINDOWS["forward"], +1) <= 7
-    assert wrong_leg_ahead(rows, STRIDE_WINDOWS["backward"], None) <= 16
+        assert ankle_at_limit(rows, walk_pass["frames"]) <= 0.2, walk_pass["frames"]
+    assert wrong_leg_ahead(rows, STRIDE_WINDOWS["forward"], +1) <= 5
+    assert wrong_leg_ahead(rows, STRIDE_WINDOWS["backward"], None) <= 13

@@ -226,6 +226,7 @@ class TrackConfig:
         arm_rhythm: float | None = None,
         cut_rhythm: bool | None = None,
         coverage_weight: float | None = None,
+        change_window: float | None = None,
         particles: int | None = None,
         particle_layers: int | None = None,
         particle_spread: float | None = None,
@@ -246,6 +247,7 @@ class TrackConfig:
     arm_rhythm: float
     cut_rhythm: bool
     coverage_weight: float
+    change_window: float
     particles: int
     particle_layers: int
     particle_spread: float

@@ -28,7 +28,7 @@ impl PyTrackConfig {
     #[new]
     #[pyo3(signature = (
         *, search_radius = None, gamma = None, epsilon = None, delta = None, max_iterations = None,
-        polish_step = None, polish_rounds = None, mirror_far_arm = None, passes = None, arm_passes = None, failure_score = None, failure_ratio = None, arm_rhythm = None, cut_rhythm = None, coverage_weight = None, particles = None, particle_layers = None,
+        polish_step = None, polish_rounds = None, mirror_far_arm = None, passes = None, arm_passes = None, failure_score = None, failure_ratio = None, arm_rhythm = None, cut_rhythm = None, coverage_weight = None, change_window = None, particles = None, particle_layers = None,
         particle_spread = None, pef = None
     ))]
     #[allow(clippy::too_many_arguments)]
@@ -48,6 +48,7 @@ impl PyTrackConfig {
         arm_rhythm: Option<Real>,
         cut_rhythm: Option<bool>,
         coverage_weight: Option<Real>,
+        change_window: Option<Real>,
         particles: Option<Int>,
         particle_layers: Option<Int>,
         particle_spread: Option<Real>,
@@ -70,6 +71,7 @@ impl PyTrackConfig {
             arm_rhythm: arm_rhythm.map_or(d.arm_rhythm, |r| r.0),
             cut_rhythm: cut_rhythm.unwrap_or(d.cut_rhythm),
             coverage_weight: coverage_weight.map_or(d.coverage_weight, |r| r.0),
+            change_window: change_window.map_or(d.change_window, |r| r.0),
             particles: count("particles", particles, d.particles)?,
             particle_layers: count("particle_layers", particle_layers, d.particle_layers)?,
             particle_spread: particle_spread.map_or(d.particle_spread, |r| r.0),
@@ -171,6 +173,13 @@ impl PyTrackConfig {
         self.inner.coverage_weight
     }
 
+    /// A tracked frame's joints stay within this many times their largest change in one frame
+    /// of walking at 25 frames/s of their last angles (0: anywhere in their motion range).
+    #[getter]
+    fn change_window(&self) -> f64 {
+        self.inner.change_window
+    }
+
     /// 0: refine by forces (Algorithm 1); N > 0: by a particle filter of N particles instead.
     #[getter]
     fn particles(&self) -> u32 {
@@ -213,6 +222,7 @@ impl PyTrackConfig {
         kwargs.set_item("arm_rhythm", c.arm_rhythm)?;
         kwargs.set_item("cut_rhythm", c.cut_rhythm)?;
         kwargs.set_item("coverage_weight", c.coverage_weight)?;
+        kwargs.set_item("change_window", c.change_window)?;
         kwargs.set_item("particles", c.particles)?;
         kwargs.set_item("particle_layers", c.particle_layers)?;
         kwargs.set_item("particle_spread", c.particle_spread)?;
@@ -225,7 +235,8 @@ impl PyTrackConfig {
         format!(
             "TrackConfig(search_radius={}, gamma={}, epsilon={}, delta={}, max_iterations={}, polish_step={}, \
              polish_rounds={}, mirror_far_arm={}, passes={}, arm_passes={}, failure_score={}, failure_ratio={}, \
-             arm_rhythm={}, cut_rhythm={}, coverage_weight={}, particles={}, particle_layers={}, particle_spread={})",
+             arm_rhythm={}, cut_rhythm={}, coverage_weight={}, change_window={}, particles={}, particle_layers={}, \
+             particle_spread={})",
             c.search_radius,
             c.gamma,
             c.epsilon,
@@ -241,6 +252,7 @@ impl PyTrackConfig {
             c.arm_rhythm,
             if c.cut_rhythm { "True" } else { "False" },
             c.coverage_weight,
+            c.change_window,
             c.particles,
             c.particle_layers,
             c.particle_spread

@@ -1,6 +1,6 @@
 //! The tracker's constants, in one place.
 
-use gaitrs_body::Shown;
+use gaitrs_body::{Joint, Shown};
 use gaitrs_pef::PefConfig;
 use thiserror::Error;
 
@@ -33,6 +33,21 @@ const PASSES_DEFAULT: u32 = 2;
 /// 3.49 / 5.29°), for 8 % more PEF evaluations per frame (442 against 410); 0.019 left the
 /// elbows 0.1° worse.
 const FAILURE_DEFAULT: f64 = 0.018;
+
+/// The most a joint's angle changes from one frame to the next in walking at 25 frames/s,
+/// degrees, either side: measured on the eight gait cycles `gaitrs.synth` renders
+/// (python/gaitrs/data/gait_cycles.json, each at its own cadence, 0.81–0.88 strides/s), the
+/// largest change over each cycle sampled at 25 frames/s: hip 8.1°, knee 17.5°, ankle 17.8°,
+/// shoulder 3.3°, elbow 4.2°. [`TrackConfig::change_window`] scales it.
+pub fn frame_change(joint: Joint) -> f64 {
+    match joint {
+        Joint::HipL | Joint::HipR => 8.1,
+        Joint::KneeL | Joint::KneeR => 17.5,
+        Joint::AnkleL | Joint::AnkleR => 17.8,
+        Joint::ShoulderL | Joint::ShoulderR => 3.3,
+        Joint::ElbowL | Joint::ElbowR => 4.2,
+    }
+}
 
 /// The constants of the hierarchical search (method.md §5; the paper's Sec. 5). The paper
 /// gives none of their values; ours are stated with each field.
@@ -119,6 +134,26 @@ pub struct TrackConfig {
     /// unchanged; on 72 walkers the same gains (near ankle 2.96 / 2.39°); on the real indoor
     /// video's stride windows (three sizes, see `coverage_weight`) 56 / 59 frames wrong.
     pub cut_rhythm: bool,
+    /// The window of a tracked frame's joint angles, as Eq. (8)'s is of its position: Eq. (9)'s
+    /// prediction and the refinement (Algorithm 1 and the polish) keep each joint within this
+    /// many times its [`frame_change`] of its angle in the last frame. An initialization or a
+    /// recovery searches the whole motion range. 0 turns it off. Where the silhouette does not
+    /// hold a limb, Algorithm 1 can turn it anywhere in one frame: on the real indoor video with
+    /// recovery off, a near knee went from −9° to 150° (the shank folded into the thigh's
+    /// silhouette) in one frame. Ours: 1. Measured off / on (the ankles by Algorithm 1 too,
+    /// before they were polished only, see `tracker::polished_only`), benchmarks/track_accuracy.py's
+    /// 24 walkers: near and far hip 0.73 / 0.70° and 0.95 / 0.82°, knee 1.40 / 1.27° and 1.65 /
+    /// 1.36°, ankle 2.27 / 2.12° and 2.40 / 2.21°, shoulder 2.16 / 1.81° and 3.81 / 3.67°,
+    /// elbow 3.51 / 2.76° and 5.20 / 4.78°, pelvis 0.46 / 0.46 px, PEF evaluations per frame
+    /// 438 / 429; on 72 walkers every figure lower too (near knee 1.36 / 1.20°, near elbow 3.33
+    /// / 2.81°); with the fitted model every figure lower but the near hip and ankle (0.77 /
+    /// 0.80°, 2.58 / 2.59°), on segmented silhouettes every figure lower or equal. On the real
+    /// indoor video (600, 640 and 680 px wide, see `coverage_weight`) the wrong foot ahead in
+    /// 59 / 52 of the 462 window frames, the knees' mean frame-to-frame second difference 14.7°
+    /// / 11.4°, recoveries 324 / 248, but an ankle at its range's end in 21 / 28 % of the
+    /// frames. 0.7 for every joint let the wrong foot ahead in 71; windows on the legs alone
+    /// cost the shoulders 0.3°.
+    pub change_window: f64,
     /// The refiner: 0 refines by forces, the hierarchical search with Algorithm 1 (the paper's
     /// method, ours); N > 0 by a particle filter of N particles over the whole pose instead
     /// ([`crate::particle`]), to compare the two. A tracker restored from its state starts
@@ -151,6 +186,7 @@ impl Default for TrackConfig {
             arm_rhythm: 1.0,
             cut_rhythm: true,
             coverage_weight: 0.5,
+            change_window: 1.0,
             particles: 0,
             particle_layers: 1,
             particle_spread: 4.0,
@@ -201,6 +237,7 @@ impl TrackConfig {
         check("failure_ratio", self.failure_ratio, 0.0, 100.0)?;
         check("arm_rhythm", self.arm_rhythm, 0.0, 1.0)?;
         check("coverage_weight", self.coverage_weight, 0.0, 10.0)?;
+        check("change_window", self.change_window, 0.0, 100.0)?;
         check("particle_spread", self.particle_spread, 0.0, 90.0)?;
         self.pef.validate().map_err(|_| ConfigError { name: "pef", value: f64::NAN, min: 0.0, max: 0.0 })
     }

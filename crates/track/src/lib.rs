@@ -17,6 +17,6 @@ pub mod refine;
 pub mod rhythm;
 mod tracker;
 
-pub use config::{ConfigError, TrackConfig};
+pub use config::{ConfigError, TrackConfig, frame_change};
 pub use rhythm::Rhythm;
 pub use tracker::{History, Status, Step, Tracker};

@@ -16,12 +16,13 @@ use crate::objective::Objective;
 use crate::position::vee;
 
 /// Polishes `joint` of `pose` from `score`, its objective's S there, over `rounds` rounds from
-/// a step of `step` degrees, `projection` holding `pose` as drawn. On return `pose` holds the
+/// a step of `step` degrees, within `(min, max)`, `projection` holding `pose` as drawn. On return `pose` holds the
 /// best angle found and `projection` is drawn at it, the objective's outlines loaded. Returns
 /// the best S.
 #[allow(clippy::too_many_arguments)]
 pub fn polish_joint(
     joint: Joint,
+    (min, max): (f64, f64),
     model: &BodyModel,
     pose: &mut Pose,
     score: f64,
@@ -30,7 +31,6 @@ pub fn polish_joint(
     projection: &mut Projection,
     evaluator: &mut Evaluator,
 ) -> f64 {
-    let (min, max) = joint.motion_range();
     let objective = Objective::new(joint, projection);
     let moved = joint.part().subtree();
     let score_at = |angle: f64, pose: &mut Pose, projection: &mut Projection, evaluator: &mut Evaluator| {

@@ -44,11 +44,14 @@ pub fn angle_step(
     segment_sign * (force.dot(&across) / length).to_degrees()
 }
 
-/// Refines `joint` of `pose` by Algorithm 1, `projection` holding `pose` as drawn. On return
+/// Refines `joint` of `pose` by Algorithm 1 within `(min, max)` (its motion range, or a
+/// tracked frame's window), `projection` holding `pose` as drawn. On return
 /// `pose` holds the best angle found and `projection` is drawn at it; the evaluator's outlines
 /// of the parts scored are loaded for it (other parts' outlines are stale).
+#[allow(clippy::too_many_arguments)]
 pub fn refine_joint(
     joint: Joint,
+    (min, max): (f64, f64),
     model: &BodyModel,
     pose: &mut Pose,
     config: &TrackConfig,
@@ -56,7 +59,6 @@ pub fn refine_joint(
     projection: &mut Projection,
     evaluator: &mut Evaluator,
 ) -> Refinement {
-    let (min, max) = joint.motion_range();
     let objective = Objective::new(joint, projection);
     let moved = joint.part().subtree();
     evaluator.load_parts(projection, objective.parts);

@@ -4,7 +4,7 @@
 use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Joint, LimbClass, Part, Pose, Projection, floor};
 use gaitrs_pef::{Evaluator, Observation, Score};
 
-use crate::config::{ConfigError, TrackConfig};
+use crate::config::{ConfigError, TrackConfig, frame_change};
 use crate::occlusion;
 use crate::particle::{ParticleFilter, Sampling};
 use crate::polish::{polish_arm, polish_joint};
@@ -333,7 +333,8 @@ impl Tracker {
             for joint in Joint::ALL {
                 let (min, max) = joint.motion_range();
                 let rate = history.pose.get(joint) - before.get(joint);
-                predicted.set(joint, (history.pose.get(joint) + rate).clamp(min, max));
+                let (low, high) = self.window(joint, Status::Tracked);
+                predicted.set(joint, (history.pose.get(joint) + rate).clamp(min, max).clamp(low, high));
             }
         }
         // Cut by the image's side, a limb out of view has nothing to correct Eq. (9) with.
@@ -351,6 +352,20 @@ impl Tracker {
             }
         }
         self.fit(predicted, centroid, observation, Status::Tracked)
+    }
+
+    /// The angles `joint` may take in a fit of `status`: in a tracked frame, its window
+    /// ([`TrackConfig::change_window`]) about its angle in the last frame; else its motion range.
+    fn window(&self, joint: Joint, status: Status) -> (f64, f64) {
+        let (min, max) = joint.motion_range();
+        let width = self.config.change_window * frame_change(joint);
+        match self.history {
+            Some(history) if status == Status::Tracked && width > 0.0 => {
+                let last = history.pose.get(joint);
+                ((last - width).clamp(min, max), (last + width).clamp(min, max))
+            }
+            _ => (min, max),
+        }
     }
 
     /// The parts the search fits: all but the far arm where it follows the rhythm
@@ -475,8 +490,14 @@ impl Tracker {
                     continue;
                 }
                 for &joint in chain {
+                    let range = self.window(joint, status);
+                    // Algorithm 1 with no iterations scores the start, for the polish.
+                    let polished = polished_only(joint) && config.polish_rounds > 0;
+                    let iterations = if polished { 0 } else { config.max_iterations };
+                    let config = &TrackConfig { max_iterations: iterations, ..*config };
                     let refined = refine_joint(
                         joint,
+                        range,
                         model,
                         &mut pose,
                         config,
@@ -487,6 +508,7 @@ impl Tracker {
                     if chain != far_arm.as_slice() {
                         polish_joint(
                             joint,
+                            range,
                             model,
                             &mut pose,
                             refined.score,
@@ -516,6 +538,23 @@ impl Tracker {
         self.history = Some(History { pose, before, centroid });
         Step { pose: Some(pose), score: Some(score), status }
     }
+}
+
+/// Whether `joint` is polished only ([`crate::polish`]), without Algorithm 1 before (where the
+/// config polishes at all, [`TrackConfig::polish_rounds`]): the ankles. The foot is short, and Eq. (12)'s step `F⊥ / L` over its short projected length
+/// overshoots: on real silhouettes, where the shoe is a ragged blob, Algorithm 1 turned the
+/// foot to either end of its range, and the polish after it could not bring it back. Measured
+/// with both (tracked frames' window on, [`TrackConfig::change_window`]) / polish only: on the
+/// real indoor video (600, 640 and 680 px wide) an ankle at its range's end in 28 / 17 % of the
+/// passes' frames (without the polish too, 50 %), the wrong foot ahead in 52 / 49 of the 462
+/// window frames, the knees' mean second difference 11.4° / 11.0°; on
+/// benchmarks/track_accuracy.py's 24 walkers near and far ankle 2.12 / 2.14° and 2.21 /
+/// 2.11°, knee 1.27 / 1.14° and 1.36 / 1.49°, hip 0.70 / 0.69° and 0.82 / 0.91°, far shoulder
+/// 3.67 / 3.88° (on 72 walkers 3.85 / 3.95°, every other figure lower or within 0.03°); with
+/// the fitted model and on segmented silhouettes lower on every figure (segmented: ankles
+/// 3.84 / 3.52° and 4.43 / 3.70°); PEF evaluations per frame 429 / 395.
+fn polished_only(joint: Joint) -> bool {
+    matches!(joint, Joint::AnkleL | Joint::AnkleR)
 }
 
 /// The weight of the silhouette's uncovered fraction for `observation`:
@@ -574,6 +613,32 @@ mod tests {
             matched_pixels: 0,
             area,
         }
+    }
+
+    #[test]
+    fn a_tracked_frame_searches_each_joint_within_its_window_of_the_last() {
+        let camera = Camera::new(200, 200).unwrap();
+        let model = BodyModel::new(150.0, 1.0).unwrap();
+        let tracker = |change_window| {
+            let config = TrackConfig { change_window, ..TrackConfig::default() };
+            let mut tracker = Tracker::new(model.clone(), &camera, config, vec![]).unwrap();
+            let mut pose = Pose::standing(100.0, 100.0);
+            (pose.angles[Joint::KneeR.index()], pose.angles[Joint::HipL.index()]) = (140.0, 10.0);
+            let history = History { pose, before: None, centroid: (100.0, 100.0) };
+            tracker.restore(Facing::Right, Some(history), Rhythm::default());
+            tracker
+        };
+        let windowed = tracker(1.0);
+        let hip = frame_change(Joint::HipL);
+        assert_eq!(windowed.window(Joint::HipL, Status::Tracked), (10.0 - hip, 10.0 + hip));
+        // Cut at the end of the motion range (the knee's is −10…150°).
+        assert_eq!(
+            windowed.window(Joint::KneeR, Status::Tracked),
+            (140.0 - frame_change(Joint::KneeR), 150.0)
+        );
+        // An initialization, a recovery and a tracker without the window search the whole range.
+        assert_eq!(windowed.window(Joint::HipL, Status::Initialized), Joint::HipL.motion_range());
+        assert_eq!(tracker(0.0).window(Joint::HipL, Status::Tracked), Joint::HipL.motion_range());
     }
 
     #[test]

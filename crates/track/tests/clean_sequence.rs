@@ -83,7 +83,16 @@ fn algorithm_1_brings_a_near_leg_joint_back() {
             pose.set(joint, truth.get(joint) + delta);
             let mut projection = Projection::render(&model, &pose, &camera, facing);
             let mut evaluator = Evaluator::new(config.pef).unwrap();
-            refine_joint(joint, &model, &mut pose, &config, &observation, &mut projection, &mut evaluator);
+            refine_joint(
+                joint,
+                joint.motion_range(),
+                &model,
+                &mut pose,
+                &config,
+                &observation,
+                &mut projection,
+                &mut evaluator,
+            );
             let error = pose.get(joint) - truth.get(joint);
             assert!(error.abs() < 1.0, "{} started {delta:+}° off ends {error:+.2}° off", joint.name());
         }

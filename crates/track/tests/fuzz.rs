@@ -85,13 +85,20 @@ fn track_config() -> impl Strategy<Value = TrackConfig> {
     (
         (0..=4u32, real(0.0, 10.0), real(0.0, 10.0), real(0.0, 1.0), 0..=12u32, real(0.0, 45.0), 0..=4u32),
         (any::<bool>(), 1..=3u32, 0..=3u32, real(0.0, 1.0), real(0.0, 100.0), real(0.0, 1.0), any::<bool>()),
-        (prop_oneof![3 => Just(0u32), 1 => 1..=24u32], 1..=3u32, real(0.0, 90.0), real(0.0, 10.0), pef),
+        (
+            prop_oneof![3 => Just(0u32), 1 => 1..=24u32],
+            1..=3u32,
+            real(0.0, 90.0),
+            real(0.0, 10.0),
+            pef,
+            real(0.0, 3.0),
+        ),
     )
         .prop_map(|(a, b, c)| {
             let (search_radius, gamma, epsilon, delta, max_iterations, polish_step, polish_rounds) = a;
             let (mirror_far_arm, passes, arm_passes, failure_score, failure_ratio, arm_rhythm, cut_rhythm) =
                 b;
-            let (particles, particle_layers, particle_spread, coverage_weight, pef) = c;
+            let (particles, particle_layers, particle_spread, coverage_weight, pef, change_window) = c;
             TrackConfig {
                 search_radius,
                 gamma,
@@ -108,6 +115,7 @@ fn track_config() -> impl Strategy<Value = TrackConfig> {
                 arm_rhythm,
                 cut_rhythm,
                 coverage_weight,
+                change_window,
                 particles,
                 particle_layers,
                 particle_spread,

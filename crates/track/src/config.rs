@@ -151,8 +151,13 @@ pub struct TrackConfig {
     /// indoor video (600, 640 and 680 px wide, see `coverage_weight`) the wrong foot ahead in
     /// 59 / 52 of the 462 window frames, the knees' mean frame-to-frame second difference 14.7°
     /// / 11.4°, recoveries 324 / 248, but an ankle at its range's end in 21 / 28 % of the
-    /// frames. 0.7 for every joint let the wrong foot ahead in 71; windows on the legs alone
-    /// cost the shoulders 0.3°.
+    /// frames. With the ankles polished only, off / 0.7 / 1 / 1.5 / 2: on the real video the
+    /// wrong foot ahead in 52 / 95 / 49 / 52 / 56 frames, the knees' second difference 14.5 /
+    /// 11.2 / 11.0 / 12.3 / 13.1°, an ankle at its range's end in 10 / 10 / 17 / 14 / 11 % (with
+    /// fewer recoveries, 288 / 262 / 214 / 244 / 258, the ankles' slips are reset less often);
+    /// on the 24 walkers near and far shoulder 2.79 / 2.00 / 2.08° (off / 1 / 1.5) and 4.21 /
+    /// 3.88 / 3.86°, elbow 3.91 / 2.86 / 3.23° and 5.50 / 4.75 / 5.03°, knee 1.36 / 1.14 / 1.15°
+    /// and 1.60 / 1.49 / 1.44°. Windows on the legs alone cost the shoulders 0.3°.
     pub change_window: f64,
     /// The refiner: 0 refines by forces, the hierarchical search with Algorithm 1 (the paper's
     /// method, ours); N > 0 by a particle filter of N particles over the whole pose instead

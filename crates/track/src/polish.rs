@@ -16,9 +16,9 @@ use crate::objective::Objective;
 use crate::position::vee;
 
 /// Polishes `joint` of `pose` from `score`, its objective's S there, over `rounds` rounds from
-/// a step of `step` degrees, within `(min, max)`, `projection` holding `pose` as drawn. On return `pose` holds the
-/// best angle found and `projection` is drawn at it, the objective's outlines loaded. Returns
-/// the best S.
+/// a step of `step` degrees, within `(min, max)`, `projection` holding `pose` as drawn. On
+/// return `pose` holds the best angle found and `projection` is drawn at it, the objective's
+/// outlines loaded. Returns the best S.
 #[allow(clippy::too_many_arguments)]
 pub fn polish_joint(
     joint: Joint,

@@ -541,9 +541,10 @@ impl Tracker {
 }
 
 /// Whether `joint` is polished only ([`crate::polish`]), without Algorithm 1 before (where the
-/// config polishes at all, [`TrackConfig::polish_rounds`]): the ankles. The foot is short, and Eq. (12)'s step `F⊥ / L` over its short projected length
-/// overshoots: on real silhouettes, where the shoe is a ragged blob, Algorithm 1 turned the
-/// foot to either end of its range, and the polish after it could not bring it back. Measured
+/// config polishes at all, [`TrackConfig::polish_rounds`]): the ankles. The foot is short, and
+/// Eq. (12)'s step `F⊥ / L` over its short projected length overshoots: on real silhouettes,
+/// where the shoe is a ragged blob, Algorithm 1 turned the foot to either end of its range,
+/// and the polish after it could not bring it back. Measured
 /// with both (tracked frames' window on, [`TrackConfig::change_window`]) / polish only: on the
 /// real indoor video (600, 640 and 680 px wide) an ankle at its range's end in 28 / 17 % of the
 /// passes' frames (without the polish too, 50 %), the wrong foot ahead in 52 / 49 of the 462

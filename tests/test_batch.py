@@ -18,6 +18,7 @@ from gaitrs import synth
 from gaitrs._pool import DIED, Job, Outcome, run_local
 from gaitrs.batch import INDEX_COLUMNS, find_inputs, run_batch
 from gaitrs.errors import GaitrsError
+from gaitrs.pipeline import TrackOptions
 
 SCENE = synth.Scene(192, 144, fps=25.0, seed=5)
 FRAMES = 24
@@ -116,17 +117,33 @@ def test_two_workers_write_the_same_poses_bit_for_bit(tree, one_worker):
     assert {k: r["status"] for k, r in index(tree.parent / "two").items()} == {k: r["status"] for k, r in index(out).items()}
 
 
-@pytest.mark.parametrize("workers, given, threaded", [(1, None, True), (2, None, False), (4, None, False),
-                                                      (2, True, True), (1, False, False)])
-def test_workers_as_many_as_the_cores_run_their_stages_in_turn(tree, tmp_path, monkeypatch, workers, given, threaded):
+@pytest.mark.parametrize("workers, given, threaded, tail", [(1, None, True, True), (2, None, False, True),
+                                                            (4, None, False, True), (2, True, True, False),
+                                                            (1, False, False, False), (2, False, False, False)])
+def test_workers_as_many_as_the_cores_run_their_stages_in_turn(tree, tmp_path, monkeypatch, workers, given, threaded,
+                                                               tail):
     """The pool alone keeps the cores busy once it has a worker per core: then each worker's
-    pipeline runs without threads (``--threaded`` / ``--no-threaded`` say otherwise)."""
+    pipeline runs without threads, but for the last inputs (``--threaded`` / ``--no-threaded``
+    say otherwise for all)."""
     ran = []
     monkeypatch.setattr("gaitrs._pool.cores", lambda: 2)
-    monkeypatch.setattr("gaitrs._pool.run_local", lambda jobs, count, report: ran.append((count, jobs)))
+    monkeypatch.setattr("gaitrs._pool.run_local",
+                        lambda jobs, count, report, tail_threaded: ran.append((count, jobs, tail_threaded)))
     run_batch(tree, tmp_path / "out", workers=workers, threaded=given)
-    ((count, jobs),) = ran
+    ((count, jobs, tail_threaded),) = ran
     assert count == workers and {job.options.threaded for job in jobs.values()} == {threaded}
+    assert tail_threaded == tail
+
+
+def test_the_last_jobs_run_threaded_when_the_tail_is(tmp_path):
+    """With ``tail_threaded`` a job started while fewer jobs wait than there are workers runs
+    threaded: the last two of five with two workers; none without it."""
+    jobs = {number: Job(tmp_path / f"in{number}", tmp_path / f"out{number}", TrackOptions(threaded=False))
+            for number in range(5)}
+    for tail, expected in ((True, [False, False, False, True, True]), (False, [False] * 5)):
+        seen = {}
+        run_local(jobs, 2, lambda number, outcome: seen.setdefault(number, outcome.message), threads_of, tail)
+        assert [seen[number] == "threaded" for number in range(5)] == expected, tail
 
 
 def test_a_second_run_skips_finished_outputs_and_redoes_half_finished_ones(tree, one_worker, tmp_path):
@@ -149,6 +166,11 @@ def test_a_second_run_skips_finished_outputs_and_redoes_half_finished_ones(tree,
     assert all(rows[name]["frames"] == str(FRAMES) and float(rows[name]["seconds"]) > 0 for name in TRACKED)
     assert kept == {name: (out / name / "summary.json").stat().st_mtime_ns for name in kept}
     assert poses(out) == poses(one_worker[0]) and not leftovers(out)
+
+
+def threads_of(job: Job) -> Outcome:
+    """A job that says whether it was to run threaded."""
+    return Outcome("done", 1, 0.0, "threaded" if job.options.threaded else "in turn")
 
 
 def crash_on_corrupt(job: Job) -> Outcome:

@@ -30,7 +30,7 @@ from collections import deque
 from collections.abc import Callable
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from gaitrs._quiet import silence_opencv
@@ -167,9 +167,10 @@ def _stop_workers(stop: object, workers: set) -> None:
 
 
 def _run_pool(jobs: dict[int, Job], todo: deque[int], workers: int, report: Report,
-              function: Callable[[Job], Outcome]) -> list[int]:
+              function: Callable[[Job], Outcome], tail_threaded: bool = False) -> list[int]:
     """Run the jobs numbered in ``todo`` (taking them off it) in a fresh pool of ``workers``
-    processes; the jobs in flight when the pool broke, if it did."""
+    processes, the last ``workers`` of them threaded if ``tail_threaded`` (:func:`run_local`);
+    the jobs in flight when the pool broke, if it did."""
     before = set(multiprocessing.active_children())
     context = multiprocessing.get_context("spawn")
     stop = context.Event()
@@ -179,7 +180,10 @@ def _run_pool(jobs: dict[int, Job], todo: deque[int], workers: int, report: Repo
             while todo or running:
                 while todo and len(running) < workers:
                     number = todo.popleft()
-                    running[_submit(pool, function, jobs[number])] = number
+                    job = jobs[number]
+                    if tail_threaded and len(todo) < workers:  # a worker will be idle before it ends
+                        job = replace(job, options=replace(job.options, threaded=True))
+                    running[_submit(pool, function, job)] = number
                 finished, _ = wait(running, return_when=FIRST_COMPLETED)
                 lost = []
                 for future in finished:
@@ -199,17 +203,21 @@ def _run_pool(jobs: dict[int, Job], todo: deque[int], workers: int, report: Repo
     return []
 
 
-def run_local(jobs: dict[int, Job], workers: int, report: Report, function: Callable[[Job], Outcome] = track_one) -> None:
+def run_local(jobs: dict[int, Job], workers: int, report: Report, function: Callable[[Job], Outcome] = track_one,
+              tail_threaded: bool = False) -> None:
     """Run ``function`` on every job in a pool of ``workers`` processes (see the module doc),
-    calling ``report`` as each ends."""
+    calling ``report`` as each ends. With ``tail_threaded``, a job started while fewer than
+    ``workers`` wait runs its stages in threads whatever its options say: some worker will run
+    out of jobs before it ends, and its core is then the job's (a long video last in a batch of
+    short ones ran 80 s in turn against 59 s threaded)."""
     todo, suspects = deque(jobs), deque()
     while todo or suspects:
         if suspects:
             number = suspects.popleft()
-            if _run_pool(jobs, deque([number]), 1, report, function):
+            if _run_pool(jobs, deque([number]), 1, report, function, tail_threaded):
                 report(number, Outcome("failed", message=DIED))
         else:
-            suspects.extend(_run_pool(jobs, todo, workers, report, function))
+            suspects.extend(_run_pool(jobs, todo, workers, report, function, tail_threaded))
 
 
 def connect(address: str):

@@ -14,7 +14,8 @@ tried again on every run. Delete an output folder to have it redone.
 
 *Where.* Locally, a pool of ``workers`` processes (:mod:`gaitrs._pool`), each tracking one input
 at a time (with as many workers as cores each runs its stages in turn, ``TrackOptions.threaded``
-false: the pool alone keeps the cores busy, and more threads would only contend for them); or,
+false: the pool alone keeps the cores busy, and more threads would only contend for them; but
+the last inputs, which some worker will outlast, in threads); or,
 given a scheduler's address, on an existing Dask cluster (``pip install 'gaitrs[cluster]'``),
 whose workers must have gaitrs installed and see the input and output folders at the same paths
 (a shared file system).
@@ -134,7 +135,8 @@ def run_batch(input_dir: str | os.PathLike[str], output_dir: str | os.PathLike[s
     ``workers`` local processes (``None``: one per core) or on the Dask cluster whose scheduler
     is at ``scheduler``; write the index. ``threaded`` overrides ``options.threaded`` (``None``:
     each input's stages in threads on a cluster or with fewer workers than cores, in turn with
-    as many workers as cores, where the pool alone keeps the cores busy). Ctrl-C stops the
+    as many workers as cores, where the pool alone keeps the cores busy, but for the last
+    ``workers`` inputs, :func:`gaitrs._pool.run_local`'s ``tail_threaded``). Ctrl-C stops the
     workers' jobs (their files are not kept), writes the index and raises
     :class:`KeyboardInterrupt`.
 
@@ -152,6 +154,7 @@ def run_batch(input_dir: str | os.PathLike[str], output_dir: str | os.PathLike[s
         raise InvalidInputError(f"{input_dir}: no video ({', '.join(VIDEO_SUFFIXES)}) or folder of frames in it")
     client = _pool.connect(scheduler) if scheduler is not None else None
     workers = workers or _pool.cores()
+    tail_threaded = threaded is None and client is None
     if threaded is None:
         threaded = client is not None or workers < _pool.cores()
     options = replace(options, threaded=threaded)
@@ -179,7 +182,7 @@ def run_batch(input_dir: str | os.PathLike[str], output_dir: str | os.PathLike[s
             if client is not None:
                 _pool.run_on_cluster(jobs, client, report)
             else:
-                _pool.run_local(jobs, workers, report)
+                _pool.run_local(jobs, workers, report, tail_threaded=tail_threaded)
     finally:
         rows = [(relative, relative, outcomes.get(number, Outcome("not run"))) for number, relative in enumerate(inputs)]
         _write_index(out / INDEX_NAME, rows)
@@ -200,7 +203,8 @@ def add_parser(commands: argparse._SubParsersAction) -> argparse.ArgumentParser:
                        help=f"as for gaitrs track (default {DEFAULT_RESIZE})")
     batch.add_argument("--threaded", action=argparse.BooleanOptionalAction, default=None,
                        help="run each input's decoding, tracking and writing side by side in threads (default: on a "
-                            "cluster and with fewer workers than cores; as many workers as cores keep them busy alone)")
+                            "cluster, with fewer workers than cores, and for the last inputs, which a worker outlasts; "
+                            "as many workers as cores keep them busy alone)")
     batch.add_argument("--quiet", action="store_true", help="no progress bar")
     return batch
 

@@ -1,5 +1,6 @@
 """The ``gaitrs`` command, run as a user runs it."""
 
+import os
 import subprocess
 import sys
 
@@ -44,3 +45,23 @@ def test_bad_input_gets_one_line_and_a_nonzero_exit(tmp_path):
         assert len(result.stderr.strip().splitlines()) == 1, result.stderr
         assert "Traceback" not in result.stderr
     assert not (tmp_path / "a" / "truth.csv").exists()
+
+
+def test_a_reader_gone_from_the_report_is_no_error(tmp_path):
+    """``gaitrs track … | head -1``: the files are written whatever became of the lines saying
+    so, the exit status is the job's, and nothing but the job's warnings reaches stderr (no
+    "Broken pipe" error, no "Exception ignored" at exit), buffered or not."""
+    assert run("synth", "-o", "seq", "--stature", "110", "--size", "320x240", "--frames", "30",
+               cwd=tmp_path).returncode == 0
+    for buffering in ("1", ""):
+        read, write = os.pipe()
+        os.close(read)  # the reader has gone before the first line
+        out = tmp_path / f"out{buffering or 0}"
+        env = {key: value for key, value in os.environ.items() if key != "PYTHONUNBUFFERED"}
+        if buffering:
+            env["PYTHONUNBUFFERED"] = buffering
+        result = subprocess.run([sys.executable, "-m", "gaitrs", "track", "seq/walk.mp4", "-o", out, "--quiet"],
+                                cwd=tmp_path, stdout=write, stderr=subprocess.PIPE, text=True, timeout=300, env=env)
+        os.close(write)
+        assert result.returncode == 0 and result.stderr == "", (buffering, result.stderr)
+        assert len(read_pose_csv(out / "pose.csv")) == 30

@@ -45,6 +45,7 @@ from tqdm import tqdm
 from gaitrs import _pool
 from gaitrs._atomic import atomic_path
 from gaitrs._pool import Job, Outcome
+from gaitrs._say import say
 from gaitrs.errors import GaitrsError, InvalidInputError
 from gaitrs.frames import IMAGE_SUFFIXES
 from gaitrs.observe import DEFAULT_RESIZE
@@ -217,7 +218,7 @@ def run(arguments: argparse.Namespace) -> list[str]:
     result = run_batch(arguments.input, arguments.output, TrackOptions(resize=arguments.resize), arguments.workers,
                        arguments.scheduler, progress=not arguments.quiet, threaded=arguments.threaded)
     done, skipped, failed = (result.count(status) for status in ("done", "skipped", "failed"))
-    print(f"{len(result.outcomes)} inputs in {arguments.input}: {done} tracked, {skipped} done before, "
+    say(f"{len(result.outcomes)} inputs in {arguments.input}: {done} tracked, {skipped} done before, "
           f"{failed} failed; index {result.index}")
     warned = sum(1 for _, outcome in result.outcomes if outcome.status != "failed" and outcome.message)
     return [f"{count} {what}; see {result.index}" for count, what in

@@ -16,7 +16,8 @@ model to give static features): every file was written and one line per warning 
 2 an error (no such input, not a video, no frames, a person too small to fit, no labels file or
 a sequence without a label, a bad argument, an output folder that cannot be written, no room on
 the disk, a bug): one line on stderr and nothing written; 130 interrupted (Ctrl-C): nothing
-written. No file is ever left half-written. FFmpeg's and OpenCV's own messages about a damaged
+written. No file is ever left half-written. The report on stdout is said only while someone
+reads it (:mod:`gaitrs._say`): ``gaitrs track … | head -1`` still exits with the job's status. FFmpeg's and OpenCV's own messages about a damaged
 file or a failed write are silenced, as the line gaitrs prints says what happened; set
 ``OPENCV_FFMPEG_LOGLEVEL`` (e.g. to 16) or ``OPENCV_LOG_LEVEL`` (e.g. to ``WARNING``) to see
 them, and ``GAITRS_TRACEBACK=1`` for the traceback of a bug.
@@ -32,6 +33,7 @@ from pathlib import Path
 
 from gaitrs import __version__, batch, gait_cycles, synth
 from gaitrs._quiet import silence_opencv
+from gaitrs._say import say
 from gaitrs.accuracy import joint_errors
 from gaitrs.errors import GaitrsError
 from gaitrs.frames import KINDS
@@ -117,26 +119,26 @@ def _run_synth(arguments: argparse.Namespace) -> list[str]:
 
 
 def _report_sequence(files: synth.SequenceFiles) -> None:
-    print(f"wrote {files.frames} frames of a synthetic walker to {files.video.parent}/")
-    print(f"  video         {files.video}")
-    print(f"  ground truth  {files.truth}")
-    print(f"  description   {files.description}")
+    say(f"wrote {files.frames} frames of a synthetic walker to {files.video.parent}/")
+    say(f"  video         {files.video}")
+    say(f"  ground truth  {files.truth}")
+    say(f"  description   {files.description}")
     if files.masks is not None:
-        print(f"  silhouettes   {files.masks}/")
+        say(f"  silhouettes   {files.masks}/")
 
 
 def _report_tracking(result: TrackResult) -> None:
     summary = result.summary
     width, height = summary["size"]
-    print(f"tracked {summary['frames']} frames of {summary['input']} ({width}×{height}, {summary['fps']:g} frames/s) "
+    say(f"tracked {summary['frames']} frames of {summary['input']} ({width}×{height}, {summary['fps']:g} frames/s) "
           f"into {result.out_dir}/")
     for number, walk in enumerate(result.passes, start=1):
         posed = sum(count for status, count in walk.statuses.items() if status not in EMPTY_STATUSES)
-        print(f"  pass {number}: frames {walk.first}–{walk.last}, {_MOTIONS[walk.motion]}, {_FACINGS[walk.facing]}, "
+        say(f"  pass {number}: frames {walk.first}–{walk.last}, {_MOTIONS[walk.motion]}, {_FACINGS[walk.facing]}, "
               f"{posed} frames with a pose")
     for role, label in [("pose", "angles table"), ("angles", "angle curves"), ("overlay", "overlay video"),
                         ("mot", "OpenSim motion"), ("summary", "summary")]:
-        print(f"  {label:<15} {result.files[role]}")
+        say(f"  {label:<15} {result.files[role]}")
 
 
 def _options(arguments: argparse.Namespace) -> TrackOptions:
@@ -157,8 +159,8 @@ def _run_demo(arguments: argparse.Namespace) -> list[str]:
     result = track_video(files.video, arguments.output, TrackOptions(progress=not arguments.quiet))
     _report_tracking(result)
     errors = joint_errors(read_pose_csv(result.files["pose"]), read_pose_csv(files.truth), walker.direction)
-    print(f"against {files.truth}:")
-    print(errors.table())
+    say(f"against {files.truth}:")
+    say(errors.table())
     return result.warnings
 
 

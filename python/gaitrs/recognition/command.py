@@ -20,6 +20,7 @@ import dataclasses
 import json
 from pathlib import Path
 
+from gaitrs._say import say
 from gaitrs._staging import staged_folder
 from gaitrs.errors import InvalidInputError
 from gaitrs.posecsv import read_pose_csv
@@ -110,8 +111,8 @@ def execute(arguments: argparse.Namespace) -> list[str]:
     for name in ("dynamic", "static", "fused"):
         if name in report:
             figures = report[name]
-            print(f"{name:8} rank-1 {figures['rank1']:6.1%}  EER {figures['eer']:6.1%}  ({figures['probes']} probes)")
-    print(f"wrote {arguments.output / REPORT_FILE}, {CMC_FILE}, {ROC_FILE}")
+            say(f"{name:8} rank-1 {figures['rank1']:6.1%}  EER {figures['eer']:6.1%}  ({figures['probes']} probes)")
+    say(f"wrote {arguments.output / REPORT_FILE}, {CMC_FILE}, {ROC_FILE}")
     warnings = [f"{entry['sequence']}: {entry['reason']}; left out" for entry in report["excluded"]]
     if not report["static_known"]:
         warnings.append("not every sequence's summary.json gives its body model: dynamic features only")

@@ -7,13 +7,13 @@ import threading
 import numpy as np
 import pytest
 
-from gaitrs import InvalidInputError, Pose, synth
+from gaitrs import InvalidInputError, Pose, TrackConfig, synth
 from gaitrs._staging import staged_folder
 from gaitrs._threads import Sink, prefetch
 from gaitrs.mot import write_mot
 from gaitrs.outputs import RecordOutputs
 from gaitrs.passes import find_passes
-from gaitrs.pipeline import TrackOptions, track_video
+from gaitrs.pipeline import TrackOptions, config_for, track_video
 from gaitrs.posecsv import write_pose_csv
 from gaitrs.results import FrameRecord
 
@@ -173,3 +173,17 @@ def test_outputs_left_on_an_error_leave_no_file(tmp_path):
             outputs.add(record, STATURE)
         raise OSError("disk full")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_below_25_frames_a_second_the_tracked_frames_window_widens(tmp_path):
+    """A joint turns further between frames of a slower video: ``gaitrs track``'s default
+    window is measured at 25 frames/s and widened by 25 / fps below it, left as it is above."""
+    assert all(config_for(fps) == TrackConfig() for fps in (25.0, 30.0, 120.0, 0.0, float("nan")))
+    assert config_for(12.5).change_window == pytest.approx(2 * TrackConfig().change_window)
+    video = tmp_path / "walk.avi"
+    synth.write_sequence(tmp_path, synth.Walker(stature=120), synth.Scene(width=320, height=240, fps=12.5, seed=4), 30,
+                         video_name=video.name)
+    runs = {name: track_video(video, tmp_path / name, TrackOptions(config=config)).files["pose"].read_bytes()
+            for name, config in [("default", None), ("widened", TrackConfig(change_window=2.0)),
+                                 ("as_at_25", TrackConfig())]}
+    assert runs["default"] == runs["widened"] != runs["as_at_25"]

@@ -74,10 +74,28 @@ from gaitrs.plots import preload as preload_plotting
 from gaitrs.results import FrameRecord
 from gaitrs.tracking import Tracker
 
-__all__ = ["MIN_STATURE", "NO_VIEW", "STAGES", "TrackOptions", "TrackResult", "track_video"]
+__all__ = ["MIN_STATURE", "NO_VIEW", "STAGES", "WINDOW_FPS", "TrackOptions", "TrackResult", "config_for", "track_video"]
 
 STAGES = ("decode", "background", "segmentation", "tracking", "writing")
 """The stages ``summary.json`` times, in seconds."""
+
+WINDOW_FPS = 25.0
+"""The frame rate ``TrackConfig.change_window``'s unit is measured at (``frame_change``, the most a
+joint turns in a frame at 25 frames/s)."""
+
+
+def config_for(fps: float) -> TrackConfig:
+    """Our tracker's constants for a video at ``fps``: below :data:`WINDOW_FPS` a joint turns
+    further between frames, and the tracked frames' window is widened by ``WINDOW_FPS / fps``
+    (above it the window is left as measured, looser than needed). Measured with
+    benchmarks/track_accuracy.py's 24 walkers rendered at 12.5 frames/s: near and far hip 1.86 /
+    2.25° with the window as at 25 frames/s, 0.97 / 1.19° widened (0.96 / 1.31° without a
+    window), knee 3.04 / 3.66°, 1.96 / 2.31° (1.93 / 2.45°)."""
+    default = TrackConfig()
+    if not (math.isfinite(fps) and 0 < fps < WINDOW_FPS):
+        return default
+    return TrackConfig(change_window=default.change_window * WINDOW_FPS / fps)
+
 
 MIN_STATURE = 40.0
 """The shortest person, in processing pixels, the tracker is asked to fit: below it a limb is
@@ -105,7 +123,9 @@ class TrackOptions:
             (and the entry's backward tracking beside the forward one); ``False`` runs them in
             turn in the caller's thread, for a process sharing the cores with others (``gaitrs
             batch``'s workers). The outputs are the same.
-        config: the tracker's constants (:class:`gaitrs.TrackConfig`), ``None`` for ours.
+        config: the tracker's constants (:class:`gaitrs.TrackConfig`), ``None`` for ours, with the
+            tracked frames' window widened for a video under :data:`WINDOW_FPS` frames/s
+            (:func:`config_for`).
     """
 
     start: int = 0
@@ -226,8 +246,9 @@ def _track(observer: Observer, stature: float | None, model: BodyModel | None, o
     failing it to theirs), drawing each into ``overlay`` and giving its record to ``outputs``
     in a thread behind; the model used."""
     camera = Camera(*observer.size)
-    tracker = Tracker(model, camera, options.config, stature)
-    gate = _Gate(observer, stature, options.config.pef if options.config is not None else None, options.threaded)
+    config = options.config if options.config is not None else config_for(observer.source.fps)
+    tracker = Tracker(model, camera, config, stature)
+    gate = _Gate(observer, stature, config.pef, options.threaded)
     if options.threaded:
         preload_plotting()
 

@@ -208,8 +208,8 @@ def run_local(jobs: dict[int, Job], workers: int, report: Report, function: Call
     """Run ``function`` on every job in a pool of ``workers`` processes (see the module doc),
     calling ``report`` as each ends. With ``tail_threaded``, a job started while fewer than
     ``workers`` wait runs its stages in threads whatever its options say: some worker will run
-    out of jobs before it ends, and its core is then the job's (a long video last in a batch of
-    short ones ran 80 s in turn against 59 s threaded)."""
+    out of jobs before it ends, and its core is then the job's (a 1,500-frame video beside a
+    150-frame one: 5.7–5.8 s so, 7.3–7.5 s with both in turn)."""
     todo, suspects = deque(jobs), deque()
     while todo or suspects:
         if suspects:

@@ -219,7 +219,7 @@ def run(arguments: argparse.Namespace) -> list[str]:
                        arguments.scheduler, progress=not arguments.quiet, threaded=arguments.threaded)
     done, skipped, failed = (result.count(status) for status in ("done", "skipped", "failed"))
     say(f"{len(result.outcomes)} inputs in {arguments.input}: {done} tracked, {skipped} done before, "
-          f"{failed} failed; index {result.index}")
+        f"{failed} failed; index {result.index}")
     warned = sum(1 for _, outcome in result.outcomes if outcome.status != "failed" and outcome.message)
     return [f"{count} {what}; see {result.index}" for count, what in
             [(failed, "failed"), (warned, "tracked with a warning")] if count]

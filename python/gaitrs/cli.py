@@ -17,10 +17,11 @@ model to give static features): every file was written and one line per warning 
 a sequence without a label, a bad argument, an output folder that cannot be written, no room on
 the disk, a bug): one line on stderr and nothing written; 130 interrupted (Ctrl-C): nothing
 written. No file is ever left half-written. The report on stdout is said only while someone
-reads it (:mod:`gaitrs._say`): ``gaitrs track … | head -1`` still exits with the job's status. FFmpeg's and OpenCV's own messages about a damaged
-file or a failed write are silenced, as the line gaitrs prints says what happened; set
-``OPENCV_FFMPEG_LOGLEVEL`` (e.g. to 16) or ``OPENCV_LOG_LEVEL`` (e.g. to ``WARNING``) to see
-them, and ``GAITRS_TRACEBACK=1`` for the traceback of a bug.
+reads it (:mod:`gaitrs._say`): ``gaitrs track … | head -1`` still exits with the job's status.
+FFmpeg's and OpenCV's own messages about a damaged file or a failed write are silenced, as the
+line gaitrs prints says what happened; set ``OPENCV_FFMPEG_LOGLEVEL`` (e.g. to 16) or
+``OPENCV_LOG_LEVEL`` (e.g. to ``WARNING``) to see them, and ``GAITRS_TRACEBACK=1`` for the
+traceback of a bug.
 """
 
 from __future__ import annotations
@@ -131,11 +132,11 @@ def _report_tracking(result: TrackResult) -> None:
     summary = result.summary
     width, height = summary["size"]
     say(f"tracked {summary['frames']} frames of {summary['input']} ({width}×{height}, {summary['fps']:g} frames/s) "
-          f"into {result.out_dir}/")
+        f"into {result.out_dir}/")
     for number, walk in enumerate(result.passes, start=1):
         posed = sum(count for status, count in walk.statuses.items() if status not in EMPTY_STATUSES)
         say(f"  pass {number}: frames {walk.first}–{walk.last}, {_MOTIONS[walk.motion]}, {_FACINGS[walk.facing]}, "
-              f"{posed} frames with a pose")
+            f"{posed} frames with a pose")
     for role, label in [("pose", "angles table"), ("angles", "angle curves"), ("overlay", "overlay video"),
                         ("mot", "OpenSim motion"), ("summary", "summary")]:
         say(f"  {label:<15} {result.files[role]}")

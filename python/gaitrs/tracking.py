@@ -222,13 +222,16 @@ class Tracker:
         """The entry (:meth:`_entry`) and the frames read ahead from ``start`` on tracked
         forward (those after the entry's last), the entry in a thread of its own meanwhile if
         ``threaded``: each tracker runs in Rust with the GIL released, the two on two cores."""
+        def ahead() -> list[TrackedFrame]:
+            return [self._tracked(index, frame) for index, frame in enumerate(frames[start:], start)][1:]
+
+        model = self._native.model  # read here: the forward tracker is busy once ahead() runs
         if not threaded:
-            ahead = [self._tracked(index, frame) for index, frame in enumerate(frames[start:], start)]
-            return self._entry(frames, start, self._native.model), ahead[1:]
+            return self._entry(frames, start, model), ahead()
         with concurrent.futures.ThreadPoolExecutor(1, thread_name_prefix="gaitrs-entry") as pool:
-            entry = pool.submit(self._entry, frames, start, self._native.model)  # read here: the forward tracker is busy
-            ahead = [self._tracked(index, frame) for index, frame in enumerate(frames[start:], start)]
-            return entry.result(), ahead[1:]
+            entry = pool.submit(self._entry, frames, start, model)
+            forward = ahead()
+            return entry.result(), forward
 
     def _entry(self, frames: list[FrameInput], start: int, model: BodyModel | None) -> list[TrackedFrame]:
         """``frames[: start + 1]`` tracked backward by a tracker of their own with ``model``

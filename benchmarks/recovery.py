@@ -5,7 +5,9 @@ Each walk of :mod:`gaitrs.disturbances` (a pillar the walker passes behind, a pa
 front of her, black frames, the walker leaving the view and coming back, a second person
 crossing behind her, the light dropping to 60 %) is rendered (480×240, 25 frames/s, a walker
 120 px tall, 130 frames), written as mp4 and tracked by :func:`gaitrs.track_video` as ``gaitrs
-track`` does: background, segmentation, the body model fitted, tracking. For each it prints the
+track`` does: background, segmentation, the body model fitted, tracking; the poses as fitted
+(``--smooth 0``: the low-pass spreads a hidden frame's error over its neighbours, and what is
+measured is the tracker's finding her again). For each it prints the
 disturbed frames; how many frames after them the tracker takes to find the walker again
 (:data:`gaitrs.disturbances.BACK_PELVIS`) and to have her legs right again
 (:data:`gaitrs.disturbances.BACK_LEGS`); the mean absolute error of the ten joints and of the
@@ -45,7 +47,7 @@ def walk(kind: str, seed: int) -> disturbances.Disturbance:
 def run(disturbance: disturbances.Disturbance, folder: Path) -> disturbances.Recovery:
     """Render, track and assess one walk in ``folder``."""
     shots = disturbances.write(folder, disturbance)
-    track_video(folder / "walk.mp4", folder / "out", TrackOptions())
+    track_video(folder / "walk.mp4", folder / "out", TrackOptions(smooth=0))
     return disturbances.assess(disturbance, shots, read_pose_csv(folder / "out" / "pose.csv"))
 
 

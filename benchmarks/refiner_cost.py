@@ -35,7 +35,7 @@ def measure(config: gaitrs.TrackConfig, rendered: list) -> dict:
     near = {joint: [] for joint in JOINTS}
     far = {joint: [] for joint in JOINTS}
     seconds, count, evaluations, scores = 0.0, 0, 0, []
-    options = argparse.Namespace(segment=False, fit_model=False)
+    options = argparse.Namespace(segment=False, fit_model=False, smooth=0.0)
     for walker, scene, shots, observations in rendered:
         result = track(walker, scene, shots, observations, config, options)
         other = "l" if result["near"] == "r" else "r"

@@ -9,11 +9,13 @@ near and far side apart, the pelvis error, the fraction of frames tracked (of th
 the walker is in view), how often the facing found is the true one, frames per second and PEF
 evaluations per frame.
 
-    python benchmarks/track_accuracy.py [--sequences 24] [--frames 60] [--segment] [--fit-model] [--set NAME=VALUE …]
+    python benchmarks/track_accuracy.py [--sequences 24] [--frames 60] [--segment] [--fit-model] [--smooth HZ] [--set NAME=VALUE …]
 
 ``--segment`` observes as ``gaitrs track`` does instead of through the true silhouettes;
 ``--fit-model`` lets the tracker fit stature and build to the first frames (as ``gaitrs track``
-does) instead of giving it the walker's true model. ``--set`` overrides a gaitrs.TrackConfig field (``--set mirror_far_arm=false``,
+does) instead of giving it the walker's true model. ``--smooth HZ`` measures the poses as ``gaitrs track`` writes them, low-pass filtered at HZ
+(gaitrs.smoothing; the walker seen partly, ``partial`` in the rendering, in runs of their own);
+``--set`` overrides a gaitrs.TrackConfig field (``--set mirror_far_arm=false``,
 ``--set polish_rounds=0``) to measure what it does.
 """
 
@@ -27,7 +29,9 @@ import numpy as np
 import gaitrs
 from gaitrs import synth
 from gaitrs.edges import edge_map
+from gaitrs.results import FrameRecord
 from gaitrs.silhouette import Segmenter
+from gaitrs.smoothing import Smoother
 
 JOINTS = ("hip", "knee", "ankle", "shoulder", "elbow")
 
@@ -82,14 +86,15 @@ def track(walker: synth.Walker, scene: synth.Scene, shots: list[synth.SyntheticF
         results.append(result)
         facings.append(result.direction)
     elapsed = time.perf_counter() - start
+    poses = smoothed(shots, results, scene.fps, options.smooth)
     errors: dict[str, list[float]] = {name: [] for name in gaitrs.JOINT_NAMES}
     pelvis = []
-    for shot, result in zip(shots, results):
-        if result.pose is None:
+    for shot, pose in zip(shots, poses):
+        if pose is None:
             continue
-        pelvis.append(np.hypot(result.pose.x - shot.pose.x, result.pose.y - shot.pose.y))
+        pelvis.append(np.hypot(pose.x - shot.pose.x, pose.y - shot.pose.y))
         for name in gaitrs.JOINT_NAMES:
-            errors[name].append(abs(getattr(result.pose, name) - getattr(shot.pose, name)))
+            errors[name].append(abs(getattr(pose, name) - getattr(shot.pose, name)))
     scores = [(r.score, gaitrs.evaluate(mask, edges, shot.pose, tracker.model, scene.camera(), walker.direction).score)
               for (mask, edges), shot, r in zip(observations, shots, results) if r.score is not None]
     present = [r for shot, r in zip(shots, results) if shot.status != "outside"]
@@ -101,12 +106,24 @@ def track(walker: synth.Walker, scene: synth.Scene, shots: list[synth.SyntheticF
             "facing": np.mean([f == walker.direction for f, r in zip(facings, results) if r.pose is not None])}
 
 
+def smoothed(shots: list[synth.SyntheticFrame], results: list, fps: float, cutoff: float) -> list:
+    """Each frame's pose as ``gaitrs track`` writes it: low-pass filtered at ``cutoff`` Hz (0: as
+    tracked)."""
+    smoother = Smoother(fps, cutoff)
+    records = [FrameRecord(r.index, shot.time_s, r.pose, r.score, r.status, r.direction, shot.status == "partial")
+               for shot, r in zip(shots, results)]
+    out = [ready for record in records for ready in smoother.add(record)] + smoother.finish()
+    return [record.pose for record in out]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sequences", type=int, default=24)
     parser.add_argument("--frames", type=int, default=60)
     parser.add_argument("--segment", action="store_true", help="observe by the pipeline's segmentation")
     parser.add_argument("--fit-model", action="store_true", help="fit stature and build instead of giving them")
+    parser.add_argument("--smooth", type=float, default=0.0, metavar="HZ",
+                        help="low-pass the poses at HZ as gaitrs track writes them (default 0: as tracked)")
     parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE")
     arguments = parser.parse_args()
     config = config_from(arguments.set)

@@ -16,6 +16,7 @@ from gaitrs.passes import find_passes
 from gaitrs.pipeline import TrackOptions, config_for, track_video
 from gaitrs.posecsv import write_pose_csv
 from gaitrs.results import FrameRecord
+from gaitrs.smoothing import CUTOFF_HZ, Smoother
 
 FPS, STATURE = 25.0, 100.0
 
@@ -150,13 +151,18 @@ def test_the_mot_file_leaves_out_frames_without_a_pose(tmp_path):
     assert lines[2] == "nRows=2" and [line.split("\t")[0] for line in lines[7:]] == ["0.000000", "0.080000"]
 
 
-def test_outputs_written_as_records_come_equal_those_written_at_once(tmp_path):
-    walk = records([300 - 3 * i for i in range(40)] + [None] * 10 + [100 + 3 * i for i in range(30)])
+@pytest.mark.parametrize("cutoff", [0.0, CUTOFF_HZ])
+def test_outputs_written_as_records_come_equal_those_written_at_once(tmp_path, cutoff):
+    """As fitted (``cutoff`` 0) or low-pass filtered, as the records come and at once."""
+    given = records([300 - 3 * i for i in range(40)] + [None] * 10 + [100 + 3 * i for i in range(30)])
     files = {role: tmp_path / name for role, name in (("pose", "pose.csv"), ("mot", "pose.mot"), ("angles", "angles.png"))}
-    with RecordOutputs(files, "walk", FPS, "walk") as outputs:
-        for record in walk:
+    with RecordOutputs(files, "walk", FPS, "walk", cutoff) as outputs:
+        for record in given:
             outputs.add(record, STATURE)
         outputs.finish()
+    smoother = Smoother(FPS, cutoff)
+    walk = [ready for record in given for ready in smoother.add(record)] + smoother.finish()
+    assert (outputs.cutoff is None) == (cutoff == 0) and (walk == given) == (cutoff == 0)
     write_pose_csv(tmp_path / "whole.csv", (record.row() for record in walk))
     write_mot(tmp_path / "whole.mot", walk, name="walk")
     assert files["pose"].read_bytes() == (tmp_path / "whole.csv").read_bytes()

@@ -1,6 +1,7 @@
 """Loss and recovery: ``gaitrs track``'s pipeline (track_video) on synthetic walks with a
 disturbance and known truth (gaitrs.disturbances): every frame it could not see is marked, and it
-is back within a few frames of the disturbance's end. These are benchmarks/recovery.py's walks (seed 0 or 1); the
+is back within a few frames of the disturbance's end. These are benchmarks/recovery.py's walks (seed 0 or 1),
+the poses as fitted (``smooth=0``: the tracker's recovery, not the low-pass's spreading of it); the
 bounds leave a margin over what it measured on seeds 0–3 (in brackets)."""
 
 import dataclasses
@@ -36,7 +37,7 @@ def tracked(tmp_path_factory):
             disturbance = walk(kind, seed)
             folder = tmp_path_factory.mktemp(kind)
             shots = disturbances.write(folder, disturbance)
-            track_video(folder / "walk.mp4", folder / "out", TrackOptions())
+            track_video(folder / "walk.mp4", folder / "out", TrackOptions(smooth=0))
             rows = read_pose_csv(folder / "out" / "pose.csv")
             done[kind, seed] = shots, rows, disturbances.assess(disturbance, shots, rows)
         return done[kind, seed]

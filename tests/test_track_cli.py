@@ -87,6 +87,34 @@ def test_summary_json_describes_the_input_the_model_and_the_pass(walk):
     assert summary["truncated"] is None and summary["warnings"] == []
 
 
+def test_smooth_0_writes_the_poses_as_fitted_and_the_default_filters_them(walk):
+    """``--smooth 0``: the poses as the tracker fitted them (``summary.json`` says no smoothing),
+    closer to the truth filtered (the default 6 Hz), their knees' second difference lower, the
+    overlay (which draws the fit) and the statuses the same."""
+    files, out, _ = walk
+    raw_out = out.parent / "raw"
+    result = gaitrs("track", files.video, "-o", raw_out, "--quiet", "--smooth", "0", cwd=out.parent)
+    assert result.returncode == 0, result.stderr
+    summaries = [json.loads((folder / "summary.json").read_text()) for folder in (out, raw_out)]
+    assert summaries[0]["smoothing"]["cutoff_hz"] == 6.0 and summaries[1]["smoothing"] is None
+    filtered, raw, truth = (read_pose_csv(path) for path in (out / "pose.csv", raw_out / "pose.csv", files.truth))
+    assert [row.status for row in filtered] == [row.status for row in raw]
+    assert (out / "overlay.mp4").read_bytes() == (raw_out / "overlay.mp4").read_bytes()
+
+    def knees(rows):
+        return np.array([[row.pose.knee_l, row.pose.knee_r] for row in rows])
+
+    jag = [np.abs(np.diff(knees(rows), 2, axis=0)).mean() for rows in (filtered, raw)]
+    error = [np.abs(knees(rows) - knees(truth)).mean() for rows in (filtered, raw)]
+    assert jag[0] < 0.8 * jag[1] and error[0] < error[1], (jag, error)
+
+
+def test_a_negative_smoothing_cut_off_is_one_clear_line(tmp_path, walk):
+    files, _, _ = walk
+    result = gaitrs("track", files.video, "-o", "out", "--smooth", "-1", cwd=tmp_path)
+    assert result.returncode == 2 and "smoothing cut-off" in one_line(result) and not (tmp_path / "out").exists()
+
+
 def test_the_mot_file_is_an_opensim_motion_with_flexion_negative_knees(walk):
     files, out, _ = walk
     lines = (out / "pose.mot").read_text().splitlines()
@@ -282,16 +310,27 @@ def ankle_at_limit(rows: dict[int, dict], frames: tuple[int, int]) -> float:
     return float(np.mean([any(not -49.9 < float(row[f"ankle_{side}"]) < 34.9 for side in "lr") for row in posed]))
 
 
+def knee_jag(rows: dict[int, dict], frames: tuple[int, int]) -> float:
+    """The knees' mean |second difference| over the frames ``frames[0] … frames[1]``, degrees a
+    frame, over each three consecutive frames with a pose: how jagged the curves are (a walker's
+    knee at 25–30 frames/s: about 2°)."""
+    knees = np.array([[float(rows[i][f"knee_{side}"]) if rows[i]["x"] != "" else np.nan for side in "lr"]
+                      for i in range(frames[0], frames[1] + 1)])
+    return float(np.nanmean(np.abs(np.diff(knees, 2, axis=0))))
+
+
 def test_the_real_indoor_video_gives_two_passes_facing_left(tmp_path):
     """She walks right→left, stops, walks backward left→right, facing left all the while.
-    Measured at the default 640 px (README): the legs the wrong way round in 3 of the forward
-    pass's 62 window frames and 10 of the backward pass's 92 (before each tracked joint was kept
+    Measured at the default 640 px (README), the angles low-pass filtered at 6 Hz as written
+    (`gaitrs.smoothing`): the knees' mean second difference 5.2° and 4.4° a frame in the two
+    passes (as fitted, `--smooth 0`, 12.2° and 11.7°); the legs the wrong way round in 3 of the
+    forward pass's 62 window frames and 11 of the backward pass's 92 (as fitted 3 and 10; before each tracked joint was kept
     within its window of the last frame and the ankles polished only, 5 and 13; before the
     silhouette's halo and floor shadow were removed and whole poses compared by how much
     silhouette they explain, 12 and 22; main's tracker of commit eb30ba8, 5 and 14); facing left
     in 100 % of both passes' frames (99 % and 100 % at eb30ba8; 71 % and 100 % before that: her
-    entry, cut by the image's side, was fitted facing right); an ankle at its limit in 9 % and
-    14 % of the passes' frames (20 % and 19 % before the window and the ankles' polish; 31 %
+    entry, cut by the image's side, was fitted facing right); an ankle at its limit in 6 % and
+    8 % of the passes' frames (as fitted 9 % and 14 %; 20 % and 19 % before the window and the ankles' polish; 31 %
     and 35 % at eb30ba8: her shoes were trimmed from the silhouette as halo and the model's feet
     were as broad as her build); hip 5th–95th percentiles within −28…+30°, knee −10…+69°
     (normal walking: about −15…+35° and 0…70° from the pelvis, some 10° less for the hip from
@@ -317,6 +356,8 @@ def test_the_real_indoor_video_gives_two_passes_facing_left(tmp_path):
     with open(tmp_path / "out" / "pose.csv", newline="") as table:
         rows = {int(row["frame"]): row for row in csv.DictReader(table)}
     for walk_pass in passes:
-        assert ankle_at_limit(rows, walk_pass["frames"]) <= 0.2, walk_pass["frames"]
+        assert ankle_at_limit(rows, walk_pass["frames"]) <= 0.12, walk_pass["frames"]
+        assert knee_jag(rows, walk_pass["frames"]) <= 6.5, walk_pass["frames"]
+    assert summary["smoothing"]["cutoff_hz"] == 6.0
     assert wrong_leg_ahead(rows, STRIDE_WINDOWS["forward"], +1) <= 5
     assert wrong_leg_ahead(rows, STRIDE_WINDOWS["backward"], None) <= 13

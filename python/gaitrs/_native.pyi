@@ -15,6 +15,10 @@ __version__: str
 JOINT_NAMES: tuple[str, ...]
 """The ten joint angles in the contract's column order: hip_l, knee_l, ankle_l, hip_r, knee_r,
 ankle_r, shoulder_l, elbow_l, shoulder_r, elbow_r."""
+JOINT_MOTION_RANGES: tuple[tuple[float, float], ...]
+"""Each joint's range of motion in degrees, (min, max), in JOINT_NAMES order: the tracker keeps
+its estimates within it (hip −40…+125, knee −10…+150, ankle −50…+35, shoulder −60…+180, elbow
+−5…+150); a Pose may hold more."""
 PART_NAMES: tuple[str, ...]
 """The 14 parts; part ``PART_NAMES[i]`` has label ``i + 1`` in a label image."""
 STATURE_RANGE: tuple[float, float]
@@ -86,6 +90,13 @@ class Pose:
     elbow_r: float
     def to_dict(self) -> dict[str, float]: ...
     def replace(self, **changes: float) -> Pose: ...
+
+def lowpass(values: npt.NDArray[np.float64], order: int, cutoff: float, rate: float) -> npt.NDArray[np.float64]:
+    """``values`` (samples × curves) with each column filtered forward and backward (zero lag)
+    by a Butterworth low-pass of ``order`` cut off at ``cutoff`` Hz, sampled ``rate`` times a
+    second: scipy's ``sosfiltfilt(butter(order, cutoff, fs=rate, output="sos"), values, axis=0,
+    padlen=min(3 * (2 * sections + 1), samples - 1))``. Raises InvalidInputError for an order
+    outside 1–16, a cut-off not strictly between 0 and rate / 2, or a value that is not finite."""
 
 def render(
     model: BodyModel, pose: Pose, camera: Camera, direction: int = 1

@@ -50,6 +50,7 @@ from gaitrs.errors import GaitrsError, InvalidInputError
 from gaitrs.frames import IMAGE_SUFFIXES
 from gaitrs.observe import DEFAULT_RESIZE
 from gaitrs.pipeline import TrackOptions
+from gaitrs.smoothing import CUTOFF_HZ
 
 __all__ = ["INDEX_COLUMNS", "VIDEO_SUFFIXES", "BatchResult", "add_parser", "find_inputs", "run", "run_batch"]
 
@@ -202,6 +203,8 @@ def add_parser(commands: argparse._SubParsersAction) -> argparse.ArgumentParser:
                        help="run on the Dask cluster whose scheduler is at ADDRESS (e.g. tcp://host:8786) instead")
     batch.add_argument("--resize", type=int, default=DEFAULT_RESIZE, metavar="WIDTH",
                        help=f"as for gaitrs track (default {DEFAULT_RESIZE})")
+    batch.add_argument("--smooth", type=float, default=CUTOFF_HZ, metavar="HZ",
+                       help=f"as for gaitrs track (default {CUTOFF_HZ:g})")
     batch.add_argument("--threaded", action=argparse.BooleanOptionalAction, default=None,
                        help="run each input's decoding, tracking and writing side by side in threads (default: on a "
                             "cluster, with fewer workers than cores, and for the last inputs, which a worker outlasts; "
@@ -215,7 +218,7 @@ def run(arguments: argparse.Namespace) -> list[str]:
     as they happened)."""
     if arguments.workers is not None and arguments.workers < 1:
         raise InvalidInputError(f"--workers must be at least 1; got {arguments.workers}")
-    result = run_batch(arguments.input, arguments.output, TrackOptions(resize=arguments.resize), arguments.workers,
+    result = run_batch(arguments.input, arguments.output, TrackOptions(resize=arguments.resize, smooth=arguments.smooth), arguments.workers,
                        arguments.scheduler, progress=not arguments.quiet, threaded=arguments.threaded)
     done, skipped, failed = (result.count(status) for status in ("done", "skipped", "failed"))
     say(f"{len(result.outcomes)} inputs in {arguments.input}: {done} tracked, {skipped} done before, "

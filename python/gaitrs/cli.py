@@ -43,6 +43,7 @@ from gaitrs.pipeline import TrackOptions, TrackResult, track_video
 from gaitrs.posecsv import read_pose_csv
 from gaitrs.recognition import command as recognition
 from gaitrs.results import EMPTY_STATUSES
+from gaitrs.smoothing import CUTOFF_HZ
 
 __all__ = ["EXIT_ERROR", "EXIT_INTERRUPTED", "EXIT_WARNING", "main"]
 
@@ -83,6 +84,9 @@ def _track_arguments(parser: argparse.ArgumentParser) -> None:
                         help="the person's stature in pixels, with the generic build (default: both fitted)")
     parser.add_argument("--resize", type=int, default=DEFAULT_RESIZE, metavar="WIDTH",
                         help=f"downscale wider frames to WIDTH before segmentation; 0 keeps the size (default {DEFAULT_RESIZE})")
+    parser.add_argument("--smooth", type=float, default=CUTOFF_HZ, metavar="HZ",
+                        help=f"low-pass the written angles at HZ (zero-lag Butterworth); 0 writes them as fitted "
+                             f"(default {CUTOFF_HZ:g})")
     parser.add_argument("--quiet", action="store_true", help="no progress bars")
 
 
@@ -144,7 +148,7 @@ def _report_tracking(result: TrackResult) -> None:
 
 def _options(arguments: argparse.Namespace) -> TrackOptions:
     return TrackOptions(arguments.start, arguments.end, arguments.kind, arguments.fps, arguments.stature,
-                        arguments.resize, progress=not arguments.quiet)
+                        arguments.resize, progress=not arguments.quiet, smooth=arguments.smooth)
 
 
 def _run_track(arguments: argparse.Namespace) -> list[str]:

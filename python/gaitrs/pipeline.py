@@ -16,9 +16,11 @@
        method.md §7's contract: one row per frame decoded in the range, ``frame`` the input's
        frame index; pose fields empty where no person is seen, ``status`` saying why
        (:data:`gaitrs.results.EMPTY_STATUSES`). Positions are in the input's pixels whatever
-       the processing size.
+       the processing size. The pose fields are low-pass filtered over each run of frames
+       (:mod:`gaitrs.smoothing`, 6 Hz unless :attr:`TrackOptions.smooth` says otherwise, 0: as
+       fitted); ``pef`` is the S of the pose as fitted, which the overlay draws.
    ``summary.json``
-       the input, frames, fps, size, the body model fitted, each walking pass
+       the input, frames, fps, size, the body model fitted, the smoothing, each walking pass
        (:mod:`gaitrs.passes`: frames, motion, facing, statuses, angle ranges), frames per
        status, warnings, the truncation if any, and seconds per stage (:data:`STAGES`):
        ``seconds`` on the clock (decode and segmentation run beside tracking and writing, so
@@ -72,6 +74,7 @@ from gaitrs.outputs import RecordOutputs
 from gaitrs.passes import WalkingPass
 from gaitrs.plots import preload as preload_plotting
 from gaitrs.results import FrameRecord
+from gaitrs.smoothing import CUTOFF_HZ, ORDER
 from gaitrs.tracking import Tracker
 
 __all__ = ["MIN_STATURE", "NO_VIEW", "STAGES", "WINDOW_FPS", "TrackOptions", "TrackResult", "config_for", "track_video"]
@@ -126,6 +129,9 @@ class TrackOptions:
         config: the tracker's constants (:class:`gaitrs.TrackConfig`), ``None`` for ours, with the
             tracked frames' window widened for a video under :data:`WINDOW_FPS` frames/s
             (:func:`config_for`).
+        smooth: the cut-off, Hz, of the low-pass the written poses are filtered with
+            (:mod:`gaitrs.smoothing`); 0 writes them as fitted. A cut-off too near half the
+            frame rate filters nothing (``summary.json`` says ``"smoothing": null``).
     """
 
     start: int = 0
@@ -137,8 +143,11 @@ class TrackOptions:
     progress: bool = False
     threaded: bool = True
     config: TrackConfig | None = None
+    smooth: float = CUTOFF_HZ
 
     def __post_init__(self) -> None:
+        if not (math.isfinite(real(self.smooth)) and self.smooth >= 0):
+            raise InvalidInputError(f"the smoothing cut-off must be a frequency in Hz, or 0 for none; got {self.smooth}")
         if self.stature is not None and not (math.isfinite(real(self.stature)) and self.stature > 0):
             raise InvalidInputError(f"the stature must be a positive number of pixels; got {self.stature}")
         if self.resize is not None and self.resize < 0:
@@ -309,6 +318,10 @@ def _summary(source: FrameSource, observer: Observer, options: TrackOptions, mod
             "width": model.width,
             "from": "--stature" if options.stature is not None else "stature measured on frames sampled over the input, build fitted to the first frames",
         },
+        "smoothing": None if outputs.cutoff is None else {
+            "filter": f"Butterworth low-pass, order {ORDER}, run forward and backward (zero lag)",
+            "cutoff_hz": outputs.cutoff,
+        },
         "statuses": dict(outputs.statuses),
         "passes": [walk.to_json() for walk in outputs.passes],
         "truncated": None if truncation is None else {"stopped_at": truncation.stopped_at, "expected": truncation.expected},
@@ -335,7 +348,8 @@ def track_video(path: str | os.PathLike[str], out_dir: str | os.PathLike[str],
         overlay = OverlayWriter(stage, observer.size, source.fps)
         files = {"pose": stage / "pose.csv", "summary": stage / "summary.json", "overlay": overlay.path,
                  "angles": stage / "angles.png", "mot": stage / "pose.mot"}
-        with RecordOutputs(files, source.path.stem, source.fps, f"{source.path.name}: joint angles") as outputs:
+        with RecordOutputs(files, source.path.stem, source.fps, f"{source.path.name}: joint angles",
+                           options.smooth) as outputs:
             try:
                 given = BodyModel(stature) if options.stature is not None else None
                 model = _track(observer, stature, given, overlay, outputs, options, times)

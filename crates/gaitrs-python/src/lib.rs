@@ -9,6 +9,7 @@ mod errors;
 mod evaluate;
 mod halo;
 mod image;
+mod lowpass;
 mod model;
 mod number;
 mod outline;
@@ -23,6 +24,7 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::install_panic_hook();
     module.add("__version__", env!("CARGO_PKG_VERSION"))?;
     module.add("JOINT_NAMES", gaitrs_body::Joint::ALL.map(|joint| joint.name()))?;
+    module.add("JOINT_MOTION_RANGES", gaitrs_body::Joint::ALL.map(|joint| joint.motion_range()))?;
     module.add("PART_NAMES", gaitrs_body::Part::ALL.map(|part| part.name()))?;
     module.add("STATURE_RANGE", gaitrs_body::STATURE_RANGE)?;
     module.add_class::<model::PyBodyModel>()?;
@@ -40,6 +42,7 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(outline::draw_label_outline, module)?)?;
     module.add_function(wrap_pyfunction!(halo::halo_blends, module)?)?;
     module.add_function(wrap_pyfunction!(shadow::shadow_pixels, module)?)?;
+    module.add_function(wrap_pyfunction!(lowpass::lowpass, module)?)?;
     module.add_function(wrap_pyfunction!(render::landmarks, module)?)?;
     module.add_function(wrap_pyfunction!(render::place_on_floor, module)?)?;
     module.add_function(wrap_pyfunction!(errors::_panic_for_test, module)?)?;

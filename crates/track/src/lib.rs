@@ -7,6 +7,7 @@
 
 pub mod build;
 mod config;
+pub mod lowpass;
 
 pub mod objective;
 pub mod occlusion;
@@ -18,5 +19,6 @@ pub mod rhythm;
 mod tracker;
 
 pub use config::{ConfigError, TrackConfig, frame_change};
+pub use lowpass::{Butterworth, LowpassError};
 pub use rhythm::Rhythm;
 pub use tracker::{History, Status, Step, Tracker};

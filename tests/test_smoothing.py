@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.signal import butter, sosfiltfilt
 
-from gaitrs import JOINT_NAMES, InvalidInputError, Pose
+from gaitrs import JOINT_NAMES, InvalidInputError, Pose, TrackedFrame, smooth_tracked
 from gaitrs._native import lowpass
 from gaitrs.results import FrameRecord
 from gaitrs.smoothing import BLOCK, CUTOFF_HZ, ORDER, Smoother
@@ -166,3 +166,17 @@ def test_filtered_angles_stay_within_the_joints_range_of_motion():
     ankles = values(smoothed(records))[:, FIELDS.index("ankle_l")]
     assert ankles.max() <= 35.0 and ankles.min() >= -50.0
     assert ankles[:20].min() > 34.0 and ankles[40:].max() < -49.0
+
+
+def test_the_trackers_results_are_filtered_as_gaitrs_track_writes_them():
+    """``gaitrs.smooth_tracked``: a Tracker's results, an uncertain frame and a gap splitting
+    the runs, filtered as the records of the same frames are; status, S and facing kept."""
+    records = walk(120)
+    statuses = ["uncertain" if i == 50 else "tracked" for i in range(120)]
+    frames = [TrackedFrame(r.index, None if 80 <= r.index < 83 else r.pose, s, 0.1, 1) for r, s in zip(records, statuses)]
+    got = smooth_tracked(frames, FPS)
+    want = smoothed([FrameRecord(f.index, f.index / FPS, f.pose, 0.1, f.status, 1) for f in frames])
+    assert [(g.index, g.status, g.score, g.direction) for g in got] == [(f.index, f.status, 0.1, 1) for f in frames]
+    assert all((g.pose is None) == (w.pose is None) for g, w in zip(got, want))
+    assert np.abs(values([g for g in got if g.pose]) - values([w for w in want if w.pose])).max() == 0
+    assert np.abs(values([got[50]]) - values([frames[50]])).max() < 1e-9  # a run of one frame is itself

@@ -4,7 +4,8 @@ The body model, its projection, the pose evaluation function and every per-pixel
 are Rust (``gaitrs._native``);
 this package adds frame input (:func:`open_frames`), the silhouette and edges
 (:class:`Segmenter`), the tracker (:class:`Tracker`), the whole pipeline from a video to its
-files (:func:`track_video`, :mod:`gaitrs.pipeline`), synthetic walkers (:mod:`gaitrs.synth`), real
+files (:func:`track_video`, :mod:`gaitrs.pipeline`), the curves' low-pass (:func:`smooth_tracked`,
+:mod:`gaitrs.smoothing`), synthetic walkers (:mod:`gaitrs.synth`), real
 gait cycles (:mod:`gaitrs.gait_cycles`), the six key poses the tracker starts from
 (:mod:`gaitrs.key_poses`), ``pose.csv`` (:mod:`gaitrs.posecsv`), gait recognition from the
 tracked angle curves (:func:`sequence_gait`, :func:`recognize`, :func:`recognize_arrays`,
@@ -41,6 +42,7 @@ from gaitrs.frames import FrameSource, Truncation, open_frames
 from gaitrs.pipeline import TrackOptions, TrackResult, track_video
 from gaitrs.recognition import GaitParameters, Scores, SequenceGait, recognize, recognize_arrays, sequence_gait
 from gaitrs.silhouette import SegmentConfig, Segmenter
+from gaitrs.smoothing import smooth_tracked
 from gaitrs.tracking import TrackedFrame, Tracker, fit_build
 
 __all__ = [
@@ -81,5 +83,6 @@ __all__ = [
     "recognize_arrays",
     "render",
     "sequence_gait",
+    "smooth_tracked",
     "track_video",
 ]

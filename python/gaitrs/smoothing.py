@@ -30,14 +30,15 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 
 import numpy as np
 
 from gaitrs._native import JOINT_MOTION_RANGES, JOINT_NAMES, lowpass
 from gaitrs.results import FrameRecord
+from gaitrs.tracking import TrackedFrame
 
-__all__ = ["BLOCK", "CONTEXT_TIME_CONSTANTS", "CUTOFF_HZ", "NYQUIST_SHARE", "ORDER", "Smoother"]
+__all__ = ["BLOCK", "CONTEXT_TIME_CONSTANTS", "CUTOFF_HZ", "NYQUIST_SHARE", "ORDER", "Smoother", "smooth_tracked"]
 
 CUTOFF_HZ = 6.0
 """The low-pass's cut-off, Hz: biomechanics' usual choice for walking's joint angles."""
@@ -130,3 +131,22 @@ class Smoother:
             pose = record.pose.replace(**dict(zip(_FIELDS, map(float, row))))
             yield dataclasses.replace(record, pose=pose)
         self._emitted = end
+
+
+def smooth_tracked(frames: Iterable[TrackedFrame], fps: float, cutoff: float = CUTOFF_HZ) -> list[TrackedFrame]:
+    """:meth:`gaitrs.Tracker.track`'s results with their poses filtered as ``gaitrs track``
+    writes them (:class:`Smoother`: runs split where the pose is missing, the facing changes or
+    a frame is ``uncertain``), for frames at ``fps`` frames per second; status, S and facing as
+    they were.
+
+    >>> import gaitrs
+    >>> frames = [gaitrs.TrackedFrame(i, gaitrs.Pose(100, 150, knee_r=30 + (i % 2) * 8), "tracked", 0.1, 1)
+    ...           for i in range(40)]
+    >>> [round(frame.pose.knee_r, 1) for frame in smooth_tracked(frames, fps=25)[18:22]]
+    [34.0, 34.0, 34.0, 34.0]
+    """
+    smoother = Smoother(fps, cutoff)
+    records = (FrameRecord(frame.index, frame.index / fps, frame.pose, frame.score, frame.status, frame.direction)
+               for frame in frames)
+    out = [ready for record in records for ready in smoother.add(record)] + smoother.finish()
+    return [TrackedFrame(record.index, record.pose, record.status, record.pef, record.facing) for record in out]

@@ -319,6 +319,17 @@ def knee_jag(rows: dict[int, dict], frames: tuple[int, int]) -> float:
     return float(np.nanmean(np.abs(np.diff(knees, 2, axis=0))))
 
 
+def periodicity(rows: dict[int, dict], frames: tuple[int, int], column: str) -> tuple[int, float]:
+    """The lag, 20–45 frames (0.7–1.5 s at 30 frames/s), at which ``column``'s curve over frames
+    ``frames[0] … frames[1]`` (all with a pose) best matches itself, and its autocorrelation there
+    (1 for a curve that repeats exactly; over ``n`` frames at most ``(n − lag) / n``)."""
+    curve = np.array([float(rows[i][column]) for i in range(frames[0], frames[1] + 1)])
+    curve -= curve.mean()
+    correlation = np.correlate(curve, curve, "full")[len(curve) - 1 :] / (curve @ curve)
+    lag = 20 + int(np.argmax(correlation[20:46]))
+    return lag, float(correlation[lag])
+
+
 def test_the_real_indoor_video_gives_two_passes_facing_left(tmp_path):
     """She walks right→left, stops, walks backward left→right, facing left all the while.
     Measured at the default 640 px (README), the angles low-pass filtered at 6 Hz as written
@@ -359,5 +370,11 @@ def test_the_real_indoor_video_gives_two_passes_facing_left(tmp_path):
         assert ankle_at_limit(rows, walk_pass["frames"]) <= 0.12, walk_pass["frames"]
         assert knee_jag(rows, walk_pass["frames"]) <= 6.5, walk_pass["frames"]
     assert summary["smoothing"]["cutoff_hz"] == 6.0
+    # periodic: each hip and knee repeats at her stride, 31–32 frames (1.05 s), in both passes
+    # (the stride windows' span; autocorrelation 0.47–0.64 forward, 0.34–0.48 backward)
+    for frames in ((55, 157), (188, 328)):
+        for column in ("hip_l", "hip_r", "knee_l", "knee_r"):
+            lag, correlation = periodicity(rows, frames, column)
+            assert 29 <= lag <= 35 and correlation >= 0.3, (frames, column, lag, correlation)
     assert wrong_leg_ahead(rows, STRIDE_WINDOWS["forward"], +1) <= 5
     assert wrong_leg_ahead(rows, STRIDE_WINDOWS["backward"], None) <= 13

@@ -137,7 +137,9 @@ pub struct TrackConfig {
     /// The window of a tracked frame's joint angles, as Eq. (8)'s is of its position: Eq. (9)'s
     /// prediction and the refinement (Algorithm 1 and the polish) keep each joint within this
     /// many times its [`frame_change`] of its angle in the last frame. An initialization or a
-    /// recovery searches the whole motion range. 0 turns it off. Where the silhouette does not
+    /// recovery searches the whole motion range. 0 turns it off. [`frame_change`] is measured at
+    /// 25 frames/s: for slower frames scale this by 25 / fps (Python's
+    /// `gaitrs.pipeline.config_for(fps)` does, as `gaitrs track` does). Where the silhouette does not
     /// hold a limb, Algorithm 1 can turn it anywhere in one frame: on the real indoor video with
     /// recovery off, a near knee went from −9° to 150° (the shank folded into the thigh's
     /// silhouette) in one frame. Ours: 1. Measured off / on (the ankles by Algorithm 1 too,

@@ -145,6 +145,17 @@ def test_a_failed_job_leaves_the_output_folder_as_it_was(tmp_path):
     assert (out / "pose.csv").read_text() == "new" and (out / "pose.csv").stat().st_mode & 0o777 == 0o666 & ~umask
 
 
+def test_a_file_written_whole_gets_the_mode_a_new_file_gets(tmp_path):
+    """atomic_path's temporary file is 0600; the file it becomes is readable as any file the
+    user makes (gaitrs synth's truth.csv, a batch's index were left readable by their owner
+    alone)."""
+    umask = os.umask(0)
+    os.umask(umask)
+    files = synth.write_sequence(tmp_path, synth.Walker(stature=60), synth.Scene(96, 72), frames=3)
+    for path in (files.truth, files.description, files.video):
+        assert path.stat().st_mode & 0o777 == 0o666 & ~umask, path
+
+
 def test_the_mot_file_leaves_out_frames_without_a_pose(tmp_path):
     write_mot(tmp_path / "a.mot", records([100, None, 106]), name="a")
     lines = (tmp_path / "a.mot").read_text().splitlines()

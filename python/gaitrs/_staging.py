@@ -22,19 +22,13 @@ import tempfile
 from collections.abc import Iterator, Sequence
 from pathlib import Path
 
+from gaitrs._atomic import FILE_MODE
 from gaitrs.errors import InvalidInputError, OutputError
 
 __all__ = ["NO_ROOM", "staged_folder"]
 
 NO_ROOM = frozenset({errno.ENOSPC, errno.EFBIG, errno.EDQUOT})
 """The errors of a write that found no room: disk full, file too large, quota exceeded."""
-
-
-def _file_mode() -> int:
-    """The mode a new file gets under the process's umask (temporary files are made 0600)."""
-    umask = os.umask(0)
-    os.umask(umask)
-    return 0o666 & ~umask
 
 
 def _unwritable(final: Path, error: OSError) -> OutputError:
@@ -74,9 +68,8 @@ def staged_folder(final: Path, last: Sequence[str] = ()) -> Iterator[Path]:
             raise
         try:
             final.mkdir(exist_ok=True)
-            mode = _file_mode()
             for path in sorted(stage.iterdir(), key=lambda path: (path.name in last, path.name)):
-                path.chmod(mode)
+                path.chmod(FILE_MODE)
                 os.replace(path, final / path.name)
         except OSError as error:
             raise _unwritable(final, error) from None

@@ -1,10 +1,11 @@
 //! `shadow_pixels`: the shadow test of `gaitrs.shadow.ShadowTest` on a blob's crop.
 
-use numpy::ndarray::{ArrayView2, ArrayView3};
+use numpy::ndarray::{ArrayView2, ArrayView3, Axis};
 use numpy::{PyArray1, PyReadonlyArray2, PyReadonlyArray3, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 
 use crate::errors::{guard, invalid};
+use crate::halo::row;
 
 /// Pixels as numpy arrays of rows and of columns.
 type Pixels<'py> = (Bound<'py, PyArray1<isize>>, Bound<'py, PyArray1<isize>>);
@@ -58,23 +59,30 @@ impl Crop<'_> {
     /// The shadow pixels, as rows and columns.
     fn shadows(&self, chroma: f32) -> (Vec<isize>, Vec<isize>) {
         let (mut rows, mut columns) = (Vec::new(), Vec::new());
-        for ((y, x), _) in self.mask.indexed_iter().filter(|&(_, &on)| on != 0) {
-            let darker =
-                (0..3).all(|c| (self.low[[y, x, c]]..=self.high[[y, x, c]]).contains(&self.image[[y, x, c]]));
-            if darker && self.shift(y, x) <= chroma {
-                rows.push(y as isize);
-                columns.push(x as isize);
+        for y in 0..self.mask.nrows() {
+            let mask = row(self.mask.row(y));
+            let [image, low, high, background] = [&self.image, &self.low, &self.high, &self.background]
+                .map(|crop| row(crop.index_axis(Axis(0), y)));
+            for (x, _) in mask.iter().enumerate().filter(|&(_, &on)| on != 0) {
+                let at = 3 * x..3 * x + 3;
+                let pixel = &image[at.clone()];
+                let darker = (0..3).all(|c| (low[at.start + c]..=high[at.start + c]).contains(&pixel[c]));
+                if darker && shift(pixel, &background[at]) <= chroma {
+                    rows.push(y as isize);
+                    columns.push(x as isize);
+                }
             }
         }
         (rows, columns)
     }
+}
 
-    /// The largest change of a channel's share at `(y, x)` (sums of whole numbers: exact).
-    fn shift(&self, y: usize, x: usize) -> f32 {
-        let levels = |image: &ArrayView3<'_, u8>| [0, 1, 2].map(|c| f32::from(image[[y, x, c]]) + 1.0);
-        let (a, b) = (levels(&self.image), levels(&self.background));
-        let (sum_a, sum_b) = (a[0] + a[1] + a[2], b[0] + b[1] + b[2]);
-        let shift = [0, 1, 2].map(|c| (a[c] / sum_a - b[c] / sum_b).abs());
-        shift[0].max(shift[1]).max(shift[2])
-    }
+/// The largest change of a channel's share from `background` to `pixel` (sums of whole
+/// numbers: exact).
+fn shift(pixel: &[u8], background: &[u8]) -> f32 {
+    let levels = |pixel: &[u8]| [0, 1, 2].map(|c| f32::from(pixel[c]) + 1.0);
+    let (a, b) = (levels(pixel), levels(background));
+    let (sum_a, sum_b) = (a[0] + a[1] + a[2], b[0] + b[1] + b[2]);
+    let shift = [0, 1, 2].map(|c| (a[c] / sum_a - b[c] / sum_b).abs());
+    shift[0].max(shift[1]).max(shift[2])
 }

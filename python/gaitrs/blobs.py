@@ -26,7 +26,7 @@ import numpy as np
 from gaitrs._numbers import real
 from gaitrs.errors import InvalidInputError
 
-__all__ = ["Blob", "Trail", "fill_holes", "select_walker", "walker_in_box"]
+__all__ = ["Blob", "Trail", "fill_holes", "select_walker", "walker_in_box", "walker_in_crop"]
 
 MIN_PIECE = 0.02
 """Pieces smaller than this fraction of the walker's main component are dropped."""
@@ -71,14 +71,21 @@ def _describe(value: object) -> str:
     return f"{value.dtype} {value.shape}" if isinstance(value, np.ndarray) else type(value).__name__
 
 
-def _components(binary: np.ndarray, connectivity: int) -> tuple[int, np.ndarray, np.ndarray, np.ndarray]:
-    """``cv2.connectedComponentsWithStats``, with 16-bit labels where as many as the image can
-    hold fit: OpenCV readies its statistics for every label the image could hold, and 16-bit
-    ones take half the time (60 against 120 µs for a walker's 180 × 90 box)."""
-    height, width = binary.shape
+def _label_type(shape: tuple[int, int], connectivity: int) -> int:
+    """16-bit labels where as many as an image of ``shape`` can hold fit: OpenCV readies its
+    statistics for every label the image could hold, and 16-bit ones take half the time (60
+    against 120 µs for a walker's 180 × 90 box)."""
+    height, width = shape
     most = ((height + 1) // 2) * ((width + 1) // 2) if connectivity == 8 else (height * width + 1) // 2
-    ltype = cv2.CV_16U if most < np.iinfo(np.uint16).max else cv2.CV_32S
-    return cv2.connectedComponentsWithStats(binary, connectivity=connectivity, ltype=ltype)
+    return cv2.CV_16U if most < _MOST_16U else cv2.CV_32S
+
+
+_MOST_16U = int(np.iinfo(np.uint16).max)
+
+
+def _components(binary: np.ndarray, connectivity: int) -> tuple[int, np.ndarray, np.ndarray, np.ndarray]:
+    """``cv2.connectedComponentsWithStats``, with labels of :func:`_label_type`."""
+    return cv2.connectedComponentsWithStats(binary, connectivity=connectivity, ltype=_label_type(binary.shape, connectivity))
 
 
 def select_walker(mask: np.ndarray, previous: tuple[float, float] | None = None, size: float | None = None) -> Blob | None:
@@ -97,29 +104,59 @@ def select_walker(mask: np.ndarray, previous: tuple[float, float] | None = None,
 def walker_in_box(mask: np.ndarray, box: tuple[int, int, int, int], previous: tuple[float, float] | None,
                   size: float | None = None) -> Blob:
     """:func:`select_walker` of ``mask`` (checked) whose nonzero pixels' bounding box, not
-    empty, is ``box`` (``cv2.boundingRect``); only that box is looked at. A frame has a few
-    components, chosen among in plain Python (numpy's overhead per call exceeds the work),
-    the same sums in the same order."""
+    empty, is ``box`` (``cv2.boundingRect``); only that box is looked at."""
     left, top, width, height = box
-    _, labels, stats, centroids = _components(mask[top : top + height, left : left + width], 8)
-    areas = stats[1:, cv2.CC_STAT_AREA].tolist()
-    xs, ys = (centroids[1:, 0] + left).tolist(), (centroids[1:, 1] + top).tolist()
+    return walker_in_crop(mask[top : top + height, left : left + width], (left, top), mask.shape, previous, size)
+
+
+def walker_in_crop(crop: np.ndarray, origin: tuple[int, int], shape: tuple[int, int],
+                   previous: tuple[float, float] | None, size: float | None = None) -> Blob:
+    """:func:`walker_in_box` of a mask of ``shape`` that is ``crop`` from ``origin`` ``(x, y)``
+    on and 0 elsewhere, ``crop`` the bounding box of its nonzero pixels (the mask need not be
+    made). Most crops hold one component, the walker (92 % of those of the benchmark video,
+    benchmarks/pipeline_speed.py): counted by labelling alone, its statistics are the crop's
+    row and column sums (55 µs a crop, against 58 for OpenCV's statistics alone). Among a few
+    components the choice is made in plain Python (numpy's overhead per call exceeds the
+    work), the same sums in the same order."""
+    left, top = origin
+    height, width = crop.shape
+    size = None if size is None else real(size)
+    walker = np.zeros(shape, np.uint8)
+    region = walker[top : top + height, left : left + width]
+    if cv2.connectedComponents(crop, connectivity=8, ltype=_label_type(crop.shape, 8))[0] == 2:
+        cv2.threshold(crop, 0, 255, cv2.THRESH_BINARY, dst=region)  # 255 where > 0
+        area, (x, y) = _statistics(region)
+        return Blob(walker, (left, top, width, height), _weighted_mean([(x + left, y + top)], [area]))
+    _, labels, stats, centroids = _components(crop, 8)
+    stats, centroids = stats[1:].tolist(), centroids[1:].tolist()
+    areas = [row[cv2.CC_STAT_AREA] for row in stats]
+    xs, ys = [x + left for x, _ in centroids], [y + top for _, y in centroids]
     main = areas.index(max(areas))
     if previous is not None:
-        usual = areas[main] if size is None else min(real(size), areas[main])
+        usual = areas[main] if size is None else min(size, areas[main])
         rivals = [i for i, area in enumerate(areas) if area >= RIVAL * usual]
         if len(rivals) > 1:
             near = np.hypot(np.array(xs)[rivals] - previous[0], np.array(ys)[rivals] - previous[1])
             main = rivals[int(np.argmin(near))]
-    x, y, w, h = stats[1 + main, :4].tolist()
+    x, y, w, h = stats[main][:4]
     first, last = left + x, left + x + w
     high, low = top + y - PIECE_REACH * h, top + y + h + PIECE_REACH * h
     chosen = [i for i, area in enumerate(areas) if i == main or (
         MIN_PIECE * areas[main] <= area < areas[main] and first <= xs[i] < last and high <= ys[i] < low)]
-    walker = np.zeros(mask.shape, np.uint8)
-    walker[top : top + height, left : left + width] = _painted(labels, np.array(chosen) + 1)
+    region[...] = _painted(labels, np.array(chosen) + 1)
     centroid = _weighted_mean([(xs[i], ys[i]) for i in chosen], [areas[i] for i in chosen])
-    return Blob(walker, _union(stats[np.array(chosen) + 1], left, top), centroid)
+    return Blob(walker, _union([stats[i] for i in chosen], left, top), centroid)
+
+
+def _statistics(painted: np.ndarray) -> tuple[int, tuple[float, float]]:
+    """The area and centroid ``(x, y)`` of the pixels of ``painted`` (uint8, 255 or 0): from
+    the sums of its columns and rows, whole numbers (each pixel counted 255 times, which the
+    centroid's division cancels exactly), as OpenCV's statistics sum the pixels' coordinates
+    and divide by the area once."""
+    columns = cv2.reduce(painted, 0, cv2.REDUCE_SUM, dtype=cv2.CV_32S)[0]
+    rows = cv2.reduce(painted, 1, cv2.REDUCE_SUM, dtype=cv2.CV_32S)[:, 0]
+    area = int(columns.sum())
+    return area // 255, (int(columns @ np.arange(columns.size)) / area, int(rows @ np.arange(rows.size)) / area)
 
 
 def _weighted_mean(points: list[tuple[float, float]], weights: list[int]) -> tuple[float, float]:
@@ -141,13 +178,13 @@ def _painted(labels: np.ndarray, chosen: np.ndarray) -> np.ndarray:
     return painted.take(labels)
 
 
-def _union(stats: np.ndarray, left: int, top: int) -> tuple[int, int, int, int]:
-    """The bounding box ``(x, y, width, height)`` of components with these statistics, in a
-    crop at ``(left, top)``."""
-    x0, y0 = stats[:, cv2.CC_STAT_LEFT].min(), stats[:, cv2.CC_STAT_TOP].min()
-    x1 = (stats[:, cv2.CC_STAT_LEFT] + stats[:, cv2.CC_STAT_WIDTH]).max()
-    y1 = (stats[:, cv2.CC_STAT_TOP] + stats[:, cv2.CC_STAT_HEIGHT]).max()
-    return int(left + x0), int(top + y0), int(x1 - x0), int(y1 - y0)
+def _union(stats: list[list[int]], left: int, top: int) -> tuple[int, int, int, int]:
+    """The bounding box ``(x, y, width, height)`` of components with these statistics (rows of
+    OpenCV's), in a crop at ``(left, top)``."""
+    x0, y0 = min(row[cv2.CC_STAT_LEFT] for row in stats), min(row[cv2.CC_STAT_TOP] for row in stats)
+    x1 = max(row[cv2.CC_STAT_LEFT] + row[cv2.CC_STAT_WIDTH] for row in stats)
+    y1 = max(row[cv2.CC_STAT_TOP] + row[cv2.CC_STAT_HEIGHT] for row in stats)
+    return left + x0, top + y0, x1 - x0, y1 - y0
 
 
 class Trail:

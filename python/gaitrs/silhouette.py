@@ -36,7 +36,7 @@ import cv2
 import numpy as np
 
 from gaitrs.background import DEFAULT_SAMPLES, background_from_frames, sample_frames
-from gaitrs.blobs import Blob, Trail, fill_holes, select_walker, walker_in_box
+from gaitrs.blobs import Blob, Trail, fill_holes, select_walker, walker_in_box, walker_in_crop
 from gaitrs.edges import EDGE_THRESHOLD, edge_map
 from gaitrs._native import shadow_pixels
 from gaitrs._numbers import real
@@ -237,9 +237,8 @@ class Segmenter:
         left, upper, width, height = cv2.boundingRect(crop)
         if width == 0:
             return None, tested
-        full = np.zeros(blob.mask.shape, np.uint8)
-        full[y : y + h, cols] = crop
-        return walker_in_box(full, (x + left, y + upper, width, height), blob.centroid), tested
+        kept = crop[upper : upper + height, left : left + width]
+        return walker_in_crop(kept, (x + left, y + upper), blob.mask.shape, blob.centroid), tested
 
     def fill(self, blob: Blob) -> np.ndarray:
         """Step 5: the blob's mask with its holes up to ``max_hole`` of its area filled."""

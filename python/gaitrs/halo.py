@@ -85,7 +85,7 @@ class HaloTrim:
             return mask
         x0, y0 = max(x - 1, 0), max(y - 1, 0)
         x1, y1 = min(x + w + 1, mask.shape[1]), min(y + h + 1, mask.shape[0])
-        inside = cv2.distanceTransform(np.greater(mask[y0:y1, x0:x1], 0).view(np.uint8), cv2.DIST_L2, 5)
+        inside = cv2.distanceTransform(mask[y0:y1, x0:x1], cv2.DIST_L2, 5)  # (to the nearest 0)
         not_core = np.less(inside, self.core)
         if not_core.all():
             return mask
@@ -96,5 +96,5 @@ class HaloTrim:
         if rows.size == 0:
             return mask
         trimmed = mask.copy()
-        trimmed[rows + y0, columns + x0] = 0
+        trimmed[y0:y1, x0:x1][rows, columns] = 0
         return trimmed

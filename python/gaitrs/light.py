@@ -23,6 +23,7 @@ True
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
 
 import numpy as np
@@ -52,10 +53,21 @@ GRID = 8
 (1,728 of a 384×288 frame) is as good, at a 64th of the cost (0.03 ms a frame)."""
 
 
+@functools.lru_cache(maxsize=8)
+def _grid(shape: tuple[int, ...]) -> np.ndarray:
+    """The flat positions, in an image of ``shape``, of every :data:`GRID`-th row and column's
+    pixels, ``channels × pixels``: ``take`` gathers them at a third of the cost of a strided
+    slice's copy (its channels three bytes apart)."""
+    channels = shape[2] if len(shape) == 3 else 1
+    rows, columns = np.arange(0, shape[0], GRID), np.arange(0, shape[1], GRID)
+    pixels = ((rows[:, None] * shape[1] + columns[None, :]) * channels).ravel()
+    return np.arange(channels)[:, None] + pixels[None, :]
+
+
 def _ratios(frame: np.ndarray, reference: np.ndarray) -> np.ndarray:
-    """Per pixel of the grid and channel, ``(a + 1) / (b + 1)``, ``pixels × channels``."""
-    a = frame[::GRID, ::GRID].astype(np.float32).reshape(-1, frame.shape[2] if frame.ndim == 3 else 1)
-    b = reference[::GRID, ::GRID].astype(np.float32).reshape(a.shape)
+    """Per channel and pixel of the grid, ``(a + 1) / (b + 1)``, ``channels × pixels``."""
+    grid = _grid(frame.shape)
+    a, b = (np.take(image, grid).astype(np.float32) for image in (frame, reference))
     return (a + 1.0) / (b + 1.0)
 
 
@@ -72,8 +84,8 @@ def light_gain(frame: np.ndarray, reference: np.ndarray) -> np.ndarray:
     """Each channel's median ratio of ``frame`` to ``reference`` (uint8 images of one shape):
     how much brighter the light is in ``frame``."""
     ratios = _ratios(frame, reference)
-    middle = ratios.shape[0] // 2  # the upper median of an even count: np.median costs four times as much
-    return np.partition(ratios, middle, axis=0)[middle]
+    middle = ratios.shape[1] // 2  # the upper median of an even count: np.median costs four times as much
+    return np.partition(ratios, middle, axis=1)[:, middle]
 
 
 def match_light(frame: np.ndarray, reference: np.ndarray) -> np.ndarray:

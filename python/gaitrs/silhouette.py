@@ -282,7 +282,8 @@ class Segmenter:
         if suppressed is not blob:
             x, y, w, h = blob.box
             rows, cols = slice(y, y + h), slice(x, x + w)
-            mask[rows, cols][(blob.mask[rows, cols] > 0) & (suppressed.mask[rows, cols] == 0)] = 0
+            removed = cv2.subtract(blob.mask[rows, cols], suppressed.mask[rows, cols])  # 255 or 0 each
+            cv2.subtract(mask[rows, cols], removed, dst=mask[rows, cols])
         return self.trim_halo(frame, mask, suppressed.box)
 
     def __call__(self, frame: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -115,9 +115,7 @@ def walker_in_crop(crop: np.ndarray, origin: tuple[int, int], shape: tuple[int, 
     on and 0 elsewhere, ``crop`` the bounding box of its nonzero pixels (the mask need not be
     made). Most crops hold one component, the walker (92 % of those of the benchmark video,
     benchmarks/pipeline_speed.py): counted by labelling alone, its statistics are the crop's
-    row and column sums (55 µs a crop, against 58 for OpenCV's statistics alone). Among a few
-    components the choice is made in plain Python (numpy's overhead per call exceeds the
-    work), the same sums in the same order."""
+    row and column sums (55 µs a crop, against 58 for OpenCV's statistics alone)."""
     left, top = origin
     height, width = crop.shape
     size = None if size is None else real(size)
@@ -127,6 +125,16 @@ def walker_in_crop(crop: np.ndarray, origin: tuple[int, int], shape: tuple[int, 
         cv2.threshold(crop, 0, 255, cv2.THRESH_BINARY, dst=region)  # 255 where > 0
         area, (x, y) = _statistics(region)
         return Blob(walker, (left, top, width, height), _weighted_mean([(x + left, y + top)], [area]))
+    box, centroid = _paint_walker(region, crop, origin, previous, size)
+    return Blob(walker, box, centroid)
+
+
+def _paint_walker(region: np.ndarray, crop: np.ndarray, origin: tuple[int, int],
+                  previous: tuple[float, float] | None, size: float | None) -> tuple[tuple[int, int, int, int], tuple[float, float]]:
+    """The walker's components among several in ``crop`` (at ``origin``), painted 255 into
+    ``region`` (of its shape); their bounding box and centroid. Chosen among in plain Python
+    (numpy's overhead per call exceeds the work), the same sums in the same order."""
+    left, top = origin
     _, labels, stats, centroids = _components(crop, 8)
     stats, centroids = stats[1:].tolist(), centroids[1:].tolist()
     areas = [row[cv2.CC_STAT_AREA] for row in stats]
@@ -145,7 +153,7 @@ def walker_in_crop(crop: np.ndarray, origin: tuple[int, int], shape: tuple[int, 
         MIN_PIECE * areas[main] <= area < areas[main] and first <= xs[i] < last and high <= ys[i] < low)]
     region[...] = _painted(labels, np.array(chosen) + 1)
     centroid = _weighted_mean([(xs[i], ys[i]) for i in chosen], [areas[i] for i in chosen])
-    return Blob(walker, _union([stats[i] for i in chosen], left, top), centroid)
+    return _union([stats[i] for i in chosen], left, top), centroid
 
 
 def _statistics(painted: np.ndarray) -> tuple[int, tuple[float, float]]:

@@ -12,6 +12,7 @@ from scipy.signal import butter, sosfiltfilt
 
 from gaitrs import JOINT_NAMES, InvalidInputError, Pose, TrackedFrame, smooth_tracked
 from gaitrs._native import lowpass
+from gaitrs.pipeline import TrackOptions
 from gaitrs.results import FrameRecord
 from gaitrs.smoothing import BLOCK, CUTOFF_HZ, ORDER, Smoother
 
@@ -180,3 +181,14 @@ def test_the_trackers_results_are_filtered_as_gaitrs_track_writes_them():
     assert all((g.pose is None) == (w.pose is None) for g, w in zip(got, want))
     assert np.abs(values([g for g in got if g.pose]) - values([w for w in want if w.pose])).max() == 0
     assert np.abs(values([got[50]]) - values([frames[50]])).max() < 1e-9  # a run of one frame is itself
+
+
+@pytest.mark.parametrize("cutoff", [-1.0, 0.1, 0.49, float("nan"), float("inf")])
+def test_a_cut_off_that_would_take_out_the_gait_itself_is_refused(cutoff):
+    """Below half a stride rate the filter flattens the gait cycle (and would hold a minute of
+    frames): refused with the reason, by the Smoother and by gaitrs track's options."""
+    with pytest.raises(InvalidInputError, match="gait cycle itself"):
+        Smoother(FPS, cutoff)
+    with pytest.raises(InvalidInputError, match="gait cycle itself"):
+        TrackOptions(smooth=cutoff)
+    assert Smoother(FPS, 0.5).active and not Smoother(FPS, 0.0).active

@@ -74,7 +74,7 @@ from gaitrs.outputs import RecordOutputs
 from gaitrs.passes import WalkingPass
 from gaitrs.plots import preload as preload_plotting
 from gaitrs.results import FrameRecord
-from gaitrs.smoothing import CUTOFF_HZ, ORDER
+from gaitrs.smoothing import CUTOFF_HZ, ORDER, check_cutoff
 from gaitrs.tracking import Tracker
 
 __all__ = ["MIN_STATURE", "NO_VIEW", "STAGES", "WINDOW_FPS", "TrackOptions", "TrackResult", "config_for", "track_video"]
@@ -130,7 +130,7 @@ class TrackOptions:
             tracked frames' window widened for a video under :data:`WINDOW_FPS` frames/s
             (:func:`config_for`).
         smooth: the cut-off, Hz, of the low-pass the written poses are filtered with
-            (:mod:`gaitrs.smoothing`); 0 writes them as fitted. A cut-off too near half the
+            (:mod:`gaitrs.smoothing`), at least 0.5; 0 writes them as fitted. A cut-off too near half the
             frame rate filters nothing (``summary.json`` says ``"smoothing": null``).
     """
 
@@ -146,8 +146,7 @@ class TrackOptions:
     smooth: float = CUTOFF_HZ
 
     def __post_init__(self) -> None:
-        if not (math.isfinite(real(self.smooth)) and self.smooth >= 0):
-            raise InvalidInputError(f"the smoothing cut-off must be a frequency in Hz, or 0 for none; got {self.smooth}")
+        check_cutoff(real(self.smooth))
         if self.stature is not None and not (math.isfinite(real(self.stature)) and self.stature > 0):
             raise InvalidInputError(f"the stature must be a positive number of pixels; got {self.stature}")
         if self.resize is not None and self.resize < 0:

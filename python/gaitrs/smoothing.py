@@ -35,13 +35,20 @@ from collections.abc import Iterable, Iterator
 import numpy as np
 
 from gaitrs._native import JOINT_MOTION_RANGES, JOINT_NAMES, lowpass
+from gaitrs.errors import InvalidInputError
 from gaitrs.results import FrameRecord
 from gaitrs.tracking import TrackedFrame
 
-__all__ = ["BLOCK", "CONTEXT_TIME_CONSTANTS", "CUTOFF_HZ", "NYQUIST_SHARE", "ORDER", "Smoother", "smooth_tracked"]
+__all__ = ["BLOCK", "CONTEXT_TIME_CONSTANTS", "CUTOFF_HZ", "MIN_CUTOFF_HZ", "NYQUIST_SHARE", "ORDER", "Smoother",
+           "check_cutoff", "smooth_tracked"]
 
 CUTOFF_HZ = 6.0
 """The low-pass's cut-off, Hz: biomechanics' usual choice for walking's joint angles."""
+
+MIN_CUTOFF_HZ = 0.5
+"""The lowest cut-off taken (but 0, none): half a walker's stride rate (0.8–1 strides a second),
+below which the filter takes out the gait cycle itself (and holds 30 time constants, a minute
+of frames, either side of a block)."""
 
 ORDER = 4
 """The filter's order, run forward and backward (zero lag, the response squared)."""
@@ -64,6 +71,14 @@ _LOW = np.array([-math.inf, -math.inf, *(low for low, _ in JOINT_MOTION_RANGES)]
 _HIGH = np.array([math.inf, math.inf, *(high for _, high in JOINT_MOTION_RANGES)])
 
 
+def check_cutoff(cutoff: float) -> None:
+    """Raise :class:`gaitrs.InvalidInputError` unless ``cutoff`` is 0 (no filter) or a
+    frequency of at least :data:`MIN_CUTOFF_HZ`."""
+    if not (cutoff == 0 or (math.isfinite(cutoff) and cutoff >= MIN_CUTOFF_HZ)):
+        raise InvalidInputError(f"the smoothing cut-off must be 0 (none) or at least {MIN_CUTOFF_HZ:g} Hz (below it the "
+                                f"filter takes out the gait cycle itself); got {cutoff}")
+
+
 def _time_constant(cutoff: float) -> float:
     """Seconds: the time constant of a Butterworth low-pass's slowest mode at ``cutoff`` Hz (its
     poles nearest the imaginary axis, damped by ``sin(π / 2·ORDER)``)."""
@@ -75,9 +90,12 @@ class Smoother:
     second with a cut-off of ``cutoff`` Hz; ``cutoff=0`` (or one too near half the frame rate,
     :data:`NYQUIST_SHARE`) passes them through as they are (:attr:`active` false).
     :meth:`add` and :meth:`finish` return the records ready, in order: each record comes out
-    once, with its pose filtered and all else as it was."""
+    once, with its pose filtered and all else as it was. Raises
+    :class:`gaitrs.InvalidInputError` for a cut-off that is not 0 or at least
+    :data:`MIN_CUTOFF_HZ`."""
 
     def __init__(self, fps: float, cutoff: float = CUTOFF_HZ) -> None:
+        check_cutoff(cutoff)
         self.active = cutoff > 0 and math.isfinite(fps) and cutoff < NYQUIST_SHARE * fps / 2
         self._fps, self._cutoff = fps, cutoff
         self._context = math.ceil(CONTEXT_TIME_CONSTANTS * _time_constant(cutoff) * fps) if self.active else 0

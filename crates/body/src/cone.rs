@@ -238,6 +238,36 @@ impl ProjectedCone {
         }
     }
 
+    /// [`ProjectedCone::row_span`] of each row `y` of `first ..= last` in turn, into
+    /// `f(y, span)`: the rows where both tangents cross are taken in a loop of their own,
+    /// without the tests of which case a row is, and the rest row by row.
+    #[inline(always)]
+    pub fn row_spans(&self, first: i64, last: i64, mut f: impl FnMut(i64, Option<(f64, f64)>)) {
+        let Shape::Hull { edges: [upper, _, lower, _], .. } = &self.shape else {
+            for y in first..last.max(first - 1) + 1 {
+                f(y, self.row_span(y as f64));
+            }
+            return;
+        };
+        // Rows `from ..= to` cross both tangents; where none do, every row is taken one by one.
+        let (from, to) = both_crossed(upper, lower);
+        let (from, to) = (from.max(first), to.min(last));
+        let (from, to) = if from <= to { (from, to) } else { (last.max(first - 1) + 1, last) };
+        for y in first..from {
+            f(y, self.row_span(y as f64));
+        }
+        for y in from..to + 1 {
+            // As in `row_span`, to the bit.
+            let y = (y, y as f64);
+            let (a, b) =
+                (upper.x0 + (y.1 - upper.y0) * upper.slope, lower.x0 + (y.1 - lower.y0) * lower.slope);
+            f(y.0, Some(if a < b { (a, b) } else { (b, a) }));
+        }
+        for y in to + 1..last + 1 {
+            f(y, self.row_span(y as f64));
+        }
+    }
+
     /// The bounding box `(x_min, y_min, x_max, y_max)` of the shape.
     pub fn bounds(&self) -> (f64, f64, f64, f64) {
         (
@@ -247,6 +277,18 @@ impl ProjectedCone {
             (self.a.y + self.ra).max(self.b.y + self.rb),
         )
     }
+}
+
+/// The whole rows `(from, to)` that both edges span, `y0 ≤ y ≤ y1` for each (an empty range,
+/// `from > to`, where none does or an end is NaN).
+fn both_crossed(p: &Edge, q: &Edge) -> (i64, i64) {
+    let ends = [p.y0, p.y1, q.y0, q.y1];
+    if ends.iter().any(|y| y.is_nan()) {
+        return (1, 0);
+    }
+    // A whole row y lies at or past an end e exactly when it lies at or past ⌈e⌉ (⌊e⌋ below);
+    // the casts saturate at the infinite ends of a horizontal edge.
+    (p.y0.max(q.y0).ceil() as i64, p.y1.min(q.y1).floor() as i64)
 }
 
 /// A piece of a cone's outline.
@@ -320,6 +362,18 @@ mod tests {
             prop_assume!(cone.signed_distance(&p).abs() > 1e-7);
             let in_span = cone.row_span(y).is_some_and(|(l, r)| l <= x && x <= r);
             prop_assert_eq!(in_span, cone.contains(&p));
+        }
+
+        #[test]
+        fn row_spans_are_the_row_span_of_each_row(
+            a in point(), b in point(), ra in 0.0..15.0f64, rb in 0.0..15.0f64,
+            first in -50i64..50, rows in 0i64..100,
+        ) {
+            let cone = ProjectedCone::new(a, b, ra, rb);
+            let mut spans = Vec::new();
+            cone.row_spans(first, first + rows - 1, |y, span| spans.push((y, span)));
+            let expected: Vec<_> = (first..first + rows).map(|y| (y, cone.row_span(y as f64))).collect();
+            prop_assert_eq!(spans, expected);
         }
 
         #[test]

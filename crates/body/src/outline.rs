@@ -11,6 +11,7 @@
 use nalgebra::Point2;
 
 use crate::cone::ProjectedCone;
+use crate::direction::Direction;
 use crate::hiders::{Hiders, RowHiders};
 use crate::joint_zones::JointZones;
 use crate::part::{PART_COUNT, Part};
@@ -37,9 +38,10 @@ impl Projection {
                 let y = region.row_at(i);
                 row.start(pieces);
                 hiders.fill_row(self, y, &mut row);
-                push_visible(image.cone(), y, &pieces, &row, out);
+                push_visible(y, &pieces, &row, out);
             }
         }
+        set_directions(image.cone(), out);
     }
 
     /// `part`'s visible outline in a new buffer (see [`Projection::visible_outline`]).
@@ -50,25 +52,26 @@ impl Projection {
     }
 }
 
-/// Appends the pixels of `pieces` of row `y` of `cone`'s outline that nothing in `row` hides
-/// to `out`, each with its outward direction.
+/// Appends the pixels of `pieces` of row `y` of an outline that nothing in `row` hides to
+/// `out`, their directions left to [`set_directions`].
 #[inline]
-fn push_visible(
-    cone: &ProjectedCone,
-    y: i64,
-    pieces: &[(i64, i64); 2],
-    row: &RowHiders,
-    out: &mut Vec<BoundaryPixel>,
-) {
+fn push_visible(y: i64, pieces: &[(i64, i64); 2], row: &RowHiders, out: &mut Vec<BoundaryPixel>) {
     for &(x0, x1) in pieces {
         // Pieces lie within the image's columns: `x1 + 1` does not overflow, and a half-open
         // range loops tighter than an inclusive one.
         for x in x0..x1 + 1 {
             if !row.hides(x) {
-                let direction = cone.outward_direction(&Point2::new(x as f64, y as f64));
-                out.push(BoundaryPixel { x: x as u32, y: y as u32, direction });
+                out.push(BoundaryPixel { x: x as u32, y: y as u32, direction: Direction::East });
             }
         }
+    }
+}
+
+/// Sets each pixel's direction to the one nearest the outward normal of `cone`'s outline
+/// there: in a loop of its own over the pixels found, which keeps the cone in registers.
+fn set_directions(cone: &ProjectedCone, pixels: &mut [BoundaryPixel]) {
+    for pixel in pixels {
+        pixel.direction = cone.outward_direction(&Point2::new(f64::from(pixel.x), f64::from(pixel.y)));
     }
 }
 
@@ -146,13 +149,13 @@ impl Outlines {
                     for x in p0..p1 + 1 {
                         let bit = (x - left) as usize;
                         if covered[bit / 64] >> (bit % 64) & 1 == 0 && !row.hides(x) {
-                            let direction = image.cone().outward_direction(&Point2::new(x as f64, y as f64));
-                            out.push(BoundaryPixel { x: x as u32, y: y as u32, direction });
+                            out.push(BoundaryPixel { x: x as u32, y: y as u32, direction: Direction::East });
                         }
                     }
                 }
                 cover(covered, (x0 - left) as usize, (x1 - left) as usize);
             }
+            set_directions(image.cone(), out);
         }
     }
 }

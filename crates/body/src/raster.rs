@@ -79,17 +79,17 @@ impl Spans {
     fn rasterize_rows(&mut self, cone: &ProjectedCone, first: i64, last: i64, floor: impl Fn(f64) -> i64) {
         self.y0 = first;
         self.runs.clear();
+        self.runs.reserve(usize::try_from(last - first + 1).unwrap_or(0));
         // Rows, columns reached.
         let (mut top, mut bottom, mut left, mut right) = (i64::MAX, i64::MIN, i64::MAX, i64::MIN);
-        // Extended from a range of known length, each run written once and no capacity checked.
-        self.runs.extend((first..last.max(first - 1) + 1).map(|y| {
-            let run = cone.row_span(y as f64).map_or(EMPTY, |(l, r)| (-floor(-l), floor(r)));
+        cone.row_spans(first, last, |y, span| {
+            let run = span.map_or(EMPTY, |(l, r)| (-floor(-l), floor(r)));
             if run.0 <= run.1 {
                 (top, bottom) = (top.min(y), y);
                 (left, right) = (left.min(run.0), right.max(run.1));
             }
-            run
-        }));
+            self.runs.push(run);
+        });
         self.bounds = (top <= bottom).then_some(((top, bottom), (left, right)));
     }
 
@@ -158,6 +158,18 @@ impl Spans {
     #[inline]
     pub(crate) fn row_at(&self, i: usize) -> i64 {
         self.y0 + i as i64
+    }
+
+    /// The first rasterized row (see [`Spans::runs`]).
+    #[inline]
+    pub fn first_row(&self) -> i64 {
+        self.y0
+    }
+
+    /// Every rasterized row's unclipped run (possibly empty), from [`Spans::first_row`] down.
+    #[inline]
+    pub fn runs(&self) -> &[(i64, i64)] {
+        &self.runs
     }
 
     /// Every rasterized row with its unclipped run (possibly empty).

@@ -196,14 +196,24 @@ impl Observation {
         if y < f.y0 || y >= f.y0 + f.height {
             return (0, 0);
         }
-        let (a, b) = (x0.max(f.x0), (x1 + 1).min(f.x0 + f.width));
-        if a >= b {
-            return (0, 0);
-        }
-        let row = (y - f.y0) * (f.width + 1);
-        let (a, b) = (row + a - f.x0, row + b - f.x0);
-        let ([n_a, x_a], [n_b, x_b]) = (self.prefix[a], self.prefix[b]);
-        (u64::from(n_b - n_a), u64::from(x_b - x_a))
+        self.prefix_row(y as i64).in_run(x0 as i64, x1 as i64)
+    }
+
+    /// The rows `first .. end` of the foreground's bounding box (empty without foreground).
+    #[inline]
+    pub(crate) fn foreground_box_rows(&self) -> (i64, i64) {
+        let f = self.foreground;
+        (f.y0 as i64, (f.y0 + f.height) as i64)
+    }
+
+    /// The prefix sums of row `y` of the foreground's bounding box, which must hold it (see
+    /// [`Observation::foreground_box_rows`]).
+    #[inline(always)]
+    pub(crate) fn prefix_row(&self, y: i64) -> PrefixRow<'_> {
+        let f = self.foreground;
+        let stride = f.width + 1;
+        let sums = &self.prefix[(y as usize - f.y0) * stride..][..stride];
+        PrefixRow { x0: f.x0 as i64, x_end: (f.x0 + f.width) as i64, sums }
     }
 
     /// Half steps from pixel `(x, y)` to the nearest edge pixel in `direction` (0 when the
@@ -234,6 +244,29 @@ impl Observation {
         // One comparison per axis: a pixel left of or above the window wraps round to a huge offset.
         let (u, v) = (x.wrapping_sub(w.x0), y.wrapping_sub(w.y0));
         if u < w.width && v < w.height { Some((v + 1) * (w.width + 2) + u + 1) } else { None }
+    }
+}
+
+/// One row of the foreground's prefix sums: columns `x0 .. x_end` of the bounding box.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct PrefixRow<'a> {
+    x0: i64,
+    x_end: i64,
+    /// `x_end − x0 + 1` prefix sums of the count and of x, from before column `x0`.
+    sums: &'a [[u32; 2]],
+}
+
+impl PrefixRow<'_> {
+    /// The number of foreground pixels in columns `x0 ..= x1` (≥ 0, within the image) of the
+    /// row, and the sum of their x coordinates.
+    #[inline(always)]
+    pub(crate) fn in_run(&self, x0: i64, x1: i64) -> (u64, u64) {
+        let (a, b) = (x0.max(self.x0), (x1 + 1).min(self.x_end));
+        if a >= b {
+            return (0, 0);
+        }
+        let ([n_a, x_a], [n_b, x_b]) = (self.sums[(a - self.x0) as usize], self.sums[(b - self.x0) as usize]);
+        (u64::from(n_b - n_a), u64::from(x_b - x_a))
     }
 }
 

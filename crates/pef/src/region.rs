@@ -37,19 +37,35 @@ impl RegionMatch {
     /// Matches one part's region, moved by `shift`.
     pub fn of(observation: &Observation, region: &Spans, shift: (i64, i64)) -> RegionMatch {
         let mut sums = RunSums::default();
-        for (y, (x0, x1)) in region.rows() {
-            sums.add_run(observation, y + shift.1, x0 + shift.0, x1 + shift.0);
+        let (first, runs) = (region.first_row() + shift.1, region.runs());
+        // The rows of each kind, by where they lie against the image and the foreground's box.
+        let index = |y: i64| (y - first).clamp(0, runs.len() as i64) as usize;
+        let rows = RowKinds::of(observation, index);
+        let rows_of = |range: std::ops::Range<usize>| (first + range.start as i64..).zip(&runs[range]);
+        let (image, foreground) = (rows.image, rows.foreground);
+        for (y, &(x0, x1)) in rows_of(image.0..foreground.0).chain(rows_of(foreground.1..image.1)) {
+            sums.add_off_foreground(observation, y, x0 + shift.0, x1 + shift.0);
+        }
+        for (y, &(x0, x1)) in rows_of(foreground.0..foreground.1) {
+            sums.add_in_box(observation, y, x0 + shift.0, x1 + shift.0);
         }
         let mut region = RegionMatch::default();
         region.add(&sums);
         region
     }
 
-    /// Matches runs `(y, x0, x1)`, each moved by `shift`.
+    /// Matches runs `(y, x0, x1)`, sorted by row, each moved by `shift`.
     pub fn of_runs(observation: &Observation, runs: &[(i64, i64, i64)], shift: (i64, i64)) -> RegionMatch {
         let mut sums = RunSums::default();
-        for &(y, x0, x1) in runs {
-            sums.add_run(observation, y + shift.1, x0 + shift.0, x1 + shift.0);
+        let index = |y: i64| runs.partition_point(|run| run.0 + shift.1 < y);
+        let rows = RowKinds::of(observation, index);
+        for &(y, x0, x1) in
+            runs[rows.image.0..rows.foreground.0].iter().chain(&runs[rows.foreground.1..rows.image.1])
+        {
+            sums.add_off_foreground(observation, y + shift.1, x0 + shift.0, x1 + shift.0);
+        }
+        for &(y, x0, x1) in &runs[rows.foreground.0..rows.foreground.1] {
+            sums.add_in_box(observation, y + shift.1, x0 + shift.0, x1 + shift.0);
         }
         let mut region = RegionMatch::default();
         region.add(&sums);
@@ -98,23 +114,68 @@ struct RunSums {
     inside_sum_y: u64,
 }
 
+/// Which of a sequence of runs, sorted by row, lie in the image's rows (`image.0 .. image.1`)
+/// and which of those in the foreground box's rows (`foreground`, within `image`), found by
+/// the index of the first run at or below a row: each run is then summed without a test of
+/// its row.
+struct RowKinds {
+    image: (usize, usize),
+    foreground: (usize, usize),
+}
+
+impl RowKinds {
+    #[inline(always)]
+    fn of(observation: &Observation, index: impl Fn(i64) -> usize) -> RowKinds {
+        let image = (index(0), index(observation.height() as i64));
+        let (top, end) = observation.foreground_box_rows();
+        let foreground = (index(top).clamp(image.0, image.1), index(end).clamp(image.0, image.1));
+        RowKinds {
+            image,
+            foreground: if foreground.0 < foreground.1 { foreground } else { (image.0, image.0) },
+        }
+    }
+}
+
 impl RunSums {
     /// Adds the run `x0 ..= x1` of row `y` (any integers: clipped to the image here).
     #[inline(always)]
     fn add_run(&mut self, observation: &Observation, y: i64, x0: i64, x1: i64) {
-        let (w, h) = (observation.width() as i64, observation.height() as i64);
-        let (x0, x1) = (x0.max(0), x1.min(w - 1));
-        if y < 0 || y >= h || x0 > x1 {
-            return;
+        if (0..observation.height() as i64).contains(&y) {
+            let (top, end) = observation.foreground_box_rows();
+            if (top..end).contains(&y) {
+                self.add_in_box(observation, y, x0, x1);
+            } else {
+                self.add_off_foreground(observation, y, x0, x1);
+            }
         }
-        let (n, y) = ((x1 - x0 + 1) as u64, y as u64);
-        let (on, on_x) = observation.foreground_in_run(y as usize, x0 as usize, x1 as usize);
-        self.area += n;
-        self.inside += on;
-        self.twice_sum_x += (x0 + x1) as u64 * n;
-        self.sum_y += y * n;
-        self.inside_sum_x += on_x;
-        self.inside_sum_y += y * on;
+    }
+
+    /// Adds the run `x0 ..= x1` (clipped to the image here) of row `y` of the image, which holds
+    /// no foreground.
+    #[inline(always)]
+    fn add_off_foreground(&mut self, observation: &Observation, y: i64, x0: i64, x1: i64) {
+        let (x0, x1) = (x0.max(0), x1.min(observation.width() as i64 - 1));
+        if x0 <= x1 {
+            let n = (x1 - x0 + 1) as u64;
+            self.area += n;
+            self.twice_sum_x += (x0 + x1) as u64 * n;
+            self.sum_y += y as u64 * n;
+        }
+    }
+
+    /// Adds the run `x0 ..= x1` (clipped to the image here) of row `y` of the foreground's box.
+    #[inline(always)]
+    fn add_in_box(&mut self, observation: &Observation, y: i64, x0: i64, x1: i64) {
+        let (x0, x1) = (x0.max(0), x1.min(observation.width() as i64 - 1));
+        if x0 <= x1 {
+            let (n, on, y) = ((x1 - x0 + 1) as u64, observation.prefix_row(y).in_run(x0, x1), y as u64);
+            self.area += n;
+            self.inside += on.0;
+            self.twice_sum_x += (x0 + x1) as u64 * n;
+            self.sum_y += y * n;
+            self.inside_sum_x += on.1;
+            self.inside_sum_y += y * on.0;
+        }
     }
 }
 
@@ -234,6 +295,65 @@ mod tests {
             prop_assert_eq!(got, expected);
             // Disjoint and maximal: runs on a row neither touch nor overlap.
             prop_assert!(runs.windows(2).all(|w| w[0].0 < w[1].0 || w[0].2 + 1 < w[1].1));
+        }
+    }
+
+    /// The sums of [`RegionMatch`] pixel by pixel: each pixel of `pixels` moved by `shift`,
+    /// inside a `width × height` image, on the foreground or off it.
+    fn reference_match(
+        mask: &[u8],
+        (width, height): (i64, i64),
+        pixels: impl Iterator<Item = (i64, i64)>,
+        shift: (i64, i64),
+    ) -> RegionMatch {
+        let mut sums = RegionMatch::default();
+        for (x, y) in pixels.map(|(x, y)| (x + shift.0, y + shift.1)) {
+            if (0..width).contains(&x) && (0..height).contains(&y) {
+                let p = Vector2::new(x as f64, y as f64);
+                sums.area += 1;
+                sums.sum += p;
+                if mask[(y * width + x) as usize] != 0 {
+                    sums.inside += 1;
+                    sums.inside_sum += p;
+                }
+            }
+        }
+        sums
+    }
+
+    proptest! {
+        #[test]
+        fn region_matches_sum_what_counting_pixels_sums(
+            cones in proptest::collection::vec(
+                (-15.0..55.0f64, -15.0..45.0f64, -15.0..55.0f64, -15.0..45.0f64, 0.3..9.0f64, 0.3..9.0f64), 1..4
+            ),
+            mask in proptest::collection::vec(proptest::bool::weighted(0.3).prop_map(u8::from), 40 * 30),
+            band in (0usize..30, 0usize..30), shift in (-20i64..20, -20i64..20),
+        ) {
+            // The foreground within rows `band` only, so that rows above and below it hold none.
+            let mask: Vec<u8> = mask.iter().enumerate().map(|(i, &m)| {
+                let row = i / 40;
+                m * u8::from(band.0.min(band.1) <= row && row <= band.0.max(band.1))
+            }).collect();
+            let observation = Observation::new(&mask, &[0; 40 * 30], 40, 30, 5.0).unwrap();
+            let regions: Vec<Spans> = cones
+                .iter()
+                .map(|&(ax, ay, bx, by, ra, rb)| {
+                    Spans::of(&ProjectedCone::new(Point2::new(ax, ay), Point2::new(bx, by), ra, rb), 30)
+                })
+                .collect();
+            let pixels = |spans: &Spans| -> Vec<(i64, i64)> {
+                spans.rows().flat_map(|(y, (x0, x1))| (x0..=x1).map(move |x| (x, y))).collect()
+            };
+            let one = &regions[0];
+            prop_assert_eq!(
+                RegionMatch::of(&observation, one, shift),
+                reference_match(&mask, (40, 30), pixels(one).into_iter(), shift)
+            );
+            let mut runs = Vec::new();
+            union_runs(&regions.iter().collect::<Vec<_>>(), &mut runs);
+            let union = runs.iter().flat_map(|&(y, x0, x1)| (x0..=x1).map(move |x| (x, y)));
+            prop_assert_eq!(RegionMatch::of_runs(&observation, &runs, shift), reference_match(&mask, (40, 30), union, shift));
         }
     }
 

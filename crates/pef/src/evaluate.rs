@@ -12,6 +12,14 @@ use crate::error::PefError;
 use crate::observation::Observation;
 use crate::region::{RegionMatch, union_runs};
 
+/// Every part's bit in [`Evaluator`]'s `stale`.
+const ALL_PARTS: u16 = (1 << PART_COUNT) - 1;
+
+/// `part`'s bit in [`Evaluator`]'s `stale`.
+const fn bit(part: Part) -> u16 {
+    1 << part.index()
+}
+
 /// The PEF of a part or of the whole body.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Score {
@@ -65,15 +73,19 @@ pub struct Evaluation {
 }
 
 /// Evaluates projections of the body against an observation, holding the visible outlines of
-/// the projection last loaded so that it can be scored many times (shifted, for the global
+/// the projection last loaded (taken as first read) so that it can be scored many times (shifted, for the global
 /// position search) without projecting it again.
 #[derive(Debug)]
 pub struct Evaluator {
     config: PefConfig,
     /// The springs of `config`.
     springs: Springs,
-    /// Each part's visible outline.
+    /// Each part's visible outline, but for those in `stale`.
     outlines: Outlines,
+    /// The parts (bit [`Part::index`]) whose outlines are still to be taken from the
+    /// projection loaded: [`Evaluator::load`] takes none, so that a load no score reads
+    /// before the parts are loaded again costs nothing.
+    stale: u16,
     /// The union of the parts' regions as runs, and whether it is that of the loaded parts.
     union: Vec<(i64, i64, i64)>,
     union_fresh: bool,
@@ -91,6 +103,7 @@ impl Evaluator {
             config,
             springs: Springs::new(&config),
             outlines: Outlines::new(),
+            stale: 0,
             union: Vec::new(),
             union_fresh: false,
             some_union: Vec::new(),
@@ -108,27 +121,52 @@ impl Evaluator {
         self.evaluations.load(Ordering::Relaxed)
     }
 
-    /// Takes the visible outlines of every part of `projection`.
-    pub fn load(&mut self, projection: &Projection) {
-        self.outlines.extract(projection);
+    /// Takes `projection` for scoring: the visible outlines of its parts are taken from it
+    /// when a score first reads them, not here (each score is given the projection, which
+    /// must stay as drawn until then, as it must for its regions anyway): the tracker draws
+    /// and loads poses whose outlines it never reads, a position search's last and the last
+    /// angles Algorithm 1 and the polish settle on, before it redraws and loads them again.
+    pub fn load(&mut self, _projection: &Projection) {
+        self.stale = ALL_PARTS;
         self.union_fresh = false;
     }
 
-    /// Takes the visible outlines of `parts` of `projection` anew, after those were redrawn.
-    pub fn load_parts(&mut self, projection: &Projection, parts: &[Part]) {
-        self.outlines.update(projection, parts);
+    /// Takes the visible outlines of `parts` of `projection` anew, after those were redrawn,
+    /// as the scores that read them ask (see [`Evaluator::load`]).
+    pub fn load_parts(&mut self, _projection: &Projection, parts: &[Part]) {
+        for part in parts {
+            self.stale |= bit(*part);
+        }
         self.union_fresh = false;
+    }
+
+    /// Takes the stale outlines of `projection`: all at once where every one is.
+    fn take_stale(&mut self, projection: &Projection) {
+        match self.stale {
+            0 => {}
+            ALL_PARTS => self.outlines.extract(projection),
+            stale => {
+                for part in Part::ALL.into_iter().filter(|&part| stale & bit(part) != 0) {
+                    self.outlines.update(projection, &[part]);
+                }
+            }
+        }
+        self.stale = 0;
     }
 
     /// The PEF of `part` of the loaded projection, moved by `shift` pixels.
     pub fn part(
-        &self,
+        &mut self,
         observation: &Observation,
         projection: &Projection,
         part: Part,
         shift: (i64, i64),
     ) -> Score {
         self.evaluations.fetch_add(1, Ordering::Relaxed);
+        if self.stale & bit(part) != 0 {
+            self.outlines.update(projection, &[part]);
+            self.stale &= !bit(part);
+        }
         let boundary = BoundaryMatch::of(observation, self.outlines.part(part), shift, &self.springs);
         let region = RegionMatch::of(observation, projection.part(part).region(), shift);
         Score::combine(&boundary, &region, self.config.alpha(part.limb_class()), &self.config)
@@ -139,6 +177,7 @@ impl Evaluator {
     /// that scoring the same projection at many shifts costs only the look-ups).
     pub fn body(&mut self, observation: &Observation, projection: &Projection, shift: (i64, i64)) -> Score {
         self.evaluations.fetch_add(1, Ordering::Relaxed);
+        self.take_stale(projection);
         let mut boundary = BoundaryMatch::default();
         for part in Part::ALL {
             boundary.add(observation, self.outlines.part(part), shift, &self.springs);
@@ -167,6 +206,7 @@ impl Evaluator {
     /// part, the same as [`Evaluator::body`].
     pub fn body_of(&mut self, observation: &Observation, projection: &Projection, parts: &[Part]) -> Score {
         self.evaluations.fetch_add(1, Ordering::Relaxed);
+        self.take_stale(projection);
         let mut boundary = BoundaryMatch::default();
         let mut regions = [projection.part(Part::LowerTorso).region(); PART_COUNT];
         for (slot, &part) in regions.iter_mut().zip(parts) {
@@ -185,5 +225,58 @@ impl Evaluator {
             body: self.body(observation, projection, (0, 0)),
             parts: Part::ALL.map(|part| self.part(observation, projection, part, (0, 0))),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use gaitrs_body::{BodyModel, Camera, Facing, Joint, Pose};
+
+    /// The PEF of `parts` of `projection` from their outlines taken now, with `alpha`.
+    fn reference(
+        observation: &Observation,
+        projection: &Projection,
+        parts: &[Part],
+        alpha: f64,
+        config: &PefConfig,
+    ) -> Score {
+        let mut boundary = BoundaryMatch::default();
+        for &part in parts {
+            boundary.add(observation, &projection.boundary(part), (0, 0), &Springs::new(config));
+        }
+        let regions: Vec<_> = parts.iter().map(|&part| projection.part(part).region()).collect();
+        let mut runs = Vec::new();
+        union_runs(&regions, &mut runs);
+        Score::combine(&boundary, &RegionMatch::of_runs(observation, &runs, (0, 0)), alpha, config)
+    }
+
+    #[test]
+    fn scores_read_the_outlines_of_the_projection_as_last_drawn_and_loaded() {
+        let (camera, model, config) =
+            (Camera::new(160, 120).unwrap(), BodyModel::new(100.0, 1.0).unwrap(), PefConfig::default());
+        let truth = Projection::render(&model, &Pose::standing(80.0, 60.0), &camera, Facing::Right);
+        let observation = Observation::new(&truth.mask(), &truth.edges(), 160, 120, config.mu).unwrap();
+        let mut pose = Pose::standing(82.0, 61.0);
+        let mut projection = Projection::render(&model, &pose, &camera, Facing::Right);
+        let mut evaluator = Evaluator::new(config).unwrap();
+        evaluator.load(&projection);
+        // The knee turned and its part loaded again, as Algorithm 1 does, the rest not taken.
+        for angle in [20.0, 35.0] {
+            pose.set(Joint::KneeR, angle);
+            projection.redraw(&model, &pose, Part::ShankR.subtree());
+            evaluator.load_parts(&projection, &[Part::ShankR]);
+            let alpha = config.alpha(Part::ShankR.limb_class());
+            assert_eq!(
+                evaluator.part(&observation, &projection, Part::ShankR, (0, 0)),
+                reference(&observation, &projection, &[Part::ShankR], alpha, &config)
+            );
+        }
+        // The whole body, with the feet left to take and then with every outline to take.
+        evaluator.load_parts(&projection, &[Part::FootR, Part::FootL]);
+        let expected = reference(&observation, &projection, &Part::ALL, config.alpha_body, &config);
+        assert_eq!(evaluator.body(&observation, &projection, (0, 0)), expected);
+        evaluator.load(&projection);
+        assert_eq!(evaluator.body_of(&observation, &projection, &Part::ALL), expected);
     }
 }

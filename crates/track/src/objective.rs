@@ -52,7 +52,7 @@ impl Objective {
         &self,
         observation: &Observation,
         projection: &Projection,
-        evaluator: &Evaluator,
+        evaluator: &mut Evaluator,
     ) -> (f64, f64) {
         let sign = self.joint.segment_sign();
         if let [part] = self.parts {

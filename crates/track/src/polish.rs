@@ -33,12 +33,19 @@ pub fn polish_joint(
 ) -> f64 {
     let objective = Objective::new(joint, projection);
     let moved = joint.part().subtree();
-    let score_at = |angle: f64, pose: &mut Pose, projection: &mut Projection, evaluator: &mut Evaluator| {
-        pose.set(joint, angle.clamp(min, max));
-        projection.redraw(model, pose, moved);
-        evaluator.load_parts(projection, objective.parts);
-        objective.evaluate(observation, projection, evaluator).0
-    };
+    // A step clamped to the range's end can land on an angle scored already: its S is taken
+    // again, not measured again (the same pose scores the same to the bit).
+    let mut scored = Scored::default();
+    let mut score_at =
+        |angle: f64, pose: &mut Pose, projection: &mut Projection, evaluator: &mut Evaluator| {
+            let angle = angle.clamp(min, max);
+            scored.get_or_score([angle, 0.0], || {
+                pose.set(joint, angle);
+                projection.redraw(model, pose, moved);
+                evaluator.load_parts(projection, objective.parts);
+                objective.evaluate(observation, projection, evaluator).0
+            })
+        };
     let mut best = (pose.get(joint), score);
     let mut h = step;
     for _ in 0..rounds {
@@ -87,12 +94,17 @@ pub fn polish_arm(
     let objective = Objective::new(shoulder, projection);
     let moved = shoulder.part().subtree();
     let ((a_min, a_max), (b_min, b_max)) = (shoulder.motion_range(), elbow.motion_range());
+    // As in `polish_joint`, a pair of angles clamped onto one scored already is not scored again.
+    let mut scored = Scored::default();
     let mut score_at = |(a, b): (f64, f64), pose: &mut Pose| {
-        pose.set(shoulder, a.clamp(a_min, a_max));
-        pose.set(elbow, b.clamp(b_min, b_max));
-        projection.redraw(model, pose, moved);
-        evaluator.load_parts(projection, objective.parts);
-        objective.evaluate(observation, projection, evaluator).0
+        let (a, b) = (a.clamp(a_min, a_max), b.clamp(b_min, b_max));
+        scored.get_or_score([a, b], || {
+            pose.set(shoulder, a);
+            pose.set(elbow, b);
+            projection.redraw(model, pose, moved);
+            evaluator.load_parts(projection, objective.parts);
+            objective.evaluate(observation, projection, evaluator).0
+        })
     };
     let start = (pose.get(shoulder), pose.get(elbow));
     let mut best = (start, score_at(start, pose));
@@ -119,6 +131,61 @@ pub fn polish_arm(
     score
 }
 
+/// The S of the angles one polish has scored, by their bits.
+#[derive(Debug, Default)]
+struct Scored(Vec<([u64; 2], f64)>);
+
+impl Scored {
+    /// The S of `angles`: as scored before, else `score()`, kept.
+    fn get_or_score(&mut self, angles: [f64; 2], score: impl FnOnce() -> f64) -> f64 {
+        let key = angles.map(f64::to_bits);
+        if let Some(&(_, s)) = self.0.iter().find(|(k, _)| *k == key) {
+            return s;
+        }
+        let s = score();
+        self.0.push((key, s));
+        s
+    }
+}
+
 /// The eight neighbours of a point on a square grid, in steps.
 const NEIGHBOURS: [(f64, f64); 8] =
     [(-1.0, -1.0), (-1.0, 0.0), (-1.0, 1.0), (0.0, -1.0), (0.0, 1.0), (1.0, -1.0), (1.0, 0.0), (1.0, 1.0)];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use gaitrs_body::{Camera, Facing};
+    use gaitrs_pef::PefConfig;
+
+    #[test]
+    fn a_polish_scores_each_angle_once() {
+        let (camera, model) = (Camera::new(160, 120).unwrap(), BodyModel::new(100.0, 1.0).unwrap());
+        let truth = Projection::render(&model, &Pose::standing(80.0, 60.0), &camera, Facing::Right);
+        let observation = Observation::new(&truth.mask(), &truth.edges(), 160, 120, 10.0).unwrap();
+        let mut pose = Pose::standing(80.0, 60.0);
+        pose.set(Joint::KneeR, 10.0);
+        let mut projection = Projection::render(&model, &pose, &camera, Facing::Right);
+        let mut evaluator = Evaluator::new(PefConfig::default()).unwrap();
+        // A range of one angle: every step of the three rounds is clamped onto it.
+        let (range, polish) = ((10.0, 10.0), (2.0, 3));
+        let s = polish_joint(
+            Joint::KneeR,
+            range,
+            &model,
+            &mut pose,
+            1.0,
+            polish,
+            &observation,
+            &mut projection,
+            &mut evaluator,
+        );
+        assert_eq!((evaluator.evaluations(), pose.get(Joint::KneeR)), (1, 10.0));
+        let mut fresh = Evaluator::new(PefConfig::default()).unwrap();
+        fresh.load(&projection);
+        assert_eq!(
+            s,
+            Objective::new(Joint::KneeR, &projection).evaluate(&observation, &projection, &mut fresh).0
+        );
+    }
+}

@@ -153,40 +153,22 @@ impl Projection {
     /// only their frames and landmarks are computed again (all of them where the pelvis moved).
     pub fn redraw(&mut self, model: &BodyModel, pose: &Pose, parts: &[Part]) {
         let pelvis = self.camera.pelvis_position(pose.x, pose.y, model.hip_half_spacing());
-        let skeleton = match self.skeleton.take() {
-            Some(mut skeleton) if skeleton.is_at(pelvis, self.facing) => {
+        // Posed in place: the skeleton is not moved out of `self` and back for each redraw.
+        let skeleton = match &mut self.skeleton {
+            Some(skeleton) if skeleton.is_at(pelvis, self.facing) => {
                 skeleton.repose(model, pose, parts);
-                self.landmarks.update(model, &skeleton, &self.camera, parts);
+                self.landmarks.update(model, skeleton, &self.camera, parts);
                 skeleton
             }
-            _ => {
-                let skeleton = Skeleton::new(model, pose, self.facing, pelvis);
-                self.landmarks = Landmarks::project(model, &skeleton, &self.camera);
+            slot => {
+                let skeleton = slot.insert(Skeleton::new(model, pose, self.facing, pelvis));
+                self.landmarks = Landmarks::project(model, skeleton, &self.camera);
                 skeleton
             }
         };
         for &part in parts {
-            self.project_part(part, model, &skeleton);
+            project_part(&mut self.parts[part.index()], part, model, skeleton, &self.camera);
         }
-        self.skeleton = Some(skeleton);
-    }
-
-    /// Projects one part's outline and rasterizes its region.
-    fn project_part(&mut self, part: Part, model: &BodyModel, skeleton: &Skeleton) {
-        let geometry = model.geometry(part);
-        let (start, end) = (skeleton.point(part, &geometry.start), skeleton.point(part, &geometry.end));
-        let cone = ProjectedCone::new(
-            self.camera.project(&start),
-            self.camera.project(&end),
-            self.camera.project_radius(geometry.start_radius, start.z),
-            self.camera.project_radius(geometry.end_radius, end.z),
-        );
-        let (width, height) = (self.camera.width(), self.camera.height());
-        let projection = &mut self.parts[part.index()];
-        projection.region.rasterize(&cone, height);
-        projection.image = (width, height);
-        projection.joint = self.camera.project(&skeleton.joint(part));
-        projection.cone = cone;
     }
 
     /// The camera this projection was made for.
@@ -253,6 +235,28 @@ impl Projection {
         self.write_labels(&mut labels);
         labels
     }
+}
+
+/// Projects one part's outline through `camera` and rasterizes its region into `projection`.
+fn project_part(
+    projection: &mut PartProjection,
+    part: Part,
+    model: &BodyModel,
+    skeleton: &Skeleton,
+    camera: &Camera,
+) {
+    let geometry = model.geometry(part);
+    let (start, end) = (skeleton.point(part, &geometry.start), skeleton.point(part, &geometry.end));
+    let cone = ProjectedCone::new(
+        camera.project(&start),
+        camera.project(&end),
+        camera.project_radius(geometry.start_radius, start.z),
+        camera.project_radius(geometry.end_radius, end.z),
+    );
+    projection.region.rasterize(&cone, camera.height());
+    projection.image = (camera.width(), camera.height());
+    projection.joint = camera.project(&skeleton.joint(part));
+    projection.cone = cone;
 }
 
 /// Painter's orders, indexed by `Facing as usize`.

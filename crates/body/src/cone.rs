@@ -215,27 +215,35 @@ impl ProjectedCone {
                         (upper.x0 + (y - upper.y0) * upper.slope, lower.x0 + (y - lower.y0) * lower.slope);
                     return Some(if a < b { (a, b) } else { (b, a) });
                 }
-                let mut span = (f64::INFINITY, f64::NEG_INFINITY);
-                // Comparisons, not `f64::min` and `max`, whose NaN handling costs as much again
-                // (no candidate is NaN).
-                let mut widen = |(l, r): (f64, f64)| {
-                    span = (if l < span.0 { l } else { span.0 }, if r > span.1 { r } else { span.1 })
-                };
-                if let Some(interval) = disc_span(&self.a, self.ra, y) {
-                    widen(interval);
-                }
-                if let Some(interval) = disc_span(&self.b, self.rb, y) {
-                    widen(interval);
-                }
-                for edge in edges {
-                    if edge.y0 <= y && y <= edge.y1 {
-                        let x = edge.x0 + (y - edge.y0) * edge.slope;
-                        widen((x, x));
-                    }
-                }
-                (span.0 <= span.1).then_some(span)
+                self.hull_span(edges, y)
             }
         }
+    }
+
+    /// [`ProjectedCone::row_span`] of a hull's row where the two tangents do not both cross
+    /// it: from the discs' spans and the crossings of the edges of the quadrilateral between
+    /// the tangent points.
+    #[inline(always)]
+    fn hull_span(&self, edges: &[Edge; 4], y: f64) -> Option<(f64, f64)> {
+        let mut span = (f64::INFINITY, f64::NEG_INFINITY);
+        // Comparisons, not `f64::min` and `max`, whose NaN handling costs as much again (no
+        // candidate is NaN).
+        let mut widen = |(l, r): (f64, f64)| {
+            span = (if l < span.0 { l } else { span.0 }, if r > span.1 { r } else { span.1 })
+        };
+        if let Some(interval) = disc_span(&self.a, self.ra, y) {
+            widen(interval);
+        }
+        if let Some(interval) = disc_span(&self.b, self.rb, y) {
+            widen(interval);
+        }
+        for edge in edges {
+            if edge.y0 <= y && y <= edge.y1 {
+                let x = edge.x0 + (y - edge.y0) * edge.slope;
+                widen((x, x));
+            }
+        }
+        (span.0 <= span.1).then_some(span)
     }
 
     /// [`ProjectedCone::row_span`] of each row `y` of `first ..= last` in turn, into
@@ -243,18 +251,19 @@ impl ProjectedCone {
     /// without the tests of which case a row is, and the rest row by row.
     #[inline(always)]
     pub fn row_spans(&self, first: i64, last: i64, mut f: impl FnMut(i64, Option<(f64, f64)>)) {
-        let Shape::Hull { edges: [upper, _, lower, _], .. } = &self.shape else {
+        let Shape::Hull { edges, .. } = &self.shape else {
             for y in first..last.max(first - 1) + 1 {
                 f(y, self.row_span(y as f64));
             }
             return;
         };
+        let [upper, _, lower, _] = edges;
         // Rows `from ..= to` cross both tangents; where none do, every row is taken one by one.
         let (from, to) = both_crossed(upper, lower);
         let (from, to) = (from.max(first), to.min(last));
         let (from, to) = if from <= to { (from, to) } else { (last.max(first - 1) + 1, last) };
         for y in first..from {
-            f(y, self.row_span(y as f64));
+            f(y, self.hull_span(edges, y as f64));
         }
         for y in from..to + 1 {
             // As in `row_span`, to the bit.
@@ -264,7 +273,7 @@ impl ProjectedCone {
             f(y.0, Some(if a < b { (a, b) } else { (b, a) }));
         }
         for y in to + 1..last + 1 {
-            f(y, self.row_span(y as f64));
+            f(y, self.hull_span(edges, y as f64));
         }
     }
 

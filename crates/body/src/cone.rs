@@ -250,7 +250,7 @@ impl ProjectedCone {
     /// `f(y, span)`: the rows where both tangents cross are taken in a loop of their own,
     /// without the tests of which case a row is, and the rest row by row.
     #[inline(always)]
-    pub fn row_spans(&self, first: i64, last: i64, mut f: impl FnMut(i64, Option<(f64, f64)>)) {
+    pub(crate) fn row_spans(&self, first: i64, last: i64, mut f: impl FnMut(i64, Option<(f64, f64)>)) {
         let Shape::Hull { edges, .. } = &self.shape else {
             for y in first..last.max(first - 1) + 1 {
                 f(y, self.row_span(y as f64));
@@ -267,10 +267,10 @@ impl ProjectedCone {
         }
         for y in from..to + 1 {
             // As in `row_span`, to the bit.
-            let y = (y, y as f64);
+            let row = y as f64;
             let (a, b) =
-                (upper.x0 + (y.1 - upper.y0) * upper.slope, lower.x0 + (y.1 - lower.y0) * lower.slope);
-            f(y.0, Some(if a < b { (a, b) } else { (b, a) }));
+                (upper.x0 + (row - upper.y0) * upper.slope, lower.x0 + (row - lower.y0) * lower.slope);
+            f(y, Some(if a < b { (a, b) } else { (b, a) }));
         }
         for y in to + 1..last + 1 {
             f(y, self.hull_span(edges, y as f64));

@@ -268,3 +268,17 @@ def test_a_dask_cluster_writes_what_a_local_run_writes(tree, one_worker, dask_cl
     assert {k: (r["status"], r["frames"]) for k, r in index(out).items()} == {
         k: (r["status"], r["frames"]) for k, r in index(one_worker[0]).items()}
     assert not leftovers(out)
+
+
+def test_a_batch_without_overlays_and_plots_writes_the_same_tables(tree, one_worker):
+    """``--no-overlay --no-plot``, for a gait database that wants the angles alone: each
+    finished folder holds pose.csv, pose.mot and summary.json, the same tables as with every
+    output."""
+    out, _ = one_worker
+    lean = tree.parent / "lean"
+    result = gaitrs("batch", tree, "-o", lean, "--workers", 1, "--quiet", "--no-overlay", "--no-plot", cwd=tree.parent)
+    assert result.returncode == 3, result.stderr  # the corrupt file, as in every run
+    for name in TRACKED:
+        assert sorted(path.name for path in (lean / name).iterdir()) == ["pose.csv", "pose.mot", "summary.json"]
+        for table in ("pose.csv", "pose.mot"):
+            assert (lean / name / table).read_bytes() == (out / name / table).read_bytes(), (name, table)

@@ -109,6 +109,23 @@ def test_smooth_0_writes_the_poses_as_fitted_and_the_default_filters_them(walk):
     assert jag[0] < 0.8 * jag[1] and error[0] < error[1], (jag, error)
 
 
+def test_no_overlay_and_no_plot_write_the_tables_alone(walk):
+    """``--no-overlay --no-plot``: pose.csv, pose.mot and summary.json, the same as with every
+    output, and summary.json's files saying so; cheaper by the overlay's and the plot's CPU."""
+    files, out, _ = walk
+    lean = out.parent / "lean"
+    result = gaitrs("track", files.video, "-o", lean, "--quiet", "--no-overlay", "--no-plot", cwd=out.parent)
+    assert result.returncode == 0, result.stderr
+    assert sorted(path.name for path in lean.iterdir()) == ["pose.csv", "pose.mot", "summary.json"]
+    assert "overlay" not in result.stdout and "angle curves" not in result.stdout
+    summaries = [json.loads((folder / "summary.json").read_text()) for folder in (out, lean)]
+    assert summaries[1]["files"] == {"pose": "pose.csv", "summary": "summary.json", "mot": "pose.mot"}
+    for name in ("pose.csv", "pose.mot"):
+        assert (lean / name).read_bytes() == (out / name).read_bytes()
+    assert summaries[1]["passes"] == summaries[0]["passes"]
+    assert summaries[1]["cpu_seconds"]["writing"] < summaries[0]["cpu_seconds"]["writing"]
+
+
 def test_a_negative_smoothing_cut_off_is_one_clear_line(tmp_path, walk):
     files, _, _ = walk
     result = gaitrs("track", files.video, "-o", "out", "--smooth", "-1", cwd=tmp_path)

@@ -205,6 +205,8 @@ def add_parser(commands: argparse._SubParsersAction) -> argparse.ArgumentParser:
                        help=f"as for gaitrs track (default {DEFAULT_RESIZE})")
     batch.add_argument("--smooth", type=float, default=CUTOFF_HZ, metavar="HZ",
                        help=f"as for gaitrs track (default {CUTOFF_HZ:g})")
+    batch.add_argument("--no-overlay", dest="overlay", action="store_false", help="write no overlay videos")
+    batch.add_argument("--no-plot", dest="plot", action="store_false", help="draw no angles.png")
     batch.add_argument("--threaded", action=argparse.BooleanOptionalAction, default=None,
                        help="run each input's decoding, tracking and writing side by side in threads (default: on a "
                             "cluster, with fewer workers than cores, and for the last inputs, which a worker outlasts; "
@@ -218,8 +220,10 @@ def run(arguments: argparse.Namespace) -> list[str]:
     as they happened)."""
     if arguments.workers is not None and arguments.workers < 1:
         raise InvalidInputError(f"--workers must be at least 1; got {arguments.workers}")
-    result = run_batch(arguments.input, arguments.output, TrackOptions(resize=arguments.resize, smooth=arguments.smooth), arguments.workers,
-                       arguments.scheduler, progress=not arguments.quiet, threaded=arguments.threaded)
+    options = TrackOptions(resize=arguments.resize, smooth=arguments.smooth, overlay=arguments.overlay,
+                           plot=arguments.plot)
+    result = run_batch(arguments.input, arguments.output, options, arguments.workers, arguments.scheduler,
+                       progress=not arguments.quiet, threaded=arguments.threaded)
     done, skipped, failed = (result.count(status) for status in ("done", "skipped", "failed"))
     say(f"{len(result.outcomes)} inputs in {arguments.input}: {done} tracked, {skipped} done before, "
         f"{failed} failed; index {result.index}")

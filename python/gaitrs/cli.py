@@ -87,6 +87,8 @@ def _track_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--smooth", type=float, default=CUTOFF_HZ, metavar="HZ",
                         help=f"low-pass the written angles at HZ (zero-lag Butterworth); 0 writes them as fitted "
                              f"(default {CUTOFF_HZ:g})")
+    parser.add_argument("--no-overlay", dest="overlay", action="store_false", help="write no overlay video")
+    parser.add_argument("--no-plot", dest="plot", action="store_false", help="draw no angles.png")
     parser.add_argument("--quiet", action="store_true", help="no progress bars")
 
 
@@ -143,12 +145,14 @@ def _report_tracking(result: TrackResult) -> None:
             f"{posed} frames with a pose")
     for role, label in [("pose", "angles table"), ("angles", "angle curves"), ("overlay", "overlay video"),
                         ("mot", "OpenSim motion"), ("summary", "summary")]:
-        say(f"  {label:<15} {result.files[role]}")
+        if role in result.files:
+            say(f"  {label:<15} {result.files[role]}")
 
 
 def _options(arguments: argparse.Namespace) -> TrackOptions:
     return TrackOptions(arguments.start, arguments.end, arguments.kind, arguments.fps, arguments.stature,
-                        arguments.resize, progress=not arguments.quiet, smooth=arguments.smooth)
+                        arguments.resize, progress=not arguments.quiet, smooth=arguments.smooth,
+                        overlay=arguments.overlay, plot=arguments.plot)
 
 
 def _run_track(arguments: argparse.Namespace) -> list[str]:

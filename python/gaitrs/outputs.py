@@ -29,8 +29,8 @@ class RecordOutputs(contextlib.ExitStack):
     """Writes ``pose`` (``pose.csv``) and ``mot`` (``pose.mot``, its header naming ``name``)
     from the records given to :meth:`add`, in order, their poses low-pass filtered at
     ``cutoff`` Hz (:class:`gaitrs.smoothing.Smoother`; 0 leaves them as fitted), and at
-    :meth:`finish` draws ``angles`` (``angles.png``) of a video at ``fps`` frames per second
-    titled ``title``. A context manager: leaving it on an error removes what it had written.
+    :meth:`finish` draws ``angles`` (``angles.png``, if ``files`` has it) of a video at ``fps``
+    frames per second titled ``title``. A context manager: leaving it on an error removes what it had written.
 
     Attributes:
         frames: the records taken.
@@ -81,5 +81,6 @@ class RecordOutputs(contextlib.ExitStack):
         for ready in self._smoother.finish():
             self._write(ready)
         self.passes = self._finder.finish() if self._finder is not None else []
-        plot_angles(self.files["angles"], self._curves, self.passes, self.fps, self.title)
+        if "angles" in self.files:
+            plot_angles(self.files["angles"], self._curves, self.passes, self.fps, self.title)
         self.close()

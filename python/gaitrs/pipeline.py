@@ -27,9 +27,10 @@
        the stages may add up to more than ``total``) and ``cpu_seconds``, the CPU time of the
        thread running each (:mod:`gaitrs._timing`; ``total`` the whole process's).
    ``overlay.mp4`` (``overlay.avi`` where mp4 cannot be written)
-       every frame at the processing size with the model drawn over it (:mod:`gaitrs.overlay`).
+       every frame at the processing size with the model drawn over it (:mod:`gaitrs.overlay`);
+       not with :attr:`TrackOptions.overlay` false.
    ``angles.png``
-       the joint-angle curves (:mod:`gaitrs.plots`).
+       the joint-angle curves (:mod:`gaitrs.plots`); not with :attr:`TrackOptions.plot` false.
    ``pose.mot``
        the angles for OpenSim (:mod:`gaitrs.mot`).
 
@@ -130,7 +131,10 @@ class TrackOptions:
             tracked frames' window widened for a video under :data:`WINDOW_FPS` frames/s
             (:func:`config_for`).
         smooth: the cut-off, Hz, of the low-pass the written poses are filtered with
-            (:mod:`gaitrs.smoothing`), at least 0.5; 0 writes them as fitted. A cut-off too near half the
+            (:mod:`gaitrs.smoothing`), at least 0.5; 0 writes them as fitted.
+        overlay, plot: write ``overlay.mp4`` and ``angles.png`` (a whole gait database may want
+            only the tables: on the benchmark video the overlay costs 0.8 ms of CPU a frame and
+            the plot 0.23 s a video). A cut-off too near half the
             frame rate filters nothing (``summary.json`` says ``"smoothing": null``).
     """
 
@@ -144,6 +148,8 @@ class TrackOptions:
     threaded: bool = True
     config: TrackConfig | None = None
     smooth: float = CUTOFF_HZ
+    overlay: bool = True
+    plot: bool = True
 
     def __post_init__(self) -> None:
         check_cutoff(real(self.smooth))
@@ -247,23 +253,24 @@ class _Gate:
                 yield judged[3]
 
 
-def _track(observer: Observer, stature: float | None, model: BodyModel | None, overlay: OverlayWriter,
+def _track(observer: Observer, stature: float | None, model: BodyModel | None, overlay: OverlayWriter | None,
            outputs: RecordOutputs, options: TrackOptions, times: StageTimes) -> BodyModel | None:
     """Track every frame with ``model`` (``None``: the build fitted by :meth:`Tracker.track` to
     the first frames, to ``stature`` measured on the frames sampled over the whole input, or
-    failing it to theirs), drawing each into ``overlay`` and giving its record to ``outputs``
+    failing it to theirs), drawing each into ``overlay`` (if any) and giving its record to ``outputs``
     in a thread behind; the model used."""
     camera = Camera(*observer.size)
     config = options.config if options.config is not None else config_for(observer.source.fps)
     tracker = Tracker(model, camera, config, stature)
     gate = _Gate(observer, stature, config.pef, options.threaded)
-    if options.threaded:
+    if options.threaded and options.plot:
         preload_plotting()
 
     def write(frame: tuple) -> None:
         image, record, pose, body = frame  # the tracker's model when the frame was tracked
         with times.timing("writing"):
-            overlay.write(image, record, pose, body, camera)
+            if overlay is not None:
+                overlay.write(image, record, pose, body, camera)
             outputs.add(record, None if body is None else body.stature / observer.scale)
 
     bar = tqdm(total=observer.source.expected, desc="tracking", unit="frame", leave=False, disable=not options.progress)
@@ -344,19 +351,24 @@ def track_video(path: str | os.PathLike[str], out_dir: str | os.PathLike[str],
         with times.timing("background", process=True):  # its LMedS runs in a pool of threads
             observer, samples = Observer.prepare(source, options.resize, times, options.progress)
         stature = _stature(options, observer, samples)
-        overlay = OverlayWriter(stage, observer.size, source.fps)
-        files = {"pose": stage / "pose.csv", "summary": stage / "summary.json", "overlay": overlay.path,
-                 "angles": stage / "angles.png", "mot": stage / "pose.mot"}
+        overlay = OverlayWriter(stage, observer.size, source.fps) if options.overlay else None
+        files = {"pose": stage / "pose.csv", "summary": stage / "summary.json", "mot": stage / "pose.mot"}
+        if overlay is not None:
+            files["overlay"] = overlay.path
+        if options.plot:
+            files["angles"] = stage / "angles.png"
         with RecordOutputs(files, source.path.stem, source.fps, f"{source.path.name}: joint angles",
                            options.smooth) as outputs:
             try:
                 given = BodyModel(stature) if options.stature is not None else None
                 model = _track(observer, stature, given, overlay, outputs, options, times)
             finally:
-                with times.timing("writing"):
-                    overlay.close()
+                if overlay is not None:
+                    with times.timing("writing"):
+                        overlay.close()
             with times.timing("writing"):
-                overlay.verify()
+                if overlay is not None:
+                    overlay.verify()
                 outputs.finish()
         warnings = _warnings(source, outputs)
         seconds = times.wall | {"total": time.perf_counter() - began}

@@ -231,6 +231,12 @@ impl Tracker {
             for angles in &self.key_poses {
                 let mut pose = Pose { x: centroid.0, y: 0.0, angles: *angles };
                 pose.y = floor::pose_y_on_floor(&self.model, &pose, &camera, bottom as f64);
+                // A model as wide as the camera's focal length stands nowhere on the floor: the
+                // placement runs off past any valid pose (found by tests/fuzz.rs: a 2,500-px
+                // walker in a 96 × 80 image, placed at y = −1.8e6).
+                if pose.validate().is_err() {
+                    continue;
+                }
                 self.projection.draw(&self.model, &pose, facing);
                 // Whether the region alone rules the pose out, before its outlines are taken.
                 let region = self.evaluator.body_region(observation, &self.projection);

@@ -31,7 +31,7 @@ from gaitrs import synth
 from gaitrs.edges import edge_map
 from gaitrs.results import FrameRecord
 from gaitrs.silhouette import Segmenter
-from gaitrs.smoothing import Smoother
+from gaitrs.smoothing import smooth_records
 
 JOINTS = ("hip", "knee", "ankle", "shoulder", "elbow")
 
@@ -109,11 +109,9 @@ def track(walker: synth.Walker, scene: synth.Scene, shots: list[synth.SyntheticF
 def smoothed(shots: list[synth.SyntheticFrame], results: list, fps: float, cutoff: float) -> list:
     """Each frame's pose as ``gaitrs track`` writes it: low-pass filtered at ``cutoff`` Hz (0: as
     tracked)."""
-    smoother = Smoother(fps, cutoff)
-    records = [FrameRecord(r.index, shot.time_s, r.pose, r.score, r.status, r.direction, shot.status == "partial")
-               for shot, r in zip(shots, results)]
-    out = [ready for record in records for ready in smoother.add(record)] + smoother.finish()
-    return [record.pose for record in out]
+    records = (FrameRecord(r.index, shot.time_s, r.pose, r.score, r.status, r.direction, shot.status == "partial")
+               for shot, r in zip(shots, results))
+    return [record.pose for record in smooth_records(records, fps, cutoff)]
 
 
 def main() -> None:

@@ -30,7 +30,8 @@ class RecordOutputs(contextlib.ExitStack):
     from the records given to :meth:`add`, in order, their poses low-pass filtered at
     ``cutoff`` Hz (:class:`gaitrs.smoothing.Smoother`; 0 leaves them as fitted), and at
     :meth:`finish` draws ``angles`` (``angles.png``, if ``files`` has it) of a video at ``fps``
-    frames per second titled ``title``. A context manager: leaving it on an error removes what it had written.
+    frames per second titled ``title``. A context manager: leaving it on an error removes what
+    it had written.
 
     Attributes:
         frames: the records taken.

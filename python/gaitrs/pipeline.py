@@ -131,11 +131,11 @@ class TrackOptions:
             tracked frames' window widened for a video under :data:`WINDOW_FPS` frames/s
             (:func:`config_for`).
         smooth: the cut-off, Hz, of the low-pass the written poses are filtered with
-            (:mod:`gaitrs.smoothing`), at least 0.5; 0 writes them as fitted.
+            (:mod:`gaitrs.smoothing`), at least 0.5; 0 writes them as fitted. A cut-off too near
+            half the frame rate filters nothing (``summary.json`` says ``"smoothing": null``).
         overlay, plot: write ``overlay.mp4`` and ``angles.png`` (a whole gait database may want
             only the tables: on the benchmark video the overlay costs 0.8 ms of CPU a frame and
-            the plot 0.23 s a video). A cut-off too near half the
-            frame rate filters nothing (``summary.json`` says ``"smoothing": null``).
+            the plot 0.23 s a video).
     """
 
     start: int = 0

@@ -40,7 +40,7 @@ from gaitrs.results import FrameRecord
 from gaitrs.tracking import TrackedFrame
 
 __all__ = ["BLOCK", "CONTEXT_TIME_CONSTANTS", "CUTOFF_HZ", "MIN_CUTOFF_HZ", "NYQUIST_SHARE", "ORDER", "Smoother",
-           "check_cutoff", "smooth_tracked"]
+           "check_cutoff", "smooth_records", "smooth_tracked"]
 
 CUTOFF_HZ = 6.0
 """The low-pass's cut-off, Hz: biomechanics' usual choice for walking's joint angles."""
@@ -163,8 +163,13 @@ def smooth_tracked(frames: Iterable[TrackedFrame], fps: float, cutoff: float = C
     >>> [round(frame.pose.knee_r, 1) for frame in smooth_tracked(frames, fps=25)[18:22]]
     [34.0, 34.0, 34.0, 34.0]
     """
-    smoother = Smoother(fps, cutoff)
     records = (FrameRecord(frame.index, frame.index / fps, frame.pose, frame.score, frame.status, frame.direction)
                for frame in frames)
-    out = [ready for record in records for ready in smoother.add(record)] + smoother.finish()
-    return [TrackedFrame(record.index, record.pose, record.status, record.pef, record.facing) for record in out]
+    return [TrackedFrame(record.index, record.pose, record.status, record.pef, record.facing)
+            for record in smooth_records(records, fps, cutoff)]
+
+
+def smooth_records(records: Iterable[FrameRecord], fps: float, cutoff: float = CUTOFF_HZ) -> list[FrameRecord]:
+    """Every record of ``records`` through a :class:`Smoother` at once, in order."""
+    smoother = Smoother(fps, cutoff)
+    return [ready for record in records for ready in smoother.add(record)] + smoother.finish()

@@ -1,11 +1,16 @@
-"""angles.png's curves of long videos: gathered a chunk at a time into a bounded number of points
-that keep each run's extremes, ends and every gap, checked against the whole curve."""
+"""angles.png: the curves of long videos gathered a chunk at a time into a bounded number of
+points that keep each run's extremes, ends and every gap, checked against the whole curve; a
+figure kept between videos drawing each as a new figure does."""
 
+import concurrent.futures
+
+import cv2
 import numpy as np
 import pytest
 
-from gaitrs import Pose
-from gaitrs.plots import DRAWN_WHOLE, MAX_RUNS, AngleCurves, Curve, run_width
+from gaitrs import Pose, plots
+from gaitrs.passes import WalkingPass
+from gaitrs.plots import DRAWN_WHOLE, MAX_RUNS, AnglePlot, AngleCurves, Curve, run_width
 from gaitrs.results import FrameRecord
 
 
@@ -64,3 +69,59 @@ def test_angle_curves_split_frames_seen_whole_from_the_rest_and_scale_by_the_fir
     assert np.isnan(whole.values[[0, 4, 9, 19, 28, 29]]).all() and whole.values[27] == 27
     assert curves.limits("knee") == (-27 - 10, 27 + 10) and curves.limits("hip") == (-10, 10)
     assert AngleCurves().limits("knee") is None
+
+
+def walk_curves(frames, period, cut, seen_whole=True):
+    """The curves of ``frames`` frames of a sine walk of ``period`` frames, the first ``cut`` cut
+    by the border, and two passes splitting them (none seen whole unless ``seen_whole``)."""
+    curves = AngleCurves()
+    for i in range(frames):
+        phase = 2 * np.pi * i / period
+        pose = None if i % 37 == 36 else Pose(100 + i, 150, hip_l=25 * np.sin(phase), hip_r=-25 * np.sin(phase),
+                                               knee_l=30 + 30 * np.cos(phase), knee_r=30 - 30 * np.cos(phase),
+                                               elbow_l=float(i % 20))
+        status = "uncertain" if not seen_whole else "no person" if pose is None else "tracked"
+        curves.add(FrameRecord(i, i / 25, pose, 0.1, status, 1, partial=i < cut))
+    half = frames // 2
+    passes = [WalkingPass(0, half - 1, 1, 1, 1.0, {"tracked": half}, cut, {}),
+              WalkingPass(half, frames - 1, -1, -1, 1.0, {"tracked": frames - half}, 0, {})]
+    return curves, passes
+
+
+def drawn(plot, path, curves, passes, title):
+    plot.draw(path, curves, passes, 25.0, title)
+    return cv2.imread(str(path))
+
+
+def test_a_figure_drawn_again_draws_each_video_as_a_new_one_does(tmp_path):
+    """A figure kept between videos (the process's, by plot_angles) must leave nothing of the
+    last one: its shading, labels, grid lines, curves, title or scales."""
+    videos = [(walk_curves(300, 31, 20), "a: joint angles"), (walk_curves(90, 23, 0), "b"),
+              (walk_curves(60, 29, 5, seen_whole=False), "c: no frame seen whole, the scales the curves'")]
+    new = [drawn(AnglePlot(), tmp_path / f"new{i}.png", *video, title) for i, (video, title) in enumerate(videos)]
+    assert all(picture.shape == (1100, 1000, 3) for picture in new)
+    assert not np.array_equal(new[0], new[1]) and not np.array_equal(new[1], new[2])
+    kept = AnglePlot()
+    for i in (0, 1, 2, 0, 2, 1):
+        (curves, passes), title = videos[i]
+        again = drawn(kept, tmp_path / "again.png", curves, passes, title)
+        assert np.array_equal(again, new[i]), f"video {i} drawn after another differs in {(again != new[i]).any(axis=2).sum()} pixels"
+
+
+def test_plot_angles_keeps_one_figure_and_draws_from_threads_at_once(tmp_path):
+    (curves, passes), other = walk_curves(120, 31, 10), walk_curves(200, 27, 0)
+    reference = [drawn(AnglePlot(), tmp_path / f"ref{i}.png", *video, "t") for i, video in enumerate(((curves, passes), other))]
+    plots.preload()
+    plots.plot_angles(tmp_path / "one.png", curves, passes, 25.0, "t")
+    with concurrent.futures.ThreadPoolExecutor(4) as pool:
+        paths = [tmp_path / f"{i}.png" for i in range(8)]
+        list(pool.map(lambda i: plots.plot_angles(paths[i], *(curves, passes) if i % 2 == 0 else other, 25.0, "t"),
+                      range(8)))
+    for i, path in enumerate(paths):
+        assert np.array_equal(cv2.imread(str(path)), reference[i % 2])
+    assert np.array_equal(cv2.imread(str(tmp_path / "one.png")), reference[0])
+    assert 1 <= plots._free.qsize() <= 4  # one a thread drawing at once, at most
+    while plots._free.qsize() > 1:
+        plots._free.get_nowait()
+    plots.plot_angles(tmp_path / "again.png", curves, passes, 25.0, "t")
+    assert plots._free.qsize() == 1

@@ -8,27 +8,28 @@ border as she enters or leaves, or the frame marked ``uncertain``) are drawn fai
 and the panels' scales are set by the other frames, as the model is then fitted to part of a
 body. The
 curves are gathered a record at a time (:class:`AngleCurves`) into points whose number stops
-growing with the video. Drawn with matplotlib's Agg canvas (no display, no pyplot state);
-matplotlib is imported only when a plot is drawn.
+growing with the video. Drawn with matplotlib's Agg canvas (no display, no pyplot state) on a
+figure each process keeps between videos (:class:`AnglePlot`), encoded by OpenCV; matplotlib is
+imported only when a plot is drawn or prepared (:func:`preload`).
 """
 
 from __future__ import annotations
 
 import contextlib
-import importlib
 import os
-import sys
+import queue
 import threading
 from collections.abc import Sequence
 
+import cv2
 import numpy as np
 
 from gaitrs._atomic import atomic_path
 from gaitrs.passes import WalkingPass
 from gaitrs.results import FrameRecord
 
-__all__ = ["CHUNK", "DRAWN_WHOLE", "JOINTS", "LEFT_COLOUR", "MAX_RUNS", "RIGHT_COLOUR", "AngleCurves", "Curve",
-           "plot_angles", "preload", "run_width"]
+__all__ = ["CHUNK", "DRAWN_WHOLE", "JOINTS", "LEFT_COLOUR", "MAX_RUNS", "PNG_PARAMETERS", "RIGHT_COLOUR", "AngleCurves",
+           "AnglePlot", "Curve", "plot_angles", "preload", "run_width"]
 
 JOINTS = ("hip", "knee", "ankle", "shoulder", "elbow")
 """The panels, top to bottom."""
@@ -61,27 +62,30 @@ the labels of a long video's hundreds of passes would pile up (and took 6 MB mor
 GRID_COLOUR = "#b0b0b0"
 """The grid lines' colour (matplotlib's default)."""
 
+PNG_PARAMETERS = (cv2.IMWRITE_PNG_COMPRESSION, 1, cv2.IMWRITE_PNG_FILTER, cv2.IMWRITE_PNG_FILTER_UP,
+                  cv2.IMWRITE_PNG_STRATEGY, cv2.IMWRITE_PNG_STRATEGY_RLE)
+"""angles.png's encoding: each row as its difference from the one above, runs of bytes coded
+(zlib's RLE strategy). A plot is mostly flat colour: 13 ms and 320 KB, against 38 ms and 360 KB
+through matplotlib's savefig (PIL, compression level 1, adaptive filters)."""
+
 _ARROWS = {1: "→", -1: "←", 0: "·"}
 
 
 def preload() -> None:
-    """Import what :func:`plot_angles` needs (matplotlib's figure and Agg canvas, PIL's PNG
-    writer) in a background thread, unless done: a third of a second in a fresh process, which
-    :func:`gaitrs.track_video` spends while the tracker fits the body model (in Rust, without
-    the GIL), not after the tracking. :func:`plot_angles` imports them anyway: an import still
-    running makes it wait, one that failed is tried again there and raises there."""
-    if _PRELOADED.issubset(sys.modules):
+    """Import matplotlib's figure and Agg canvas and make the process's :class:`AnglePlot` in a
+    background thread, unless one is free or being made: a third of a second in a fresh
+    process, which :func:`gaitrs.track_video` spends while the tracker runs (in Rust, without
+    the GIL), not after the tracking. :func:`plot_angles` waits for the thread; where it
+    failed, the plot makes its figure itself and raises there."""
+    if not _free.empty() or _making.locked():
         return
-    threading.Thread(target=_import_plotting, name="gaitrs-preload", daemon=True).start()
+    threading.Thread(target=_prepare, name="gaitrs-preload", daemon=True).start()
 
 
-_PRELOADED = frozenset({"matplotlib.figure", "matplotlib.backends.backend_agg", "PIL.PngImagePlugin"})
-
-
-def _import_plotting() -> None:
-    with contextlib.suppress(Exception):
-        for module in sorted(_PRELOADED):
-            importlib.import_module(module)
+def _prepare() -> None:
+    with _making, contextlib.suppress(Exception):
+        if _free.empty():
+            _free.put(AnglePlot())
 
 
 def run_width(count: int) -> int:
@@ -190,55 +194,116 @@ class AngleCurves:
 _ANGLES = tuple(f"{joint}_{side}" for joint in JOINTS for side in ("l", "r"))
 
 
-def _share_time(axes: Sequence) -> None:
-    """Give the panels the bottom one's time range and grid, its tick labels alone. The upper
-    panels get no time ticks of their own (under matplotlib's shared axis each still makes its
-    own, a third of the drawing's time): their grid lines are drawn at the bottom panel's."""
-    from matplotlib.ticker import NullLocator
+class AnglePlot:
+    """angles.png's figure before its curves are known: the five panels with their labels, grid,
+    legend and (empty) lines. :meth:`draw` puts a video's curves and passes in, writes the PNG
+    and takes them out again, so that one figure draws video after video (:func:`plot_angles`
+    keeps one per process): matplotlib makes a figure's axes, and each panel's ticks when first
+    drawn, in about half of the time a plot takes, and the same picture comes out of a figure
+    new or reused."""
 
-    bottom = axes[-1]
-    low, high = min(ax.get_xlim()[0] for ax in axes), max(ax.get_xlim()[1] for ax in axes)
-    bottom.set_xlim(low, high)
-    bottom.grid(alpha=0.3, axis="x")
-    times = [t for t in bottom.get_xticks() if low <= t <= high]
-    for ax in axes[:-1]:
-        ax.set_xlim(low, high)
-        ax.xaxis.set_major_locator(NullLocator())
-        ax.vlines(times, 0, 1, transform=ax.get_xaxis_transform(), colors=GRID_COLOUR, lw=0.8, alpha=0.3)
+    def __init__(self) -> None:
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.figure import Figure
+        from matplotlib.ticker import NullLocator
+
+        self.figure = Figure(figsize=(10, 11), dpi=100)
+        self.canvas = FigureCanvasAgg(self.figure)
+        self.figure.subplots_adjust(left=0.08, right=0.98, bottom=0.05, top=0.93, hspace=0.12)
+        self.axes = self.figure.subplots(len(JOINTS), 1)
+        self.lines = {}
+        for ax, joint in zip(self.axes, JOINTS):
+            for side, colour, label in (("l", LEFT_COLOUR, "left"), ("r", RIGHT_COLOUR, "right")):
+                (self.lines[f"{joint}_{side}", False],) = ax.plot([], [], color=colour, lw=1.2, label=label)
+                (self.lines[f"{joint}_{side}", True],) = ax.plot([], [], color=colour, lw=0.8, ls=":", alpha=0.5)
+            ax.axhline(0, color="0.5", lw=0.6)
+            ax.set_ylabel(f"{joint} (°)")
+            ax.grid(alpha=0.3, axis="y")
+        # The upper panels get no time ticks of their own (under matplotlib's shared axis each
+        # still makes its own, a third of the drawing's time): _fill draws their grid lines at
+        # the bottom panel's.
+        for ax in self.axes[:-1]:
+            ax.xaxis.set_major_locator(NullLocator())
+        self.axes[-1].grid(alpha=0.3, axis="x")
+        self.axes[0].legend(loc="upper right", fontsize=8)
+        self.axes[-1].set_xlabel("time (s)")
+        self.title = self.figure.suptitle("")
+
+    def draw(self, path: str | os.PathLike[str], curves: AngleCurves, passes: Sequence[WalkingPass], fps: float,
+             title: str) -> None:
+        """Draw ``curves`` (every record added) and ``passes`` of a video at ``fps`` frames per
+        second, titled ``title``, to the PNG ``path`` (whole or not at all)."""
+        curves.flush()
+        added: list = []
+        try:
+            self._fill(curves, passes, fps, added)
+            self.title.set_text(title)
+            self.canvas.draw()
+            image = cv2.cvtColor(np.asarray(self.canvas.buffer_rgba()), cv2.COLOR_RGBA2BGR)
+            encoded = cv2.imencode(".png", image, PNG_PARAMETERS)[1]
+            with atomic_path(path) as temporary:
+                temporary.write_bytes(encoded.tobytes())
+        finally:
+            for artist in added:
+                artist.remove()
+
+    def _fill(self, curves: AngleCurves, passes: Sequence[WalkingPass], fps: float, added: list) -> None:
+        """Put the curves and passes in, each artist made into ``added``; the panels scaled."""
+        for (name, partial), line in self.lines.items():
+            curve = curves.curves[name, partial]
+            line.set_data(curve.times, curve.values)
+        for ax, joint in zip(self.axes, JOINTS):
+            ax.relim()
+            ax.autoscale()  # on again: the last video's ranges were set
+            for shade, alternate in (("0.93", passes[0::2]), ("0.86", passes[1::2])):  # one shape each, not one a pass
+                added.append(ax.broken_barh([(walk.first / fps, (walk.last - walk.first) / fps) for walk in alternate],
+                                            (0, 1), transform=ax.get_xaxis_transform(), color=shade, lw=0))
+            if (limits := curves.limits(joint)) is not None:
+                ax.set_ylim(*limits)
+        bottom = self.axes[-1]
+        low, high = min(ax.get_xlim()[0] for ax in self.axes), max(ax.get_xlim()[1] for ax in self.axes)
+        bottom.set_xlim(low, high)
+        times = [t for t in bottom.get_xticks() if low <= t <= high]
+        for ax in self.axes[:-1]:
+            ax.set_xlim(low, high)
+            added.append(ax.vlines(times, 0, 1, transform=ax.get_xaxis_transform(), colors=GRID_COLOUR, lw=0.8,
+                                   alpha=0.3))
+        labelled = -np.inf
+        for number, walk in enumerate(passes, start=1):
+            if walk.first / fps < labelled + LABEL_SPACING * curves.duration:
+                continue
+            labelled = walk.first / fps
+            label = f"{number}: moving {_ARROWS[walk.motion]} facing {_ARROWS[walk.facing]}"
+            added.append(self.axes[0].annotate(label, (labelled, 1.02), xycoords=("data", "axes fraction"),
+                                               va="bottom", fontsize=7))
 
 
 def plot_angles(path: str | os.PathLike[str], curves: AngleCurves, passes: Sequence[WalkingPass], fps: float,
                 title: str) -> None:
-    """Draw ``curves`` (every record added) to the PNG ``path`` (whole or not at all)."""
-    from matplotlib.figure import Figure
+    """Draw ``curves`` (every record added) to the PNG ``path`` (whole or not at all), with a
+    free :class:`AnglePlot` of the process's (made by :func:`preload` or an earlier plot; a new
+    one when none is free)."""
+    plot = _take()
+    try:
+        plot.draw(path, curves, passes, fps, title)
+    finally:
+        _free.put(plot)
 
-    curves.flush()
-    figure = Figure(figsize=(10, 11), dpi=100)
-    figure.subplots_adjust(left=0.08, right=0.98, bottom=0.05, top=0.93, hspace=0.12)
-    axes = figure.subplots(len(JOINTS), 1)
-    for ax, joint in zip(axes, JOINTS):
-        for shade, alternate in (("0.93", passes[0::2]), ("0.86", passes[1::2])):  # one shape each, not one a pass
-            ax.broken_barh([(walk.first / fps, (walk.last - walk.first) / fps) for walk in alternate], (0, 1),
-                           transform=ax.get_xaxis_transform(), color=shade, lw=0)
-        for side, colour, label in (("l", LEFT_COLOUR, "left"), ("r", RIGHT_COLOUR, "right")):
-            whole, cut = (curves.curves[f"{joint}_{side}", partial] for partial in (False, True))
-            ax.plot(whole.times, whole.values, color=colour, lw=1.2, label=label)
-            ax.plot(cut.times, cut.values, color=colour, lw=0.8, ls=":", alpha=0.5)
-        if (limits := curves.limits(joint)) is not None:
-            ax.set_ylim(*limits)
-        ax.axhline(0, color="0.5", lw=0.6)
-        ax.set_ylabel(f"{joint} (°)")
-        ax.grid(alpha=0.3, axis="y")
-    _share_time(axes)
-    labelled = -np.inf
-    for number, walk in enumerate(passes, start=1):
-        if walk.first / fps < labelled + LABEL_SPACING * curves.duration:
-            continue
-        labelled = walk.first / fps
-        label = f"{number}: moving {_ARROWS[walk.motion]} facing {_ARROWS[walk.facing]}"
-        axes[0].annotate(label, (labelled, 1.02), xycoords=("data", "axes fraction"), va="bottom", fontsize=7)
-    axes[0].legend(loc="upper right", fontsize=8)
-    axes[-1].set_xlabel("time (s)")
-    figure.suptitle(title)
-    with atomic_path(path) as temporary:
-        figure.savefig(temporary, format="png", pil_kwargs={"compress_level": 1})  # 20 ms less, 8 % larger
+
+_free: queue.SimpleQueue[AnglePlot] = queue.SimpleQueue()
+"""The process's figures not drawing: the one :func:`preload` made, then those plots gave back
+(one, unless plots were drawn in several threads at once)."""
+
+_making = threading.Lock()
+"""Held by :func:`preload`'s thread while it makes a figure."""
+
+
+def _take() -> AnglePlot:
+    """A free figure: the one :func:`preload`'s thread is making (waited for), another free one,
+    or a new one."""
+    with _making:
+        pass
+    try:
+        return _free.get_nowait()
+    except queue.Empty:
+        return AnglePlot()

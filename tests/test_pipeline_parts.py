@@ -4,12 +4,13 @@ outputs written as the records come."""
 import os
 import threading
 
+import cv2
 import numpy as np
 import pytest
 
 from gaitrs import InvalidInputError, Pose, TrackConfig, synth
 from gaitrs._staging import staged_folder
-from gaitrs._threads import Sink, prefetch
+from gaitrs._threads import Sink, opencv_in_one_thread, prefetch
 from gaitrs.mot import write_mot
 from gaitrs.outputs import RecordOutputs
 from gaitrs.passes import find_passes
@@ -111,6 +112,42 @@ def test_a_sink_consumes_everything_and_hands_on_an_error(threaded):
 
     with pytest.raises(OSError, match="disk full"), Sink(consume, threaded=threaded) as sink:
         sink.put(1)
+
+
+def test_opencv_runs_in_one_thread_until_the_last_block_in_any_thread_ends():
+    before = cv2.getNumThreads()
+    cv2.setNumThreads(3)
+    try:
+        first, second = opencv_in_one_thread(), opencv_in_one_thread()
+        first.__enter__()
+        inside = threading.Thread(target=second.__enter__)
+        inside.start(), inside.join()
+        assert cv2.getNumThreads() == 1
+        first.__exit__(None, None, None)
+        assert cv2.getNumThreads() == 1  # the other thread's block still runs
+        second.__exit__(None, None, None)
+        assert cv2.getNumThreads() == 3
+        with pytest.raises(ValueError), opencv_in_one_thread():
+            raise ValueError
+        assert cv2.getNumThreads() == 3
+    finally:
+        cv2.setNumThreads(before)
+
+
+def test_a_threaded_track_runs_opencv_in_its_own_threads_alone(tmp_path, monkeypatch):
+    counts, add = [], RecordOutputs.add
+
+    def counted(self, *arguments):
+        counts.append(cv2.getNumThreads())
+        add(self, *arguments)
+
+    monkeypatch.setattr(RecordOutputs, "add", counted)
+    video = tmp_path / "walk.avi"
+    synth.write_sequence(tmp_path, synth.Walker(stature=120), synth.Scene(width=320, height=240, seed=2), 30,
+                         video_name=video.name)
+    before = cv2.getNumThreads()
+    track_video(video, tmp_path / "out")
+    assert len(counts) == 30 and set(counts) == {1} and cv2.getNumThreads() == before
 
 
 def test_without_threads_the_pipeline_starts_none_and_writes_the_same_files(tmp_path, monkeypatch):

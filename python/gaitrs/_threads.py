@@ -5,7 +5,8 @@ that shares the cores with others doing the same (``gaitrs batch``'s workers).
 
 :func:`prefetch` runs an iterator ahead of its consumer; :class:`Sink` runs a consumer behind
 its producer. Both hold at most ``depth`` items in between, so memory stays bounded, and both
-hand an error in the thread on to the caller.
+hand an error in the thread on to the caller. :func:`opencv_in_one_thread` keeps OpenCV from
+splitting its calls over threads of its own meanwhile.
 """
 
 from __future__ import annotations
@@ -16,11 +17,40 @@ import threading
 from collections.abc import Callable, Iterable, Iterator
 from typing import Generic, TypeVar
 
-__all__ = ["Sink", "prefetch"]
+__all__ = ["Sink", "opencv_in_one_thread", "prefetch"]
 
 T = TypeVar("T")
 
 _END = object()
+
+_opencv = {"users": 0, "threads": 1}
+"""How many :func:`opencv_in_one_thread` blocks are running, and OpenCV's thread count before
+the first of them."""
+
+_opencv_lock = threading.Lock()
+
+
+@contextlib.contextmanager
+def opencv_in_one_thread() -> Iterator[None]:
+    """Run OpenCV's calls in the calling thread alone while the block runs (its count of
+    threads put back when the last such block ends, in any thread). With decoding and
+    segmentation, tracking, and writing in threads of their own on every core, OpenCV's pool
+    only adds work: on the pipeline benchmark's video, 10 % of the process's CPU (2.20 against
+    1.99 s, median of 10 alternating runs) for no shorter a run."""
+    import cv2
+
+    with _opencv_lock:
+        if _opencv["users"] == 0:
+            _opencv["threads"] = cv2.getNumThreads()
+            cv2.setNumThreads(1)
+        _opencv["users"] += 1
+    try:
+        yield
+    finally:
+        with _opencv_lock:
+            _opencv["users"] -= 1
+            if _opencv["users"] == 0:
+                cv2.setNumThreads(_opencv["threads"])
 
 
 def _put(out: queue.Queue, entry: tuple, stop: threading.Event) -> bool:

@@ -65,7 +65,7 @@ from tqdm import tqdm
 from gaitrs._native import BodyModel, Camera, Observation, PefConfig, Pose, TrackConfig, __version__
 from gaitrs._numbers import real
 from gaitrs._staging import staged_folder
-from gaitrs._threads import Sink, prefetch
+from gaitrs._threads import Sink, opencv_in_one_thread, prefetch
 from gaitrs._timing import StageTimes
 from gaitrs.errors import InvalidInputError
 from gaitrs.frames import FrameSource, open_frames
@@ -275,7 +275,8 @@ def _track(observer: Observer, stature: float | None, model: BodyModel | None, o
 
     bar = tqdm(total=observer.source.expected, desc="tracking", unit="frame", leave=False, disable=not options.progress)
     results = tracker.track(gate, options.threaded)
-    with bar, Sink(write, threaded=options.threaded) as writing, contextlib.closing(results):
+    alone = opencv_in_one_thread() if options.threaded else contextlib.nullcontext()
+    with alone, bar, Sink(write, threaded=options.threaded) as writing, contextlib.closing(results):
         while True:
             waited = gate.waiting.wall["frames"], gate.waiting.cpu["frames"]
             with times.timing("tracking"):

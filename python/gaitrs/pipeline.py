@@ -69,7 +69,7 @@ from gaitrs._threads import Sink, opencv_in_one_thread, prefetch
 from gaitrs._timing import StageTimes
 from gaitrs.errors import InvalidInputError
 from gaitrs.frames import FrameSource, open_frames
-from gaitrs.observe import DEFAULT_RESIZE, Observed, Observer, estimate_stature
+from gaitrs.observe import DEFAULT_RESIZE, Observer, estimate_stature
 from gaitrs.overlay import OverlayWriter
 from gaitrs.outputs import RecordOutputs
 from gaitrs.passes import WalkingPass
@@ -78,7 +78,7 @@ from gaitrs.results import FrameRecord
 from gaitrs.smoothing import CUTOFF_HZ, ORDER, check_cutoff
 from gaitrs.tracking import Tracker
 
-__all__ = ["MIN_STATURE", "NO_VIEW", "STAGES", "WINDOW_FPS", "TrackOptions", "TrackResult", "config_for", "track_video"]
+__all__ = ["AHEAD", "MIN_STATURE", "NO_VIEW", "STAGES", "WINDOW_FPS", "TrackOptions", "TrackResult", "config_for", "track_video"]
 
 STAGES = ("decode", "background", "segmentation", "tracking", "writing")
 """The stages ``summary.json`` times, in seconds."""
@@ -216,22 +216,32 @@ def _in_input_pixels(pose: Pose | None, scale: float) -> Pose | None:
     return pose if pose is None or scale == 1.0 else pose.replace(x=pose.x / scale, y=pose.y / scale)
 
 
+AHEAD = 32
+"""Frames observed ahead of the tracker, at most (each about 1 MB at 384 × 288, its image and
+observation). The tracker takes 2 ms for most frames and tens where it initializes the pose
+again, and decoding and segmentation share the other core with the overlay: with 4 frames
+ahead, one thread or the other often waited for the other with a core idle. On the pipeline
+benchmark's video, median of 14 runs alternating: 1.47 s with 4 ahead, 1.42 with 16, 1.35
+with 32, 1.33 with 64."""
+
+
 class _Gate:
     """The observed frames as the tracker gets them, each made an :class:`gaitrs.Observation`
     in the thread that observes it (half a millisecond a frame off the tracker's thread): a
     frame whose silhouette cannot be a whole person (:func:`_empty_status`) goes in empty.
-    Remembers each frame until its result comes back (:meth:`Tracker.track` reads a few frames
-    ahead), and the seconds spent waiting for frames, which are not the tracker's (``waiting``,
-    a stage of its own)."""
+    Remembers each frame (its index, time and image; not its mask and edges, which the
+    observation holds as the tracker needs them) until its result comes back
+    (:meth:`Tracker.track` reads a few frames ahead), and the seconds spent waiting for frames,
+    which are not the tracker's (``waiting``, a stage of its own)."""
 
     def __init__(self, observer: Observer, stature: float | None, pef: PefConfig | None, threaded: bool) -> None:
         self.observer, self.stature, self.pef, self.threaded = observer, stature, pef, threaded
-        self.pending: deque[tuple[Observed, str | None, bool]] = deque()
+        self.pending: deque[tuple[tuple[int, float, np.ndarray], str | None, bool]] = deque()
         self.waiting = StageTimes(("frames",))
 
-    def _judged(self) -> Iterator[tuple[Observed, str | None, bool, Observation]]:
-        """Each frame observed, why it is empty (or ``None``), whether it is partly out of
-        view, and its observation: in the thread that observes it."""
+    def _judged(self) -> Iterator[tuple[tuple[int, float, np.ndarray], str | None, bool, Observation]]:
+        """Each frame observed (its index, time and image), why it is empty (or ``None``),
+        whether it is partly out of view, and its observation: in the thread that observes it."""
         empty = np.zeros(self.observer.size[::-1], np.uint8)
         nothing = Observation(empty, empty, self.pef)
         for seen in self.observer:
@@ -239,10 +249,10 @@ class _Gate:
                 box = cv2.boundingRect(seen.mask)
                 status = _empty_status(seen.mask, box, self.stature)
                 observation = Observation(seen.mask, seen.edges, self.pef) if status is None else nothing
-            yield seen, status, _touches_border(box, seen.mask.shape), observation
+            yield (seen.index, seen.time_s, seen.image), status, _touches_border(box, seen.mask.shape), observation
 
     def __iter__(self) -> Iterator[Observation]:
-        frames = iter(prefetch(self._judged(), threaded=self.threaded))
+        frames = iter(prefetch(self._judged(), AHEAD, threaded=self.threaded))
         with contextlib.closing(frames):
             while True:
                 with self.waiting.timing("frames"):
@@ -287,11 +297,11 @@ def _track(observer: Observer, stature: float | None, model: BodyModel | None, o
             if stature is None and tracker.model is not None:
                 stature = tracker.model.stature
                 _check_stature(stature, observer.scale)
-            seen, status, partial = gate.pending.popleft()
+            (index, time_s, image), status, partial = gate.pending.popleft()
             pose = result.pose
-            record = FrameRecord(seen.index, seen.time_s, _in_input_pixels(pose, observer.scale), result.score,
+            record = FrameRecord(index, time_s, _in_input_pixels(pose, observer.scale), result.score,
                                  status or result.status, result.direction, partial)
-            writing.put((seen.image, record, pose, tracker.model))
+            writing.put((image, record, pose, tracker.model))
             bar.update()
     if outputs.frames == 0:
         raise InvalidInputError(f"{observer.source.path}: no frame decodes from frame {observer.source.start} on")

@@ -4,8 +4,8 @@ Renders a 384×288 synthetic video (textured scene, blur, sensor noise) of a wal
 crossing the view ``--crossings`` times, alternately right and left, writes it as mp4 (mp4v),
 then runs :func:`gaitrs.pipeline.track_video` on it (every output written: pose.csv,
 summary.json, overlay.mp4, angles.png, pose.mot) once to warm up (the first run in a process
-also imports matplotlib and touches fresh memory; ``gaitrs track`` pays that, a batch worker
-once) and ``--repeats`` times more, and prints the seconds per stage from ``summary.json``:
+also imports matplotlib, makes the plot's figure, which later runs reuse, and touches fresh
+memory; ``gaitrs track`` pays that, a batch worker once) and ``--repeats`` times more, and prints the seconds per stage from ``summary.json``:
 milliseconds per frame on the clock of the fastest run, and of CPU (the thread running the
 stage; the background's is the process's, as it runs alone) as the median over the runs;
 frames per second, end to end and per frame once the background is made (what a longer video

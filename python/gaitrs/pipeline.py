@@ -134,8 +134,8 @@ class TrackOptions:
             (:mod:`gaitrs.smoothing`), at least 0.5; 0 writes them as fitted. A cut-off too near
             half the frame rate filters nothing (``summary.json`` says ``"smoothing": null``).
         overlay, plot: write ``overlay.mp4`` and ``angles.png`` (a whole gait database may want
-            only the tables: on the benchmark video the overlay costs 0.8 ms of CPU a frame and
-            the plot 0.23 s a video).
+            only the tables: on the benchmark video the overlay costs 0.9 ms of CPU a frame,
+            0.55 of it encoding, and the plot 0.15 s a video).
     """
 
     start: int = 0

@@ -217,8 +217,8 @@ def _in_input_pixels(pose: Pose | None, scale: float) -> Pose | None:
 
 
 AHEAD = 32
-"""Frames observed ahead of the tracker, at most (each about 1 MB at 384 × 288, its image and
-observation). The tracker takes 2 ms for most frames and tens where it initializes the pose
+"""Frames observed ahead of the tracker, at most (each its image and observation: 10.6 MiB more
+at the peak than with 4 ahead, at 384 × 288). The tracker takes 2 ms for most frames and tens where it initializes the pose
 again, and decoding and segmentation share the other core with the overlay: with 4 frames
 ahead, one thread or the other often waited for the other with a core idle. On the pipeline
 benchmark's video, median of 14 runs alternating: 1.47 s with 4 ahead, 1.42 with 16, 1.35

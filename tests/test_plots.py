@@ -125,3 +125,16 @@ def test_plot_angles_keeps_one_figure_and_draws_from_threads_at_once(tmp_path):
         plots._free.get_nowait()
     plots.plot_angles(tmp_path / "again.png", curves, passes, 25.0, "t")
     assert plots._free.qsize() == 1
+
+
+def test_a_figure_whose_plot_failed_is_dropped_and_the_next_plot_is_whole(tmp_path):
+    curves, passes = walk_curves(80, 31, 0)
+    reference = drawn(AnglePlot(), tmp_path / "reference.png", curves, passes, "t")
+    plots.plot_angles(tmp_path / "first.png", curves, passes, 25.0, "t")
+    while plots._free.qsize() > 1:
+        plots._free.get_nowait()
+    with pytest.raises(OSError):
+        plots.plot_angles(tmp_path / "no such folder" / "angles.png", curves, passes, 25.0, "t")
+    assert plots._free.qsize() == 0 and not (tmp_path / "no such folder").exists()
+    plots.plot_angles(tmp_path / "next.png", curves, passes, 25.0, "t")
+    assert np.array_equal(cv2.imread(str(tmp_path / "next.png")), reference) and plots._free.qsize() == 1

@@ -282,12 +282,10 @@ def plot_angles(path: str | os.PathLike[str], curves: AngleCurves, passes: Seque
                 title: str) -> None:
     """Draw ``curves`` (every record added) to the PNG ``path`` (whole or not at all), with a
     free :class:`AnglePlot` of the process's (made by :func:`preload` or an earlier plot; a new
-    one when none is free)."""
+    one when none is free), given back when it has drawn (one that failed is dropped)."""
     plot = _take()
-    try:
-        plot.draw(path, curves, passes, fps, title)
-    finally:
-        _free.put(plot)
+    plot.draw(path, curves, passes, fps, title)
+    _free.put(plot)
 
 
 _free: queue.SimpleQueue[AnglePlot] = queue.SimpleQueue()

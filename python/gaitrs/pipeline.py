@@ -124,9 +124,11 @@ class TrackOptions:
         resize: frames wider than this are downscaled to it; ``None`` or 0 keeps the size.
         progress: show progress bars on stderr.
         threaded: run decoding and segmentation, tracking, and writing side by side in threads
-            (and the entry's backward tracking beside the forward one); ``False`` runs them in
-            turn in the caller's thread, for a process sharing the cores with others (``gaitrs
-            batch``'s workers). The outputs are the same.
+            (and the entry's backward tracking beside the forward one), OpenCV's own pool of
+            threads off meanwhile (``cv2.setNumThreads(1)``, its count put back after:
+            :func:`gaitrs._threads.opencv_in_one_thread`); ``False`` runs them in turn in the
+            caller's thread, for a process sharing the cores with others (``gaitrs batch``'s
+            workers). The outputs are the same.
         config: the tracker's constants (:class:`gaitrs.TrackConfig`), ``None`` for ours, with the
             tracked frames' window widened for a video under :data:`WINDOW_FPS` frames/s
             (:func:`config_for`).

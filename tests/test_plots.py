@@ -10,7 +10,7 @@ import pytest
 
 from gaitrs import Pose, plots
 from gaitrs.passes import WalkingPass
-from gaitrs.plots import DRAWN_WHOLE, MAX_RUNS, AnglePlot, AngleCurves, Curve, run_width
+from gaitrs.plots import DRAWN_WHOLE, MARGIN, MAX_RUNS, AnglePlot, AngleCurves, Curve, run_width
 from gaitrs.results import FrameRecord
 
 
@@ -88,6 +88,23 @@ def walk_curves(frames, period, cut, seen_whole=True):
     return curves, passes
 
 
+def nobody(frames):
+    """The curves of ``frames`` frames without a person."""
+    curves = AngleCurves()
+    for i in range(frames):
+        curves.add(FrameRecord(i, i / 25, None, None, "no person", None))
+    return curves
+
+
+def test_without_a_pose_the_panels_span_the_records_time_and_a_margin_about_zero(tmp_path):
+    plot = AnglePlot()
+    plot.draw(tmp_path / "angles.png", *walk_curves(300, 31, 20), 25.0, "before")  # other scales left behind
+    plot.draw(tmp_path / "angles.png", nobody(50), [], 25.0, "no one")
+    assert all(ax.get_xlim() == (0.0, 49 / 25) and ax.get_ylim() == (-MARGIN, MARGIN) for ax in plot.axes)
+    plot.draw(tmp_path / "angles.png", nobody(1), [], 25.0, "one frame, no one")
+    assert plot.axes[-1].get_xlim() == (0.0, 1 / 25)
+
+
 def drawn(plot, path, curves, passes, title):
     plot.draw(path, curves, passes, 25.0, title)
     return cv2.imread(str(path))
@@ -97,12 +114,13 @@ def test_a_figure_drawn_again_draws_each_video_as_a_new_one_does(tmp_path):
     """A figure kept between videos (the process's, by plot_angles) must leave nothing of the
     last one: its shading, labels, grid lines, curves, title or scales."""
     videos = [(walk_curves(300, 31, 20), "a: joint angles"), (walk_curves(90, 23, 0), "b"),
-              (walk_curves(60, 29, 5, seen_whole=False), "c: no frame seen whole, the scales the curves'")]
+              (walk_curves(60, 29, 5, seen_whole=False), "c: no frame seen whole, the scales the curves'"),
+              ((nobody(50), []), "d: no one in any frame")]
     new = [drawn(AnglePlot(), tmp_path / f"new{i}.png", *video, title) for i, (video, title) in enumerate(videos)]
     assert all(picture.shape == (1100, 1000, 3) for picture in new)
-    assert not np.array_equal(new[0], new[1]) and not np.array_equal(new[1], new[2])
+    assert all(not np.array_equal(new[i], new[i + 1]) for i in range(3))
     kept = AnglePlot()
-    for i in (0, 1, 2, 0, 2, 1):
+    for i in (0, 1, 2, 3, 0, 3, 2, 1):
         (curves, passes), title = videos[i]
         again = drawn(kept, tmp_path / "again.png", curves, passes, title)
         assert np.array_equal(again, new[i]), f"video {i} drawn after another differs in {(again != new[i]).any(axis=2).sum()} pixels"

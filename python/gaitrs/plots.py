@@ -28,8 +28,8 @@ from gaitrs._atomic import atomic_path
 from gaitrs.passes import WalkingPass
 from gaitrs.results import FrameRecord
 
-__all__ = ["CHUNK", "DRAWN_WHOLE", "JOINTS", "LEFT_COLOUR", "MAX_RUNS", "PNG_PARAMETERS", "RIGHT_COLOUR", "AngleCurves",
-           "AnglePlot", "Curve", "plot_angles", "preload", "run_width"]
+__all__ = ["CHUNK", "DRAWN_WHOLE", "JOINTS", "LEFT_COLOUR", "MARGIN", "MAX_RUNS", "PNG_PARAMETERS", "RIGHT_COLOUR",
+           "AngleCurves", "AnglePlot", "Curve", "plot_angles", "preload", "run_width"]
 
 JOINTS = ("hip", "knee", "ankle", "shoulder", "elbow")
 """The panels, top to bottom."""
@@ -58,6 +58,10 @@ LABEL_SPACING = 0.16
 time axis or more after the last pass labelled: a label is about an eighth of the axis wide, and
 the labels of a long video's hundreds of passes would pile up (and took 6 MB more memory for
 345 passes than for 17). Every pass is shaded; ``summary.json`` lists them all."""
+
+MARGIN = 10.0
+"""Degrees a panel's scale reaches beyond the angles drawn; without a pose in the video, its
+scale is this either side of 0, and the time axis the records' own."""
 
 GRID_COLOUR = "#b0b0b0"
 """The grid lines' colour (matplotlib's default)."""
@@ -150,12 +154,14 @@ class AngleCurves:
 
     Attributes:
         start, duration: the first record's time and the time since, seconds.
+        posed: whether any record had a pose.
         curves: the :class:`Curve` of each (angle, cut by the border).
     """
 
     def __init__(self) -> None:
         self.start: float | None = None
         self.duration = 0.0
+        self.posed = False
         self.curves = {(name, partial): Curve() for name in _ANGLES for partial in (False, True)}
         self._low, self._high = np.full(len(_ANGLES), np.inf), np.full(len(_ANGLES), -np.inf)
         self._pending: list[tuple[float, ...]] = []
@@ -164,6 +170,7 @@ class AngleCurves:
         """Take the next frame's record."""
         self.start = record.time_s if self.start is None else self.start
         self.duration = record.time_s - self.start
+        self.posed |= record.pose is not None
         angles = (getattr(record.pose, name) for name in _ANGLES) if record.pose is not None else ()
         self._pending.append((record.time_s, float(not record.seen_whole), *angles))
         if len(self._pending) == CHUNK:
@@ -185,10 +192,10 @@ class AngleCurves:
             self._low, self._high = np.minimum(self._low, seen.min(axis=0)), np.maximum(self._high, seen.max(axis=0))
 
     def limits(self, joint: str) -> tuple[float, float] | None:
-        """A panel's y range: the whole-silhouette frames' angles, 10° beyond either way."""
+        """A panel's y range: the whole-silhouette frames' angles, :data:`MARGIN` beyond either way."""
         sides = [_ANGLES.index(f"{joint}_{side}") for side in ("l", "r")]
         low, high = self._low[sides].min(), self._high[sides].max()
-        return (float(low) - 10, float(high) + 10) if np.isfinite(low) else None
+        return (float(low) - MARGIN, float(high) + MARGIN) if np.isfinite(low) else None
 
 
 _ANGLES = tuple(f"{joint}_{side}" for joint in JOINTS for side in ("l", "r"))
@@ -252,9 +259,13 @@ class AnglePlot:
         for (name, partial), line in self.lines.items():
             curve = curves.curves[name, partial]
             line.set_data(curve.times, curve.values)
+        start = curves.start if curves.start is not None else 0.0
         for ax, joint in zip(self.axes, JOINTS):
             ax.relim()
             ax.autoscale()  # on again: the last video's ranges were set
+            if not curves.posed:  # no curve to scale by
+                ax.set_xlim(start, start + max(curves.duration, 1 / fps))
+                ax.set_ylim(-MARGIN, MARGIN)
             for shade, alternate in (("0.93", passes[0::2]), ("0.86", passes[1::2])):  # one shape each, not one a pass
                 added.append(ax.broken_barh([(walk.first / fps, (walk.last - walk.first) / fps) for walk in alternate],
                                             (0, 1), transform=ax.get_xaxis_transform(), color=shade, lw=0))

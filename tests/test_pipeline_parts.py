@@ -14,7 +14,7 @@ from gaitrs._threads import Sink, opencv_in_one_thread, prefetch
 from gaitrs.mot import write_mot
 from gaitrs.outputs import RecordOutputs
 from gaitrs.passes import find_passes
-from gaitrs.pipeline import TrackOptions, config_for, track_video
+from gaitrs.pipeline import AHEAD_BYTES, TrackOptions, config_for, frames_ahead, track_video
 from gaitrs.posecsv import write_pose_csv
 from gaitrs.results import FrameRecord
 from gaitrs.smoothing import CUTOFF_HZ, Smoother
@@ -112,6 +112,13 @@ def test_a_sink_consumes_everything_and_hands_on_an_error(threaded):
 
     with pytest.raises(OSError, match="disk full"), Sink(consume, threaded=threaded) as sink:
         sink.put(1)
+
+
+def test_the_frames_observed_ahead_are_bounded_by_their_images_bytes():
+    assert frames_ahead((384, 288)) == frames_ahead((640, 360)) == 32
+    assert frames_ahead((1280, 720)) == 9 and frames_ahead((3840, 2160)) == frames_ahead((7680, 4320)) == 4
+    assert all(frames_ahead(size) * 3 * size[0] * size[1] <= max(AHEAD_BYTES, 4 * 3 * size[0] * size[1])
+               for size in ((100, 100), (640, 480), (1920, 1080), (5000, 3000)))
 
 
 def test_opencv_runs_in_one_thread_until_the_last_block_in_any_thread_ends():

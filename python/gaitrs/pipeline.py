@@ -78,7 +78,8 @@ from gaitrs.results import FrameRecord
 from gaitrs.smoothing import CUTOFF_HZ, ORDER, check_cutoff
 from gaitrs.tracking import Tracker
 
-__all__ = ["AHEAD", "MIN_STATURE", "NO_VIEW", "STAGES", "WINDOW_FPS", "TrackOptions", "TrackResult", "config_for", "track_video"]
+__all__ = ["AHEAD", "AHEAD_BYTES", "MIN_STATURE", "NO_VIEW", "STAGES", "WINDOW_FPS", "TrackOptions", "TrackResult",
+           "config_for", "frames_ahead", "track_video"]
 
 STAGES = ("decode", "background", "segmentation", "tracking", "writing")
 """The stages ``summary.json`` times, in seconds."""
@@ -220,11 +221,23 @@ def _in_input_pixels(pose: Pose | None, scale: float) -> Pose | None:
 
 AHEAD = 32
 """Frames observed ahead of the tracker, at most (each its image and observation: 10.6 MiB more
-at the peak than with 4 ahead, at 384 × 288). The tracker takes 2 ms for most frames and tens where it initializes the pose
-again, and decoding and segmentation share the other core with the overlay: with 4 frames
-ahead, one thread or the other often waited for the other with a core idle. On the pipeline
-benchmark's video, median of 14 runs alternating: 1.47 s with 4 ahead, 1.42 with 16, 1.35
-with 32, 1.33 with 64."""
+at the peak than with 4 ahead, at 384 × 288), unless their images pass :data:`AHEAD_BYTES`. The
+tracker takes 2 ms for most frames and tens where it initializes the pose again, and decoding
+and segmentation share the other core with the overlay: with 4 frames ahead, one thread or the
+other often waited for the other with a core idle. On the pipeline benchmark's video, median of
+14 runs alternating: 1.47 s with 4 ahead, 1.42 with 16, 1.35 with 32, 1.33 with 64."""
+
+AHEAD_BYTES = 24 << 20
+"""The most the images of the frames observed ahead may take, bytes, beyond 4 frames' (32 frames
+of 640 × 360, 9 of 1280 × 720, 4 of 4K kept whole with ``--resize 0``)."""
+
+
+def frames_ahead(size: tuple[int, int]) -> int:
+    """How many frames of the processing ``size`` (width, height) are observed ahead of the
+    tracker: :data:`AHEAD`, fewer where their BGR images would pass :data:`AHEAD_BYTES`, at
+    least 4."""
+    width, height = size
+    return max(4, min(AHEAD, AHEAD_BYTES // (3 * width * height)))
 
 
 class _Gate:
@@ -254,7 +267,7 @@ class _Gate:
             yield (seen.index, seen.time_s, seen.image), status, _touches_border(box, seen.mask.shape), observation
 
     def __iter__(self) -> Iterator[Observation]:
-        frames = iter(prefetch(self._judged(), AHEAD, threaded=self.threaded))
+        frames = iter(prefetch(self._judged(), frames_ahead(self.observer.size), threaded=self.threaded))
         with contextlib.closing(frames):
             while True:
                 with self.waiting.timing("frames"):

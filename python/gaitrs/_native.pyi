@@ -280,7 +280,21 @@ class _Tracker:
     score: float | None
     model: BodyModel | None
     direction: int | None
+    evidence: tuple[float, float] | None
     evaluations: int
+
+class Labeller:
+    """Chooses, frame by frame of one run, whether a pose's ``limbs`` (``"legs"`` or ``"arms"``)
+    are taken as fitted or with their two sides exchanged: the labelling whose angles run most
+    smoothly and which the image's evidence favours, decided ``lag`` frames behind the last."""
+
+    def __init__(self, limbs: str, evidence_weight: float = ..., jump_weight: float = ..., lag: int = ...) -> None: ...
+    def push(self, pose: Pose, evidence: float = 0.0) -> None:
+        """The next frame's pose and ``S(limbs exchanged) − S(as fitted)`` (0 where unknown)."""
+    def decided(self) -> list[bool]:
+        """The labellings decided since the last call, in frame order (True = exchanged)."""
+    def finish(self) -> list[bool]:
+        """At the run's end: every labelling not yet decided, in order."""
 
 def _panic_for_test(message: str, detached: bool = False) -> None:
     """Panics in Rust with ``message`` (with the GIL released if ``detached``): raises

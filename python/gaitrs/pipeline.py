@@ -62,6 +62,7 @@ import cv2
 import numpy as np
 from tqdm import tqdm
 
+from gaitrs import identity
 from gaitrs._native import BodyModel, Camera, Observation, PefConfig, Pose, TrackConfig, __version__
 from gaitrs._numbers import real
 from gaitrs._staging import staged_folder
@@ -231,6 +232,10 @@ AHEAD_BYTES = 24 << 20
 """The most the images of the frames observed ahead may take, bytes, beyond 4 frames' (32 frames
 of 640 × 360, 9 of 1280 × 720, 4 of 4K kept whole with ``--resize 0``)."""
 
+MIN_LAG = 8
+"""The fewest frames behind the last tracked at which their limbs' labelling is decided
+(:mod:`gaitrs.identity`), however large the images held meanwhile."""
+
 
 def frames_ahead(size: tuple[int, int]) -> int:
     """How many frames of the processing ``size`` (width, height) are observed ahead of the
@@ -299,7 +304,9 @@ def _track(observer: Observer, stature: float | None, model: BodyModel | None, o
             outputs.add(record, None if body is None else body.stature / observer.scale)
 
     bar = tqdm(total=observer.source.expected, desc="tracking", unit="frame", leave=False, disable=not options.progress)
-    results = tracker.track(gate, options.threaded)
+    # The frames' images wait for the labelling of their limbs (gaitrs.identity) too: as many
+    # as the images ahead may be.
+    results = tracker.track(gate, options.threaded, lag=max(MIN_LAG, min(identity.LAG, frames_ahead(observer.size))))
     alone = opencv_in_one_thread() if options.threaded else contextlib.nullcontext()
     with alone, bar, Sink(write, threaded=options.threaded) as writing, contextlib.closing(results):
         while True:

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gaitrs import key_poses
+from gaitrs import identity, key_poses
 from gaitrs._native import STATURE_RANGE, BodyModel, Camera, Observation, Pose, TrackConfig, _Tracker, fit_width
 from gaitrs.errors import InvalidInputError
 
@@ -100,13 +100,16 @@ class TrackedFrame:
     """One frame's result: its index, the pose (``None`` when no person is seen), how the frame
     went (``tracked``, ``initialized``, ``recovered``, ``uncertain`` — fitted, but the walker not
     seen whole or the fit gone wrong — or ``no person``), the whole-body PEF ``S`` and the
-    facing the pose was fitted in (+1 image right, -1 left; ``None`` without a pose)."""
+    facing the pose was fitted in (+1 image right, -1 left; ``None`` without a pose), and the
+    image's evidence of its limbs' identity: how much S rises with the legs, and with the arms,
+    exchanged side for side (``None`` without a pose; see :mod:`gaitrs.identity`)."""
 
     index: int
     pose: Pose | None
     status: str
     score: float | None
     direction: int | None = None
+    evidence: tuple[float, float] | None = None
 
 
 class Tracker:
@@ -167,6 +170,12 @@ class Tracker:
         return self._native.direction
 
     @property
+    def evidence(self) -> tuple[float, float] | None:
+        """The last frame's evidence of its limbs' identity: how much its whole-body S rises
+        with the legs, and with the arms, exchanged side for side (:mod:`gaitrs.identity`)."""
+        return self._native.evidence
+
+    @property
     def evaluations(self) -> int:
         """How many times the PEF has scored a part or the whole body so far."""
         return self._native.evaluations
@@ -176,7 +185,7 @@ class Tracker:
         """The body model in use."""
         return self._native.model
 
-    def track(self, frames: Iterable[FrameInput], threaded: bool = True) -> Iterator[TrackedFrame]:
+    def track(self, frames: Iterable[FrameInput], threaded: bool = True, lag: int = identity.LAG) -> Iterator[TrackedFrame]:
         """Track every (mask, edges) of ``frames`` (or its :class:`gaitrs.Observation`, see
         :data:`FrameInput`), yielding a :class:`TrackedFrame` each, in order.
 
@@ -188,10 +197,19 @@ class Tracker:
         backward, from the last frame read ahead (:data:`ENTRY_BACKWARD`), in a thread beside
         the forward tracker unless ``threaded`` is false (the poses are the same).
 
+        Each frame's legs and arms are then taken the way round that runs most smoothly over
+        its run of frames (:mod:`gaitrs.identity`), decided ``lag`` frames behind the last
+        frame tracked: a frame is given back once ``lag`` more have been tracked, or at the
+        run's end; ``lag=0`` gives each frame as fitted, at once.
+
         Raises :class:`gaitrs.InvalidInputError` at an item that is not a (mask, edges) pair of
         uint8 ``H × W`` arrays (or an observation with the tracker's PEF constants) of the
         first frame's size.
         """
+        return identity.keep_apart(self._track(frames, threaded), active=lag > 0, lag=max(lag, 1))
+
+    def _track(self, frames: Iterable[FrameInput], threaded: bool) -> Iterator[TrackedFrame]:
+        """:meth:`track`, each frame as fitted."""
         frames = map(_frame, frames)
         first_round = _FirstRound.of(self._stature, self._camera, self._config) if self._native.model is None else None
         first = _read_ahead(frames, STATURE_FRAMES, first_round)
@@ -215,7 +233,9 @@ class Tracker:
     def _tracked(self, index: int, frame: FrameInput) -> TrackedFrame:
         """Frame ``index`` tracked forward."""
         pose = self._step(frame)
-        return TrackedFrame(index, pose, self.status, self.score, self.direction if pose is not None else None)
+        if pose is None:
+            return TrackedFrame(index, None, self.status, self.score)
+        return TrackedFrame(index, pose, self.status, self.score, self.direction, self._native.evidence)
 
     def _entry_beside(self, frames: list[FrameInput], start: int,
                       threaded: bool) -> tuple[list[TrackedFrame], list[TrackedFrame]]:
@@ -243,7 +263,9 @@ class Tracker:
         for index in range(len(frames) - 1, -1, -1):
             pose = _step(back, frames[index])
             if index <= start:
-                tracked.append(TrackedFrame(index, pose, back.status, back.score, back.direction if pose is not None else None))
+                evidence = back.evidence if pose is not None else None
+                tracked.append(TrackedFrame(index, pose, back.status, back.score, back.direction if pose is not None else None,
+                                            evidence))
         return tracked[::-1]
 
 

@@ -8,6 +8,7 @@ mod config;
 mod errors;
 mod evaluate;
 mod halo;
+mod identity;
 mod image;
 mod lowpass;
 mod model;
@@ -31,6 +32,7 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_class::<model::PyCamera>()?;
     module.add_class::<pose::PyPose>()?;
     module.add_class::<track::PyTracker>()?;
+    module.add_class::<identity::PyLabeller>()?;
     module.add_class::<config::PyTrackConfig>()?;
     module.add_class::<evaluate::PyPefConfig>()?;
     module.add_class::<evaluate::PyObservation>()?;

@@ -170,6 +170,17 @@ impl PyTracker {
         self.model.clone().map(|inner| PyBodyModel { inner })
     }
 
+    /// The last frame's evidence of its limbs' identity: how much its whole-body S rises with
+    /// the legs, and with the arms, exchanged side for side (`None` without a pose).
+    #[getter]
+    fn evidence(&self) -> Option<(f64, f64)> {
+        self.tracker
+            .as_ref()
+            .filter(|_| self.score.is_some())
+            .and_then(Tracker::evidence)
+            .map(|[legs, arms]| (legs, arms))
+    }
+
     /// The walker's facing: +1 image right, -1 image left (`None` before a pose).
     #[getter]
     fn direction(&self) -> Option<i64> {

@@ -5,6 +5,7 @@ use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Joint, LimbClass, Part
 use gaitrs_pef::{Evaluator, Observation, Score};
 
 use crate::config::{ConfigError, TrackConfig, frame_change};
+use crate::identity;
 use crate::occlusion;
 use crate::particle::{ParticleFilter, Sampling};
 use crate::polish::{polish_arm, polish_joint};
@@ -99,6 +100,8 @@ pub struct Tracker {
     fitted_score: Option<f64>,
     /// The whole-body PEF of the last pose fitted.
     last_body: Option<Score>,
+    /// The last frame's evidence of its limbs' identity ([`Tracker::evidence`]).
+    evidence: Option<[f64; 2]>,
 }
 
 impl Tracker {
@@ -130,6 +133,7 @@ impl Tracker {
             arm_means,
             fitted_score: None,
             last_body: None,
+            evidence: None,
         })
     }
 
@@ -182,7 +186,28 @@ impl Tracker {
     pub fn step(&mut self, observation: &Observation) -> Step {
         let step = self.step_fit(observation);
         let step = self.mark_uncertain(step, observation);
+        self.evidence = self.weigh_identity(&step, observation);
         self.remember(step)
+    }
+
+    /// The last frame's evidence of its limbs' identity, from the image alone: how much the
+    /// whole-body S rises when the legs, and when the arms, are exchanged side for side
+    /// ([`identity::exchanged`]); negative where the exchanged pose fits better. `None`
+    /// without a pose. Depth alone tells the two labellings apart (the near limbs drawn a
+    /// little larger and in front of the far ones), so the numbers are small, but over a run
+    /// of frames they add up ([`identity::Labeller`]).
+    pub fn evidence(&self) -> Option<[f64; 2]> {
+        self.evidence
+    }
+
+    /// [`Tracker::evidence`] of a frame's `step`.
+    fn weigh_identity(&mut self, step: &Step, observation: &Observation) -> Option<[f64; 2]> {
+        let (pose, score) = (step.pose?, step.score?);
+        let mut rise = [0.0; 2];
+        for (limbs, rise) in [identity::Limbs::Legs, identity::Limbs::Arms].into_iter().zip(&mut rise) {
+            *rise = self.body_score(&identity::exchanged(&pose, limbs), observation).score - score;
+        }
+        Some(rise)
     }
 
     /// `step` marked [`Status::Uncertain`] when its fit says the walker was not seen whole. Not

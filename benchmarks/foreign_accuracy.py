@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shutil
 import sys
 import time
 from pathlib import Path
@@ -58,6 +59,15 @@ def walks(first: int, count: int, root: Path) -> list[tuple[foreign.ForeignWalk,
     return out
 
 
+def linked(video: Path, name: Path) -> Path:
+    """``video`` under the file name ``name`` (a copy): the peer names its outputs by the
+    video's stem, and every walk's video is ``walk.avi``."""
+    name.parent.mkdir(parents=True, exist_ok=True)
+    if not name.exists():
+        shutil.copyfile(video, name)
+    return name
+
+
 def track_masks(walk: foreign.ForeignWalk, config: gaitrs.TrackConfig, lag: int) -> tuple[list[PoseRow], float]:
     """The walk tracked on its true masks and the edges of the masked frames; its rows and the
     tracking's seconds."""
@@ -76,6 +86,17 @@ def track_videos(folder: Path, out: Path, config: gaitrs.TrackConfig | None) -> 
     began = time.perf_counter()
     track_video(folder / "walk.avi", out, TrackOptions(overlay=False, plot=False, progress=False, config=config))
     return read_pose_csv(out / "pose.csv"), time.perf_counter() - began
+
+
+def scored(rows: list[PoseRow], truth: list[PoseRow], facing: int) -> JointErrors:
+    """:func:`joint_errors`, or for a method that found no pose in any frame showing the whole
+    walker, no frame compared of those (coverage 0)."""
+    try:
+        return joint_errors(rows, truth, facing)
+    except gaitrs.InvalidInputError:
+        visible = sum(row.status == "visible" for row in truth)
+        empty, none = {joint: np.zeros(0) for joint in JOINTS}, np.zeros(0, bool)
+        return JointErrors(0, visible, empty, empty, np.zeros(0), none, none, empty, empty)
 
 
 def pooled(scores: list[JointErrors]) -> dict:
@@ -142,12 +163,13 @@ def main() -> None:
         if mode == "mediapipe":
             from mediapipe_peer import ensure_venv, run_mediapipe
 
-            videos = [(folder / "walk.avi", walk.facing) for walk, folder in zip(*chosen)]
             out = arguments.dir / "mediapipe"
+            videos = [(linked(folder / "walk.avi", out / "videos" / f"{folder.name}.avi"), walk.facing)
+                      for walk, folder in zip(*chosen)]
             csvs = run_mediapipe(videos, out, ensure_venv())
-            for (walk, folder), truth in zip(zip(*chosen), truths):
-                csv = csvs[folder / "walk.avi"]
-                scores.append(joint_errors(read_pose_csv(csv), truth, walk.facing))
+            for (walk, folder), truth, (video, _) in zip(zip(*chosen), truths, videos):
+                csv = csvs[video]
+                scores.append(scored(read_pose_csv(csv), truth, walk.facing))
                 peer = json.loads((csv.parent / "peer.json").read_text())
                 seconds += peer["inference_s"]
                 frames += peer["frames"]
@@ -157,7 +179,7 @@ def main() -> None:
                     rows, took = track_masks(walk, config, arguments.lag)
                 else:
                     rows, took = track_videos(folder, arguments.dir / "video" / folder.name, config if arguments.set else None)
-                scores.append(joint_errors(rows, truth, walk.facing))
+                scores.append(scored(rows, truth, walk.facing))
                 seconds += took
                 frames += len(rows)
                 last = scores[-1]

@@ -1,0 +1,64 @@
+"""The tracker on walkers it did not draw (gaitrs.foreign): two short walks, one each way, on
+their true masks and the Sobel edges of the masked frames, the body model fitted.
+
+The bounds are this tracker's figures with a margin of about a fifth. A tracker weakened to one
+pass of the search, one Algorithm-1 iteration, no polish and a search radius of 1
+(``WEAKENED``) was run against them once and fails both walks: on the first its near legs
+6.0° (p95 17.7°) and near arm 5.1° (p95 13.6°), on the second its near arm 4.9° (p95 12.5°)
+and far legs' p95 15.6°. Measured, default / weakened (mean, 95th percentile, degrees):
+walk 16 near legs 4.8, 14.6 / 6.0, 17.7; far legs 4.1, 11.0 / 5.8, 19.1; near arm 2.6, 6.4 /
+5.1, 13.6; far arm 5.0, 13.3 / 6.9, 21.1; walk 12 near legs 7.3, 18.2 / 7.0, 18.2; far legs
+5.2, 11.8 / 5.4, 15.6; near arm 3.6, 7.3 / 4.9, 12.5; far arm 3.5, 9.5 / 4.2, 10.0.
+"""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+import gaitrs
+from gaitrs import foreign
+from gaitrs.accuracy import joint_errors
+from gaitrs.edges import edge_map
+from gaitrs.posecsv import PoseRow
+
+WEAKENED = gaitrs.TrackConfig(passes=1, max_iterations=1, polish_rounds=0, search_radius=1)
+
+GROUPS = {"legs": ("hip", "knee", "ankle"), "arm": ("shoulder", "elbow")}
+
+# seed: (facing, {"near legs": (mean, p95) bound, …}, pelvis bound px, most frames with the legs swapped)
+WALKS = {
+    16: (+1, {"near legs": (5.5, 16.5), "far legs": (5.0, 13.0), "near arm": (3.5, 8.5), "far arm": (6.0, 16.0)}, 2.5, 1),
+    12: (-1, {"near legs": (8.5, 21.0), "far legs": (6.2, 14.0), "near arm": (4.3, 9.0), "far arm": (4.2, 11.5)}, 2.5, 1),
+}
+
+
+def errors(seed: int, config: gaitrs.TrackConfig | None = None) -> tuple[foreign.ForeignWalk, object]:
+    """Walk ``seed`` cut to 2.4 s, tracked on its true masks; its walk and errors."""
+    walk = foreign.ForeignWalk.random(seed)
+    walk = dataclasses.replace(walk, seconds=min(2.4, walk.seconds))
+    shots = list(foreign.render(walk))
+    tracker = gaitrs.Tracker(camera=gaitrs.Camera(*walk.size), config=config)
+    tracked = list(tracker.track([(shot.mask, edge_map(shot.mask, shot.image)) for shot in shots]))
+    rows = [PoseRow(t.index, shot.time_s, t.pose, t.score, t.status) for t, shot in zip(tracked, shots)]
+    truth = [PoseRow(shot.index, shot.time_s, shot.pose, None, shot.status) for shot in shots]
+    return walk, joint_errors(rows, truth, walk.facing)
+
+
+def group(found, name: str) -> tuple[float, float]:
+    """A joint group's mean absolute error and 95th percentile, degrees."""
+    side, limbs = name.split()
+    values = np.concatenate([getattr(found, side)[joint] for joint in GROUPS[limbs]])
+    return float(values.mean()), float(np.percentile(values, 95))
+
+
+@pytest.mark.parametrize("seed", sorted(WALKS))
+def test_a_foreign_walker_is_tracked_per_joint_group_within_bounds(seed):
+    facing, bounds, pelvis, swapped = WALKS[seed]
+    walk, found = errors(seed)
+    assert walk.facing == facing and found.frames >= 55 and found.coverage == 1.0
+    for name, (mean, p95) in bounds.items():
+        got = group(found, name)
+        assert got[0] <= mean and got[1] <= p95, (name, got)
+    assert found.pelvis.mean() <= pelvis
+    assert found.legs_swapped.sum() <= swapped, np.flatnonzero(found.legs_swapped)

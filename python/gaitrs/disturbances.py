@@ -52,6 +52,7 @@ import numpy as np
 
 from gaitrs import synth
 from gaitrs._atomic import atomic_path
+from gaitrs._truth_files import video_fourcc
 from gaitrs._native import JOINT_NAMES, BodyModel, Pose, place_on_floor
 from gaitrs._native import render as render_body
 from gaitrs.errors import GaitrsError, InvalidInputError
@@ -283,7 +284,7 @@ def write(out_dir: str | os.PathLike[str], disturbance: Disturbance, video_name:
     scene = disturbance.scene
     shots = []
     with atomic_path(out / video_name) as temporary:
-        writer = cv2.VideoWriter(str(temporary), synth._fourcc(out / video_name), scene.fps, (scene.width, scene.height))
+        writer = cv2.VideoWriter(str(temporary), video_fourcc(out / video_name), scene.fps, (scene.width, scene.height))
         if not writer.isOpened():
             raise GaitrsError(f"OpenCV cannot write {Path(video_name).suffix} video here")
         try:

@@ -17,7 +17,6 @@ renders it), for long runs.
 from __future__ import annotations
 
 import dataclasses
-import json
 import os
 import itertools
 from collections.abc import Iterable, Iterator
@@ -28,10 +27,10 @@ import cv2
 import numpy as np
 
 from gaitrs import gait_cycles
-from gaitrs._atomic import atomic_path
+from gaitrs._texture import fractal_noise
+from gaitrs._truth_files import video_fourcc, write_rendered
 from gaitrs._native import PART_NAMES, BodyModel, Camera, Pose, place_on_floor, render
-from gaitrs.errors import GaitrsError, InvalidInputError
-from gaitrs.posecsv import PoseRow, write_pose_csv
+from gaitrs.errors import InvalidInputError
 
 __all__ = [
     "DEFAULT_CADENCE",
@@ -198,11 +197,7 @@ def trajectory(walker: Walker, scene: Scene, frames: int) -> list[Pose]:
 
 def _fractal_noise(rng: np.random.Generator, height: int, width: int) -> np.ndarray:
     """Smooth random texture in about [-1, 1]: noise at four scales, coarse ones strongest."""
-    texture = np.zeros((height, width), np.float32)
-    for cell, weight in [(48, 0.5), (12, 0.3), (3, 0.15), (1, 0.05)]:
-        coarse = rng.standard_normal((height // cell + 2, width // cell + 2)).astype(np.float32)
-        texture += weight * cv2.resize(coarse, (width, height), interpolation=cv2.INTER_CUBIC)
-    return texture
+    return fractal_noise(rng, height, width, ((48, 0.5), (12, 0.3), (3, 0.15), (1, 0.05)))
 
 
 def background(scene: Scene) -> np.ndarray:
@@ -317,13 +312,6 @@ def _describe(walker: Walker, scene: Scene, frames: int) -> dict:
     }
 
 
-def _fourcc(video: Path) -> int:
-    codecs = {".mp4": "mp4v", ".avi": "MJPG", ".mkv": "MJPG"}
-    if video.suffix.lower() not in codecs:
-        raise InvalidInputError(f"video must end in {', '.join(codecs)}; got {video.name}")
-    return cv2.VideoWriter_fourcc(*codecs[video.suffix.lower()])
-
-
 def write_sequence(
     out_dir: str | os.PathLike[str],
     walker: Walker = Walker(),
@@ -340,29 +328,9 @@ def write_sequence(
     """
     _check(walker, scene, frames)
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    video = out / video_name
-    fourcc = _fourcc(video)
+    video_fourcc(out / video_name)  # the ending refused before anything is rendered
     mask_dir = out / "masks" if masks else None
-    if mask_dir is not None:
-        mask_dir.mkdir(exist_ok=True)
-    rows: list[PoseRow] = []
-    with atomic_path(video) as temporary:
-        writer = cv2.VideoWriter(str(temporary), fourcc, scene.fps, (scene.width, scene.height))
-        if not writer.isOpened():
-            raise GaitrsError(f"OpenCV cannot write {video.suffix} video here")
-        try:
-            for frame in render_sequence(walker, scene, frames):
-                writer.write(frame.image)
-                rows.append(PoseRow(frame.index, frame.time_s, frame.pose, None, frame.status))
-                if mask_dir is not None:
-                    with atomic_path(mask_dir / f"{frame.index:06d}.png") as png:
-                        if not cv2.imwrite(str(png), frame.mask):
-                            raise GaitrsError(f"cannot write {png}")
-        finally:
-            writer.release()
-    truth, description = out / "truth.csv", out / "sequence.json"
-    write_pose_csv(truth, rows)
-    with atomic_path(description) as temporary:
-        temporary.write_text(json.dumps(_describe(walker, scene, len(rows)), indent=2) + "\n")
-    return SequenceFiles(video, truth, description, mask_dir, len(rows))
+    video, truth, description, count = write_rendered(
+        out, video_name, render_sequence(walker, scene, frames), scene.fps, (scene.width, scene.height), mask_dir,
+        ("sequence.json", lambda count: _describe(walker, scene, count)))
+    return SequenceFiles(video, truth, description, mask_dir, count)

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from gaitrs._texture import fractal_noise
 from gaitrs.errors import InvalidInputError
 from gaitrs.foreign.kinematics import Skeleton
 
@@ -127,11 +128,7 @@ def _close_to(rng: np.random.Generator, colour: tuple[float, float, float]) -> t
 
 def _fractal(rng: np.random.Generator, height: int, width: int) -> np.ndarray:
     """Smooth random texture about [-1, 1]: noise at four scales, the coarse ones strongest."""
-    texture = np.zeros((height, width), np.float32)
-    for cell, weight in [(64, 0.45), (16, 0.3), (4, 0.15), (1, 0.1)]:
-        coarse = rng.standard_normal((height // cell + 2, width // cell + 2)).astype(np.float32)
-        texture += weight * cv2.resize(coarse, (width, height), interpolation=cv2.INTER_CUBIC)
-    return texture
+    return fractal_noise(rng, height, width, ((64, 0.45), (16, 0.3), (4, 0.15), (1, 0.1)))
 
 
 def _pattern(scene: Scene, rng: np.random.Generator) -> np.ndarray:

@@ -18,25 +18,22 @@ Nothing here uses the tracker's body model, projection or renderer: the walker i
 from __future__ import annotations
 
 import dataclasses
-import json
 import os
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
-import cv2
 import numpy as np
 
 from gaitrs import Pose, gait_cycles
-from gaitrs._atomic import atomic_path
-from gaitrs.errors import GaitrsError, InvalidInputError
+from gaitrs._truth_files import video_fourcc, write_rendered
+from gaitrs.errors import InvalidInputError
 from gaitrs.foreign import motion as motions
 from gaitrs.foreign.anthropometry import SEXES, Body
 from gaitrs.foreign.clothes import Outfit, dress
 from gaitrs.foreign.kinematics import Skeleton, View, pose_track
 from gaitrs.foreign.paint import cloth_tile, paint
 from gaitrs.foreign.scene import SIZES, Scene, backdrop, finish, light_field, shadow
-from gaitrs.posecsv import PoseRow, write_pose_csv
 
 __all__ = ["CYCLE_PREFIX", "ForeignFrame", "ForeignWalk", "WalkFiles", "render", "write"]
 
@@ -258,13 +255,6 @@ def _describe(walk: ForeignWalk, frames: int) -> dict:
     }
 
 
-def _fourcc(video: Path) -> int:
-    codecs = {".mp4": "mp4v", ".avi": "MJPG", ".mkv": "MJPG"}
-    if video.suffix.lower() not in codecs:
-        raise InvalidInputError(f"video must end in {', '.join(codecs)}; got {video.name}")
-    return cv2.VideoWriter_fourcc(*codecs[video.suffix.lower()])
-
-
 def write(out_dir: str | os.PathLike[str], walk: ForeignWalk, video_name: str = "walk.avi") -> WalkFiles:
     """Render ``walk`` into ``out_dir``: the video (MJPG for ``.avi``/``.mkv``, mp4v for
     ``.mp4``), ``truth.csv`` (the true pose of every frame in the columns of ``pose.csv``),
@@ -272,27 +262,7 @@ def write(out_dir: str | os.PathLike[str], walk: ForeignWalk, video_name: str = 
     and motion, enough to render it again). Each file appears whole or not at all."""
     walk = walk.resolved()
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    video = out / video_name
-    fourcc = _fourcc(video)
-    masks = out / "masks"
-    masks.mkdir(exist_ok=True)
-    rows: list[PoseRow] = []
-    with atomic_path(video) as temporary:
-        writer = cv2.VideoWriter(str(temporary), fourcc, walk.fps, walk.size)
-        if not writer.isOpened():
-            raise GaitrsError(f"OpenCV cannot write {video.suffix} video here")
-        try:
-            for frame in render(walk):
-                writer.write(frame.image)
-                rows.append(PoseRow(frame.index, frame.time_s, frame.pose, None, frame.status))
-                with atomic_path(masks / f"{frame.index:06d}.png") as png:
-                    if not cv2.imwrite(str(png), frame.mask):
-                        raise GaitrsError(f"cannot write {png}")
-        finally:
-            writer.release()
-    truth, description = out / "truth.csv", out / "walk.json"
-    write_pose_csv(truth, rows)
-    with atomic_path(description) as temporary:
-        temporary.write_text(json.dumps(_describe(walk, len(rows)), indent=2) + "\n")
-    return WalkFiles(video, truth, description, masks, len(rows))
+    video_fourcc(out / video_name)  # the ending refused before anything is rendered
+    video, truth, description, count = write_rendered(
+        out, video_name, render(walk), walk.fps, walk.size, out / "masks", ("walk.json", lambda count: _describe(walk, count)))
+    return WalkFiles(video, truth, description, out / "masks", count)

@@ -75,7 +75,7 @@ def track_masks(walk: foreign.ForeignWalk, config: gaitrs.TrackConfig, lag: int)
     observations = [(shot.mask, edge_map(shot.mask, shot.image)) for shot in shots]
     tracker = gaitrs.Tracker(camera=gaitrs.Camera(*walk.size), config=config)
     began = time.perf_counter()
-    tracked = list(tracker.track(observations, lag=lag))
+    tracked = list(tracker.track(observations, lag=lag, fps=walk.fps))
     seconds = time.perf_counter() - began
     rows = [PoseRow(t.index, shot.time_s, t.pose, t.score, t.status) for t, shot in zip(tracked, shots)]
     return rows, seconds
@@ -145,15 +145,9 @@ def main() -> None:
     parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE")
     parser.add_argument("--lag", type=int, default=gaitrs.identity.LAG,
                         help="masks: frames behind which the limbs' labelling is decided (0: as fitted)")
-    parser.add_argument("--identity", default="", metavar="EVIDENCE,JUMP[,LIMBS…]",
-                        help="masks: gaitrs.identity's EVIDENCE_WEIGHT, JUMP_WEIGHT and LABELLED (default: theirs)")
     parser.add_argument("--json", type=Path, help="write every method's figures here")
     arguments = parser.parse_args()
     config = config_from(arguments.set)
-    if arguments.identity:
-        evidence, jump, *labelled = arguments.identity.split(",")
-        gaitrs.identity.EVIDENCE_WEIGHT, gaitrs.identity.JUMP_WEIGHT = float(evidence), float(jump)
-        gaitrs.identity.LABELLED = tuple(labelled) or gaitrs.identity.LABELLED
     chosen = list(zip(*walks(arguments.first_seed, arguments.walks, arguments.dir / "walks")))
     truths = [read_pose_csv(folder / "truth.csv") for folder in chosen[1]]
     modes = arguments.modes.split(",")

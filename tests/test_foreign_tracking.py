@@ -3,12 +3,13 @@ their true masks and the Sobel edges of the masked frames, the body model fitted
 
 The bounds are this tracker's figures with a margin of about a fifth. A tracker weakened to one
 pass of the search, one Algorithm-1 iteration, no polish and a search radius of 1
-(``WEAKENED``) was run against them once and fails both walks: on the first its near legs
-6.0° (p95 17.7°) and near arm 5.1° (p95 13.6°), on the second its near arm 4.9° (p95 12.5°)
-and far legs' p95 15.6°. Measured, default / weakened (mean, 95th percentile, degrees):
-walk 16 near legs 4.8, 14.6 / 6.0, 17.7; far legs 4.1, 11.0 / 5.8, 19.1; near arm 2.6, 6.4 /
-5.1, 13.6; far arm 5.0, 13.3 / 6.9, 21.1; walk 12 near legs 7.3, 18.2 / 7.0, 18.2; far legs
-5.2, 11.8 / 5.4, 15.6; near arm 3.6, 7.3 / 4.9, 12.5; far arm 3.5, 9.5 / 4.2, 10.0.
+(``WEAKENED``) was run against them and fails both walks: on the first its near legs 5.9°
+(p95 16.4°) and near arm 5.1° (p95 13.6°), on the second its near arm 4.9° (p95 12.5°) and far
+legs' p95 15.6°. Measured, default / weakened (mean, 95th percentile, degrees): walk 16 near
+legs 4.8, 14.6 / 5.9, 16.4; far legs 4.1, 11.0 / 5.7, 17.7; near arm 2.6, 6.4 / 5.1, 13.6; far
+arm 5.0, 13.3 / 6.9, 21.1; walk 12 near legs 7.3, 18.2 / 7.0, 18.2; far legs 5.2, 11.8 / 5.4,
+15.6; near arm 3.6, 7.3 / 4.9, 12.5; far arm 3.5, 9.5 / 4.2, 10.0. No frame of either has the
+legs the wrong way round, weakened or not (the gait phase puts them right, gaitrs.identity).
 """
 
 import dataclasses

@@ -284,13 +284,18 @@ class _Tracker:
     evaluations: int
 
 class Labeller:
-    """Chooses, frame by frame of one run, whether a pose's ``limbs`` (``"legs"`` or ``"arms"``)
-    are taken as fitted or with their two sides exchanged: the labelling whose angles run most
-    smoothly and which the image's evidence favours, decided ``lag`` frames behind the last."""
+    """Chooses, frame by frame of one run, whether a pose's legs are taken as fitted or with
+    their two sides exchanged: the labelling whose hip and knee angles follow the gait cycle
+    ``prior`` (rows of ``(hip_l, knee_l, hip_r, knee_r)`` at evenly spaced phases, at least 8)
+    with a phase advancing steadily, and which the image's evidence favours; decided ``lag``
+    frames behind the last."""
 
-    def __init__(self, limbs: str, evidence_weight: float = ..., jump_weight: float = ..., lag: int = ...) -> None: ...
-    def push(self, pose: Pose, evidence: float = 0.0) -> None:
-        """The next frame's pose and ``S(limbs exchanged) − S(as fitted)`` (0 where unknown)."""
+    def __init__(self, prior: list[tuple[float, float, float, float]], evidence_weight: float = ...,
+                 observation_weight: float = ..., flip_cost: float = ..., lag: int = ...) -> None: ...
+    def push(self, pose: Pose, evidence: float = 0.0, travel: bool | None = None) -> None:
+        """The next frame's pose, ``S(legs exchanged) − S(as fitted)`` (0 where unknown) and
+        which way the walker travels through the cycle (True forward, False backward, None
+        where her motion does not say)."""
     def decided(self) -> list[bool]:
         """The labellings decided since the last call, in frame order (True = exchanged)."""
     def finish(self) -> list[bool]:

@@ -1,52 +1,60 @@
 """Left and right kept apart over a run of frames, as :meth:`gaitrs.Tracker.track` gives them.
 
 Where the legs cross, a silhouette cannot tell which is which, and a fit started again from the
-key poses takes them either way round; walking can tell, for each joint's angle and velocity run
-on smoothly (:mod:`gaitrs._native` ``Labeller``, the Rust crate's ``identity`` module: a
-Viterbi over the two labellings of each frame). :class:`LimbIdentity` takes the tracked frames
-(:class:`gaitrs.TrackedFrame`, or anything with its ``index``, ``pose`` and ``direction``) in
-order and gives them back in order, each frame's legs and arms the way round of least cost over
-its run (a run: consecutive frames with a pose in one facing), decided ``lag`` frames behind the
-last one taken, so that memory stays bounded however long the run.
+key poses takes them either way round; walking can tell, for walking is a cycle whose phase
+advances steadily (:mod:`gaitrs._native` ``Labeller``, the Rust crate's ``identity`` module: a
+Viterbi over a hidden gait phase, a labelling and a direction of travel through the cycle, read
+against :func:`gait_prior`, the mean of the shipped real gait cycles). :class:`LimbIdentity`
+takes the tracked frames (:class:`gaitrs.TrackedFrame`, or anything with its ``index``,
+``pose``, ``direction`` and ``evidence``) in order and gives them back in order, each frame's
+legs the way round of least cost over its run (a run: consecutive frames with a pose in one
+facing), decided ``lag`` frames behind the last one taken, so that memory stays bounded however
+long the run. The arms are left as fitted (see :data:`LIMBS`).
+
+Measured on ``benchmarks/foreign_accuracy.py``'s 24 walks (true masks): the legs the wrong way
+round in 14.1 % of the frames as fitted, 6.9 % with this module's first labelling (the angles'
+smoothness and the evidence), and with the gait phase (docs/accuracy.md) as below.
 """
 
 from __future__ import annotations
 
 import dataclasses
 from collections.abc import Iterable, Iterator
+from functools import cache
 from typing import Any
 
+import numpy as np
+
+from gaitrs import gait_cycles
 from gaitrs._native import Labeller, Pose
 
-__all__ = ["EVIDENCE_WEIGHT", "JUMP_WEIGHT", "LAG", "LIMBS", "LimbIdentity", "exchanged", "keep_apart"]
+__all__ = ["CYCLE_SECONDS", "LAG", "LIMBS", "PHASES_PER_FRAME", "TRAVEL_SECONDS", "TRAVEL_SPEED", "LimbIdentity", "exchanged", "gait_prior", "keep_apart"]
 
 LAG = 25
 """Frames after which a frame's labelling is decided: a second at 25 frames/s, most of a gait
 cycle. Once decided, a frame's labelling holds every later decision to the same path."""
 
-EVIDENCE_WEIGHT = 1000.0
-"""Degrees of the limbs' change from frame to frame that one unit of S's rise on exchanging
-them counts as (the ``Labeller``'s ``evidence_weight``). On ``benchmarks/foreign_accuracy.py``'s
-24 walks (true masks, seeds 0–23; the legs as fitted the wrong way round in 14.1 % of the
-frames), with :data:`JUMP_WEIGHT` 4: 500 gave 7.9 %, 1000 6.9 %; with 0.5, 1000 gave 9.1 %,
-3000 10.9 %, 200 9.4 %, 50 12.0 %, and 0 (smoothness alone) 26.3 %: the image's evidence of
-which leg is in front is what fixes the run's labelling as a whole, smoothness where it
-changes."""
+PHASES_PER_FRAME = 1.45
+"""How far the gait phase usually advances in a frame, in the prior's phases: the prior holds
+``round(cycle seconds × fps × PHASES_PER_FRAME)`` phases of a 1.1-second cycle, so that the
+labeller's steps of 0–3 phases a frame span cadences from a third slower to twice as fast."""
 
-JUMP_WEIGHT = 4.0
-"""How much a jump (first difference) counts beside a change of velocity (second). Measured as
-:data:`EVIDENCE_WEIGHT`: 0.5 gave 9.1 %, 2 7.8 %, 4 6.9 %, 8 6.7 % (the hips' 95th percentile
-25.4°, 20.2°, 17.7°, 17.2°)."""
+CYCLE_SECONDS = 1.1
+"""The gait cycle's usual duration, seconds (about 109 steps a minute)."""
+
+TRAVEL_SECONDS = 0.2
+"""Over how long the pelvis's motion tells which way the walker travels through the cycle."""
+
+TRAVEL_SPEED = 0.6
+"""Pixels a frame the pelvis must move, over :data:`TRAVEL_SECONDS`, for its motion to say which
+way she travels (forward, the way she faces, or backward); slower, the labeller takes either."""
 
 LIMBS: dict[str, tuple[str, ...]] = {"legs": ("hip", "knee", "ankle"), "arms": ("shoulder", "elbow")}
-"""The joints of each pair of limbs whose sides may be exchanged."""
-
-LABELLED: tuple[str, ...] = ("legs",)
-"""The pairs of limbs whose labelling is chosen over the run: the legs. The arms were measured
-and left as fitted: on ``benchmarks/foreign_accuracy.py``'s 24 walks (true masks) the arms the
-wrong way round in 31 % of the frames chosen so against 23 % as fitted (the far arm, hidden
-behind the torso, is placed by the rhythm from the near one, and S of the arms exchanged says
-little about it)."""
+"""The joints of each pair of limbs whose sides may be exchanged. The legs' labelling is chosen
+over the run; the arms were measured relabelled by smoothness and the evidence and left as
+fitted: on ``benchmarks/foreign_accuracy.py``'s 24 walks (true masks) the arms the wrong way
+round in 31 % of the frames chosen so against 23 % as fitted (the far arm, hidden behind the
+torso, is placed by the rhythm from the near one, and S of the arms exchanged says little)."""
 
 
 def exchanged(pose: Pose, limbs: str) -> Pose:
@@ -57,17 +65,31 @@ def exchanged(pose: Pose, limbs: str) -> Pose:
     return pose.replace(**changes)
 
 
-class LimbIdentity:
-    """Gives back the frames given to :meth:`add`, in order, with each frame's legs and arms
-    the way round that runs most smoothly over its run, decided ``lag`` frames behind;
-    :meth:`add` and :meth:`finish` return the frames ready. ``active=False`` passes them
-    through as they are."""
+@cache
+def gait_prior(fps: float) -> tuple[tuple[float, float, float, float], ...]:
+    """The mean of the shipped gait cycles (:mod:`gaitrs.gait_cycles`) as the labeller reads the
+    phase against it: ``(hip_l, knee_l, hip_r, knee_r)`` at evenly spaced phases of one cycle,
+    as many as :data:`PHASES_PER_FRAME` asks at ``fps`` frames per second (at least 8)."""
+    phases = max(8, round(CYCLE_SECONDS * fps * PHASES_PER_FRAME))
+    at = np.arange(phases) / phases
+    mean = np.mean([gait_cycles.load(name).angles(at) for name in gait_cycles.available()], axis=0)
+    columns = [gait_cycles.JOINT_NAMES.index(name) for name in ("hip_l", "knee_l", "hip_r", "knee_r")]
+    return tuple(tuple(map(float, row)) for row in mean[:, columns])
 
-    def __init__(self, active: bool = True, lag: int = LAG) -> None:
+
+class LimbIdentity:
+    """Gives back the frames given to :meth:`add`, in order, with each frame's legs the way
+    round that follows the gait cycle over its run, decided ``lag`` frames behind, for frames
+    at ``fps`` frames per second; :meth:`add` and :meth:`finish` return the frames ready.
+    ``active=False`` passes them through as they are."""
+
+    def __init__(self, active: bool = True, lag: int = LAG, fps: float = 25.0) -> None:
         self.active = active
         self._held: list[Any] = []
-        self._labellers = {limbs: Labeller(limbs, EVIDENCE_WEIGHT, JUMP_WEIGHT, lag) for limbs in LABELLED}
-        self._decided: dict[str, list[bool]] = {limbs: [] for limbs in LABELLED}
+        self._labeller = Labeller(list(gait_prior(fps)), lag=lag)
+        self._decided: list[bool] = []
+        self._span = max(2, round(TRAVEL_SECONDS * fps))
+        self._xs: list[float] = []  # the run's last pelvis positions, at most span + 1
 
     def add(self, record: Any) -> list[Any]:
         """Take the next frame; those ready."""
@@ -77,17 +99,15 @@ class LimbIdentity:
         if record.pose is None:
             return [*ready, record]
         self._held.append(record)
-        evidence = getattr(record, "evidence", None) or (0.0, 0.0)
-        for limbs, labeller in self._labellers.items():
-            rise = evidence[list(LIMBS).index(limbs)]
-            labeller.push(record.pose, rise)
-            self._decided[limbs].extend(labeller.decided())
+        evidence = getattr(record, "evidence", None)
+        self._labeller.push(record.pose, evidence[0] if evidence is not None else 0.0, self._travel(record))
+        self._decided.extend(self._labeller.decided())
         return [*ready, *self._ready()]
 
     def finish(self) -> list[Any]:
         """After the last record (or at the end of a run): the rest of the run."""
-        for limbs, labeller in self._labellers.items():
-            self._decided[limbs].extend(labeller.finish())
+        self._decided.extend(self._labeller.finish())
+        self._xs.clear()
         return self._ready()
 
     def _continues(self, record: Any) -> bool:
@@ -97,32 +117,38 @@ class LimbIdentity:
         last = self._held[-1]
         return record.pose is not None and record.index == last.index + 1 and record.direction == last.direction
 
+    def _travel(self, record: Any) -> bool | None:
+        """Which way the walker travels through the cycle at ``record``: forward where her pelvis
+        moved the way she faces over the last :data:`TRAVEL_SECONDS`, backward where the other
+        way, ``None`` where it moved too little to say (or too few frames are held)."""
+        self._xs.append(record.pose.x)
+        if len(self._xs) > self._span + 1:
+            self._xs.pop(0)
+        moved = self._xs[-1] - self._xs[0]
+        if len(self._xs) <= self._span or abs(moved) < TRAVEL_SPEED * (len(self._xs) - 1) or record.direction is None:
+            return None
+        return (moved > 0) == (record.direction > 0)
+
     def _ready(self) -> list[Any]:
-        """The records held whose legs and arms are both decided, put the way round chosen."""
-        count = min(len(decided) for decided in self._decided.values())
+        """The records held whose legs are decided, put the way round chosen."""
+        count = len(self._decided)
         out = []
-        for i, record in enumerate(self._held[:count]):
-            flips = [decided[i] for decided in self._decided.values()]
-            if not any(flips):
+        for record, flip in zip(self._held[:count], self._decided):
+            if not flip:
                 out.append(record)
                 continue
-            pose = record.pose
-            for limbs, flip in zip(self._decided, flips):
-                pose = exchanged(pose, limbs) if flip else pose
-            changes = {"pose": pose}
-            if getattr(record, "evidence", None) is not None:  # now of the limbs as they are given
-                flipped = dict(zip(self._decided, flips))
-                changes["evidence"] = tuple(-rise if flipped.get(limbs) else rise for rise, limbs in zip(record.evidence, LIMBS))
+            changes: dict[str, Any] = {"pose": exchanged(record.pose, "legs")}
+            if getattr(record, "evidence", None) is not None:  # now of the legs as they are given
+                changes["evidence"] = (-record.evidence[0], *record.evidence[1:])
             out.append(dataclasses.replace(record, **changes))
         del self._held[:count]
-        for decided in self._decided.values():
-            del decided[:count]
+        self._decided.clear()
         return out
 
 
-def keep_apart(frames: Iterable[Any], active: bool = True, lag: int = LAG) -> Iterator[Any]:
+def keep_apart(frames: Iterable[Any], active: bool = True, lag: int = LAG, fps: float = 25.0) -> Iterator[Any]:
     """Every frame of ``frames`` through a :class:`LimbIdentity`, in order, as they are ready."""
-    identity = LimbIdentity(active, lag)
+    identity = LimbIdentity(active, lag, fps)
     try:
         for frame in frames:
             yield from identity.add(frame)

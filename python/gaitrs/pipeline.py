@@ -306,7 +306,8 @@ def _track(observer: Observer, stature: float | None, model: BodyModel | None, o
     bar = tqdm(total=observer.source.expected, desc="tracking", unit="frame", leave=False, disable=not options.progress)
     # The frames' images wait for the labelling of their limbs (gaitrs.identity) too: as many
     # as the images ahead may be.
-    results = tracker.track(gate, options.threaded, lag=max(MIN_LAG, min(identity.LAG, frames_ahead(observer.size))))
+    lag = max(MIN_LAG, min(identity.LAG, frames_ahead(observer.size)))
+    results = tracker.track(gate, options.threaded, lag=lag, fps=observer.source.fps)
     alone = opencv_in_one_thread() if options.threaded else contextlib.nullcontext()
     with alone, bar, Sink(write, threaded=options.threaded) as writing, contextlib.closing(results):
         while True:

@@ -185,7 +185,8 @@ class Tracker:
         """The body model in use."""
         return self._native.model
 
-    def track(self, frames: Iterable[FrameInput], threaded: bool = True, lag: int = identity.LAG) -> Iterator[TrackedFrame]:
+    def track(self, frames: Iterable[FrameInput], threaded: bool = True, lag: int = identity.LAG,
+              fps: float = 25.0) -> Iterator[TrackedFrame]:
         """Track every (mask, edges) of ``frames`` (or its :class:`gaitrs.Observation`, see
         :data:`FrameInput`), yielding a :class:`TrackedFrame` each, in order.
 
@@ -197,16 +198,17 @@ class Tracker:
         backward, from the last frame read ahead (:data:`ENTRY_BACKWARD`), in a thread beside
         the forward tracker unless ``threaded`` is false (the poses are the same).
 
-        Each frame's legs and arms are then taken the way round that runs most smoothly over
-        its run of frames (:mod:`gaitrs.identity`), decided ``lag`` frames behind the last
-        frame tracked: a frame is given back once ``lag`` more have been tracked, or at the
-        run's end; ``lag=0`` gives each frame as fitted, at once.
+        Each frame's legs are then taken the way round that follows the gait cycle over its
+        run of frames (:mod:`gaitrs.identity`; ``fps``, the frames' rate, paces the cycle),
+        decided ``lag`` frames behind the last frame tracked: a frame is given back once
+        ``lag`` more have been tracked, or at the run's end; ``lag=0`` gives each frame as
+        fitted, at once.
 
         Raises :class:`gaitrs.InvalidInputError` at an item that is not a (mask, edges) pair of
         uint8 ``H × W`` arrays (or an observation with the tracker's PEF constants) of the
         first frame's size.
         """
-        return identity.keep_apart(self._track(frames, threaded), active=lag > 0, lag=max(lag, 1))
+        return identity.keep_apart(self._track(frames, threaded), active=lag > 0, lag=max(lag, 1), fps=fps)
 
     def _track(self, frames: Iterable[FrameInput], threaded: bool) -> Iterator[TrackedFrame]:
         """:meth:`track`, each frame as fitted."""

@@ -1,16 +1,18 @@
-//! `Labeller`: which way round each frame's legs (or arms) are, over a run of frames
-//! (`gaitrs_track::identity`).
+//! `Labeller`: which way round each frame's legs are, over a run of frames, read against a gait
+//! cycle (`gaitrs_track::identity`).
 
-use gaitrs_track::identity::{LabelConfig, Labeller, Limbs};
+use gaitrs_track::identity::{GaitPrior, LabelConfig, Labeller};
 use pyo3::prelude::*;
 
 use crate::errors::{guard, invalid};
 use crate::number::Real;
 use crate::pose::PyPose;
 
-/// Chooses, frame by frame of one run, whether a pose's `limbs` (`"legs"` or `"arms"`) are
-/// taken as fitted or with their two sides exchanged: the labelling whose angles run most
-/// smoothly and which the image's evidence favours, decided `lag` frames behind the last.
+/// Chooses, frame by frame of one run, whether a pose's legs are taken as fitted or with their
+/// two sides exchanged: the labelling whose hip and knee angles follow the gait cycle `prior`
+/// (rows of `(hip_l, knee_l, hip_r, knee_r)` at evenly spaced phases, at least 8) with a phase
+/// advancing steadily, and which the image's evidence favours; decided `lag` frames behind the
+/// last.
 #[pyclass(name = "Labeller", module = "gaitrs")]
 pub struct PyLabeller {
     inner: Labeller,
@@ -19,30 +21,45 @@ pub struct PyLabeller {
 #[pymethods]
 impl PyLabeller {
     #[new]
-    #[pyo3(signature = (limbs, evidence_weight = Real(LabelConfig::default().evidence_weight),
-                        jump_weight = Real(LabelConfig::default().jump_weight), lag = LabelConfig::default().lag))]
-    fn new(limbs: &str, evidence_weight: Real, jump_weight: Real, lag: usize) -> PyResult<PyLabeller> {
-        let limbs = match limbs {
-            "legs" => Limbs::Legs,
-            "arms" => Limbs::Arms,
-            other => return Err(invalid(format!("limbs must be \"legs\" or \"arms\", got {other:?}"))),
-        };
+    #[pyo3(signature = (prior, evidence_weight = Real(LabelConfig::default().evidence_weight),
+                        observation_weight = Real(LabelConfig::default().observation_weight),
+                        flip_cost = Real(LabelConfig::default().flip_cost), lag = LabelConfig::default().lag))]
+    fn new(
+        prior: Vec<[f64; 4]>,
+        evidence_weight: Real,
+        observation_weight: Real,
+        flip_cost: Real,
+        lag: usize,
+    ) -> PyResult<PyLabeller> {
+        let prior = GaitPrior::new(prior).ok_or_else(|| {
+            invalid("the gait prior must hold at least 8 phases of finite angles".to_string())
+        })?;
         let valid = |w: f64| w.is_finite() && w >= 0.0;
-        if !valid(evidence_weight.0) || !valid(jump_weight.0) || lag == 0 {
-            return Err(invalid("the labeller's weights must be >= 0 and its lag >= 1".to_string()));
+        if !valid(evidence_weight.0) || !valid(observation_weight.0) || !valid(flip_cost.0) || lag == 0 {
+            return Err(invalid(
+                "the labeller's weights must be finite and >= 0 and its lag >= 1".to_string(),
+            ));
         }
-        let config = LabelConfig { evidence_weight: evidence_weight.0, jump_weight: jump_weight.0, lag };
-        Ok(PyLabeller { inner: Labeller::new(limbs, config) })
+        let config = LabelConfig {
+            evidence_weight: evidence_weight.0,
+            observation_weight: observation_weight.0,
+            flip_cost: flip_cost.0,
+            lag,
+            ..LabelConfig::default()
+        };
+        Ok(PyLabeller { inner: Labeller::new(prior, config) })
     }
 
-    /// Takes the next frame's pose and `S(limbs exchanged) − S(as fitted)` (0 where unknown).
-    #[pyo3(signature = (pose, evidence = Real(0.0)))]
-    fn push(&mut self, pose: &PyPose, evidence: Real) -> PyResult<()> {
+    /// Takes the next frame's pose, `S(legs exchanged) − S(as fitted)` (0 where unknown) and
+    /// which way the walker travels through the cycle: True forward (moving the way she faces),
+    /// False backward, None where her motion does not say.
+    #[pyo3(signature = (pose, evidence = Real(0.0), travel = None))]
+    fn push(&mut self, pose: &PyPose, evidence: Real, travel: Option<bool>) -> PyResult<()> {
         if !evidence.0.is_finite() {
             return Err(invalid(format!("the evidence must be a finite number, got {}", evidence.0)));
         }
         guard(|| {
-            self.inner.push(&pose.inner, evidence.0);
+            self.inner.push(&pose.inner, evidence.0, travel);
             Ok(())
         })
     }

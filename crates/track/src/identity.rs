@@ -21,8 +21,9 @@
 //!
 //! Measured on `benchmarks/foreign_accuracy.py`'s 24 walks (true masks), the legs the wrong way
 //! round in 14.1 % of the frames as fitted; with a labelling by the angles' smoothness and the
-//! evidence (this module's first form) 6.9 %; with the phase over the whole run, offline, 1.0 %
-//! (0.9–1.8 % on the walks moved by CMU's recordings, which the prior does not hold).
+//! evidence (this module's first form) 6.9 %; with the phase, 25 frames behind, 1.2 % (from
+//! video 7.6 % against 13.2 %). Offline over whole runs the walks moved by CMU's recordings,
+//! whose cycles the prior does not hold, gave 1.2–1.8 %. The constants: docs/accuracy.md.
 
 use std::collections::VecDeque;
 

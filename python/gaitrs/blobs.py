@@ -31,8 +31,14 @@ __all__ = ["Blob", "Trail", "fill_holes", "select_walker", "walker_in_box", "wal
 MIN_PIECE = 0.02
 """Pieces smaller than this fraction of the walker's main component are dropped."""
 
-PIECE_REACH = 0.25
-"""A piece's centroid may lie this fraction of the main component's height above or below it."""
+PIECE_REACH = 1.0
+"""A piece's centroid may lie this fraction of the main component's height above or below it:
+a whole height, so that a walker broken at the waist by clothes close in colour to the wall
+keeps her legs below her torso, or her torso above her legs (a person stands on her feet).
+Measured on ``benchmarks/foreign_segmentation.py``'s 24 walks, 0.25 / 0.5 / 1.0: the stature
+within 5 % of the truth on 21 / 21 / 23 of them, the masks' IoU median 0.899 each, 5th
+percentile 0.455 / 0.492 / 0.519; through ``gaitrs track`` (``benchmarks/foreign_accuracy.py``),
+0.25 / 1.0: legs 11.1 / 11.0° and 9.3 / 9.5° (near / far), pelvis 5.99 and 3.56 px."""
 
 RIVAL = 0.3
 """A component at least this fraction of the largest (or of the walker's usual area, when that

@@ -165,3 +165,16 @@ def test_a_larger_thing_entering_does_not_take_the_walker_s_place():
     mask[0:100, 250:300] = 255  # a panel, 5000 px, far off
     assert select_walker(mask, (50, 55), size=1400).centroid[0] == pytest.approx(49.5)
     assert select_walker(mask, (50, 55)).centroid[0] > 250  # under a third of the largest
+
+
+def test_a_walker_broken_at_the_waist_keeps_her_legs_but_not_a_thing_beside_her():
+    """Clothes close in colour to the wall break a walker at the threshold (the foreign walks'
+    low-contrast ones): her legs, a piece as tall as her torso below it, stay hers
+    (blobs.PIECE_REACH: a whole height; at 0.25 they were dropped and the stature read half)."""
+    mask = np.zeros((160, 300), np.uint8)
+    mask[10:70, 40:70] = 255  # head and torso, 1800 px
+    mask[78:150, 44:66] = 255  # legs below, 8 px apart, 1584 px: centroid 44 px below the torso
+    mask[20:60, 200:230] = 255  # a thing beside her, 1200 px
+    blob = select_walker(mask, (55, 40))
+    assert blob.box == (40, 10, 30, 140)
+    assert not blob.mask[:, 200:].any()

@@ -48,22 +48,32 @@ JOINTS = ("hip", "knee", "ankle", "shoulder", "elbow")
 
 
 def walks(first: int, count: int, root: Path) -> list[tuple[foreign.ForeignWalk, Path]]:
-    """The walks of seeds ``first … first + count − 1``, each written under ``root`` once."""
+    """The walks of seeds ``first … first + count − 1``, each written under ``root`` once (again
+    where the files there were drawn by another version of the renderer)."""
     out = []
     for seed in range(first, first + count):
         walk = foreign.ForeignWalk.random(seed)
         folder = root / f"walk_{seed:04d}"
-        if not (folder / "walk.json").exists():
+        if not _rendered_now(folder / "walk.json"):
             foreign.write(folder, walk)
         out.append((walk, folder))
     return out
 
 
+def _rendered_now(description: Path) -> bool:
+    """Whether the walk described by ``description`` was drawn by this renderer."""
+    try:
+        return json.loads(description.read_text()).get("renderer") == foreign.RENDERER
+    except (OSError, ValueError):
+        return False
+
+
 def linked(video: Path, name: Path) -> Path:
     """``video`` under the file name ``name`` (a copy): the peer names its outputs by the
-    video's stem, and every walk's video is ``walk.avi``."""
+    video's stem, and every walk's video is ``walk.avi``; copied again where the walk was
+    rendered anew since."""
     name.parent.mkdir(parents=True, exist_ok=True)
-    if not name.exists():
+    if not name.exists() or name.stat().st_mtime < video.stat().st_mtime:
         shutil.copyfile(video, name)
     return name
 

@@ -3,13 +3,14 @@ their true masks and the Sobel edges of the masked frames, the body model fitted
 
 The bounds are this tracker's figures with a margin of about a fifth. A tracker weakened to one
 pass of the search, one Algorithm-1 iteration, no polish and a search radius of 1
-(``WEAKENED``) was run against them and fails both walks: on the first its near legs 5.9°
-(p95 16.4°) and near arm 5.1° (p95 13.6°), on the second its near arm 4.9° (p95 12.5°) and far
-legs' p95 15.6°. Measured, default / weakened (mean, 95th percentile, degrees): walk 16 near
-legs 4.8, 14.6 / 5.9, 16.4; far legs 4.1, 11.0 / 5.7, 17.7; near arm 2.6, 6.4 / 5.1, 13.6; far
-arm 5.0, 13.3 / 6.9, 21.1; walk 12 near legs 7.3, 18.2 / 7.0, 18.2; far legs 5.2, 11.8 / 5.4,
-15.6; near arm 3.6, 7.3 / 4.9, 12.5; far arm 3.5, 9.5 / 4.2, 10.0. No frame of either has the
-legs the wrong way round, weakened or not (the gait phase puts them right, gaitrs.identity).
+(``WEAKENED``) was run against them and fails both walks: on the first its near legs 5.0°
+(p95 14.9°), on the second its far legs' p95 17.9° and near arm 4.2° (p95 11.7°). Measured
+(renderer 2, the trunk's lean drawn the right way), default / weakened (mean, 95th percentile,
+degrees): walk 16 near legs 2.8, 8.2 / 5.0, 14.9; far legs 3.9, 10.8 / 4.7, 12.1; near arm
+3.3, 7.5 / 3.6, 10.6; far arm 5.9, 13.7 / 5.5, 12.1; pelvis 1.61 / 1.78 px; walk 12 near legs
+6.2, 17.8 / 6.1, 18.7; far legs 4.5, 12.6 / 5.4, 17.9; near arm 3.1, 8.8 / 4.2, 11.7; far arm
+4.0, 10.9 / 4.9, 12.1; pelvis 1.88 / 2.09 px. No frame of either has the legs the wrong way
+round, weakened or not (the gait phase puts them right, gaitrs.identity).
 """
 
 import dataclasses
@@ -29,8 +30,8 @@ GROUPS = {"legs": ("hip", "knee", "ankle"), "arm": ("shoulder", "elbow")}
 
 # seed: (facing, {"near legs": (mean, p95) bound, …}, pelvis bound px, most frames with the legs swapped)
 WALKS = {
-    16: (+1, {"near legs": (5.5, 16.5), "far legs": (5.0, 13.0), "near arm": (3.5, 8.5), "far arm": (6.0, 16.0)}, 2.5, 1),
-    12: (-1, {"near legs": (8.5, 21.0), "far legs": (6.2, 14.0), "near arm": (4.3, 9.0), "far arm": (4.2, 11.5)}, 2.5, 1),
+    16: (+1, {"near legs": (3.4, 10.0), "far legs": (4.7, 13.0), "near arm": (4.0, 9.0), "far arm": (7.0, 16.5)}, 2.0, 1),
+    12: (-1, {"near legs": (7.4, 21.0), "far legs": (5.4, 15.0), "near arm": (3.7, 10.5), "far arm": (4.8, 13.0)}, 2.3, 1),
 }
 
 

@@ -104,6 +104,23 @@ def test_stance_foot_does_not_slide():
         assert facing * (pelvis[-1] - pelvis[0]) > 0.5 * 180  # it walks: over half a stature in 2.4 s
 
 
+def test_a_trunk_leaning_forward_carries_the_neck_and_head_ahead_of_the_pelvis():
+    # The lean's sign (+ forward, method.md's "forward" = the facing): drawn backward once, so
+    # that the real recordings' shoulders, a few degrees behind the hips, came out in front.
+    angles, _ = _cycle(3)
+    body = Body.draw(np.random.default_rng(6), 170.0)
+    view = View(270.0, (191.5, 160.0), 2000.0)
+    for facing in (1, -1):
+        for lean in (8.0, -8.0):
+            sk = pose_track(body, angles, np.full(3, lean), facing, view, 190.0)[0]
+            neck, pelvis, head = sk.joints["neck"], sk.joints["pelvis"], sk.joints["head"]
+            ahead = facing * (neck[0] - pelvis[0])
+            assert ahead == pytest.approx(np.sin(np.radians(lean)) * body.trunk, abs=0.5)
+            assert neck[1] < pelvis[1]  # up the image
+            # the head is carried 8 degrees further forward than the trunk
+            assert facing * (head[0] - neck[0]) > np.sin(np.radians(lean)) * (head[1] - neck[1]) * -1 - 0.5
+
+
 def test_the_near_leg_is_painted_over_the_far_leg():
     angles, trunk = _cycle(25)
     body = Body.draw(np.random.default_rng(4), 180.0)

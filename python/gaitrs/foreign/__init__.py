@@ -16,6 +16,6 @@ with the true masks and poses (:mod:`~gaitrs.foreign.sequence`).
 (5, True)
 """
 
-from gaitrs.foreign.sequence import ForeignFrame, ForeignWalk, WalkFiles, render, write
+from gaitrs.foreign.sequence import RENDERER, ForeignFrame, ForeignWalk, WalkFiles, render, write
 
-__all__ = ["ForeignFrame", "ForeignWalk", "WalkFiles", "render", "write"]
+__all__ = ["RENDERER", "ForeignFrame", "ForeignWalk", "WalkFiles", "render", "write"]

@@ -19,7 +19,7 @@ import numpy as np
 from gaitrs.foreign import figure
 from gaitrs.foreign.anthropometry import Body
 from gaitrs.foreign.kinematics import Skeleton
-from gaitrs.foreign.shapes import direction, limb
+from gaitrs.foreign.shapes import direction, limb, upright
 
 __all__ = ["BAGS", "Layer", "Outfit", "dress"]
 
@@ -211,7 +211,7 @@ def _trunk(outfit: Outfit, body: Body, sk: Skeleton) -> list[Layer]:
 def _shoulder_bag(outfit: Outfit, body: Body, sk: Skeleton) -> list[Layer]:
     """A bag hanging at the hip, slightly behind, on a strap over the shoulder."""
     lean = sk.phi["trunk"]
-    up, ahead = -direction(lean, sk.facing), direction(lean + 90.0, sk.facing)
+    up, ahead = upright(lean, sk.facing)
     s = body.stature
     centre = sk.joints["pelvis"] + 0.01 * s * up - 0.055 * s * ahead
     half_w, half_h = 0.075 * s, 0.06 * s
@@ -227,7 +227,7 @@ def _shoulder_bag(outfit: Outfit, body: Body, sk: Skeleton) -> list[Layer]:
 def _backpack(outfit: Outfit, body: Body, sk: Skeleton) -> list[Layer]:
     """A backpack against the upper back, its strap over the shoulder."""
     lean = sk.phi["trunk"]
-    up, ahead = -direction(lean, sk.facing), direction(lean + 90.0, sk.facing)
+    up, ahead = upright(lean, sk.facing)
     s, base = body.stature, sk.joints["pelvis"]
     back = 0.44 * body.chest
     # (level in trunk lengths, distance behind the back in tenths of stature)

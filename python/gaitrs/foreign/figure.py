@@ -15,7 +15,7 @@ import numpy as np
 
 from gaitrs.foreign.anthropometry import Body
 from gaitrs.foreign.kinematics import Skeleton, sole_profile
-from gaitrs.foreign.shapes import direction, ellipse, limb, smooth_curve
+from gaitrs.foreign.shapes import direction, ellipse, limb, smooth_curve, upright
 
 __all__ = ["TRUNK_BOTTOM", "TRUNK_TOP", "hair", "hand", "head", "limb_outline", "neck", "shoe", "sole_band", "trunk_band"]
 
@@ -106,7 +106,7 @@ def trunk_band(body: Body, sk: Skeleton, low: float = TRUNK_BOTTOM, high: float 
     """The trunk between levels ``low`` and ``high`` (trunk lengths above the hip joints);
     the bottom (crotch and gluteal fold) and top (neck base) are rounded when included."""
     lean = sk.phi["trunk"]
-    up, ahead = -direction(lean, sk.facing), direction(lean + 90.0, sk.facing)
+    up, ahead = upright(lean, sk.facing)
     u = np.linspace(max(low, TRUNK_BOTTOM), min(high, TRUNK_TOP), 24)
     front = _profile(_FRONT, body, u) + inflate
     back = _profile(_BACK, body, u) + inflate
@@ -137,7 +137,7 @@ def neck(body: Body, sk: Skeleton, inflate: float = 0.0) -> np.ndarray:
 def _head_frame(body: Body, sk: Skeleton) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The head's centre and its unit vectors up and ahead (the head leans a little forward)."""
     lean = sk.phi["trunk"] + 8.0
-    return sk.joints["head"], -direction(lean, sk.facing), direction(lean + 90.0, sk.facing)
+    return (sk.joints["head"], *upright(lean, sk.facing))
 
 
 def _local(centre: np.ndarray, up: np.ndarray, ahead: np.ndarray, points: np.ndarray) -> np.ndarray:

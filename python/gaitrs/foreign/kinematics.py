@@ -27,7 +27,7 @@ import numpy as np
 
 from gaitrs.errors import InvalidInputError
 from gaitrs.foreign.anthropometry import Body
-from gaitrs.foreign.shapes import direction
+from gaitrs.foreign.shapes import direction, upright
 
 __all__ = ["SIDES", "Skeleton", "View", "near_side", "pose_track", "sole_profile"]
 
@@ -120,15 +120,15 @@ def _body_frame(body: Body, phi: dict[str, np.ndarray], facing: int, near: str) 
     """Joint positions (n, 2) relative to the pelvis in the walking plane, and sole points
     (n, K, 2) under ``sole_l``/``sole_r``."""
     far = "l" if near == "r" else "r"
-    up = -direction(phi["trunk"], facing)
+    up = upright(phi["trunk"], facing)[0]
     rotation = np.radians(_PELVIS_ROTATION * (phi[f"thigh_{near}"] - phi[f"thigh_{far}"]))
     shift = {near: 1.0, far: -1.0}
     profile = sole_profile(body)
     joints: dict[str, np.ndarray] = {"neck": body.trunk * up}
     lean = phi["trunk"] + 8.0  # the head is carried a little forward of the trunk's line
-    joints["chin"] = joints["neck"] + body.neck * (-direction(lean, facing))
-    joints["head"] = joints["chin"] + 0.5 * body.head * (-direction(lean, facing))
-    joints["head"] = joints["head"] + 0.12 * body.head_length * direction(lean + 90.0, facing)
+    head_up, head_ahead = upright(lean, facing)
+    joints["chin"] = joints["neck"] + body.neck * head_up
+    joints["head"] = joints["chin"] + 0.5 * body.head * head_up + 0.12 * body.head_length * head_ahead
     for side in SIDES:
         offset = np.sin(rotation)[:, None] * np.array([facing, 0.0]) * shift[side]
         hip = 0.5 * body.hip_separation * offset

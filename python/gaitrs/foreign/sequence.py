@@ -35,7 +35,12 @@ from gaitrs.foreign.kinematics import Skeleton, View, pose_track
 from gaitrs.foreign.paint import cloth_tile, paint
 from gaitrs.foreign.scene import SIZES, Scene, backdrop, finish, light_field, shadow
 
-__all__ = ["CYCLE_PREFIX", "ForeignFrame", "ForeignWalk", "WalkFiles", "render", "write"]
+__all__ = ["CYCLE_PREFIX", "RENDERER", "ForeignFrame", "ForeignWalk", "WalkFiles", "render", "write"]
+
+RENDERER = 2
+"""The renderer's version, written into ``walk.json``: raised whenever the same walk would be
+drawn differently, so that a cache of rendered walks knows its files stale (2: the trunk's
+lean drawn forward when forward, backward before)."""
 
 CYCLE_PREFIX = "cycle:"
 """A walk's ``motion`` starting with this names a :mod:`gaitrs.gait_cycles` cycle (walked by
@@ -248,6 +253,7 @@ def _describe(walk: ForeignWalk, frames: int) -> dict:
     move, view = walk.angles(), walk.view()
     return {
         "generator": "gaitrs.foreign",
+        "renderer": RENDERER,
         "frames": frames,
         "walk": walk.to_dict(),
         "view": dataclasses.asdict(view),

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["direction", "ellipse", "front_normal", "limb", "smooth_curve"]
+__all__ = ["direction", "ellipse", "front_normal", "limb", "smooth_curve", "upright"]
 
 
 def direction(phi_deg: np.ndarray | float, facing: int) -> np.ndarray:
@@ -16,6 +16,14 @@ def direction(phi_deg: np.ndarray | float, facing: int) -> np.ndarray:
     (method.md §7): ``(facing·sin φ, cos φ)``, shape ``phi.shape + (2,)``."""
     phi = np.radians(np.asarray(phi_deg, dtype=float))
     return np.stack([facing * np.sin(phi), np.cos(phi)], axis=-1)
+
+
+def upright(lean_deg: np.ndarray | float, facing: int) -> tuple[np.ndarray, np.ndarray]:
+    """Unit image vectors ``up`` and ``ahead`` of a trunk leaning ``lean`` degrees from
+    vertical, + forward (toward ``facing``): ``up`` is :func:`direction` of ``180 − lean``,
+    ``ahead`` its normal on the front, :func:`direction` of ``90 − lean``."""
+    lean = np.asarray(lean_deg, dtype=float)
+    return direction(180.0 - lean, facing), direction(90.0 - lean, facing)
 
 
 def front_normal(axis: np.ndarray, facing: int) -> np.ndarray:

@@ -83,7 +83,7 @@ def track_masks(walk: foreign.ForeignWalk, config: gaitrs.TrackConfig, lag: int)
     tracking's seconds."""
     shots = list(foreign.render(walk))
     observations = [(shot.mask, edge_map(shot.mask, shot.image)) for shot in shots]
-    tracker = gaitrs.Tracker(camera=gaitrs.Camera(*walk.size), config=config)
+    tracker = gaitrs.Tracker(config=config)  # its camera its own (gaitrs.horizon), as gaitrs track's
     began = time.perf_counter()
     tracked = list(tracker.track(observations, lag=lag, fps=walk.fps))
     seconds = time.perf_counter() - began

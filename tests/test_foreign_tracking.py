@@ -1,16 +1,17 @@
 """The tracker on walkers it did not draw (gaitrs.foreign): two short walks, one each way, on
 their true masks and the Sobel edges of the masked frames, the body model fitted.
 
-The bounds are this tracker's figures with a margin of about a fifth. A tracker weakened to one
-pass of the search, one Algorithm-1 iteration, no polish and a search radius of 1
-(``WEAKENED``) was run against them and fails both walks: on the first its near legs 5.0°
-(p95 14.9°), on the second its far legs' p95 17.9° and near arm 4.2° (p95 11.7°). Measured
-(renderer 2, the trunk's lean drawn the right way), default / weakened (mean, 95th percentile,
-degrees): walk 16 near legs 2.8, 8.2 / 5.0, 14.9; far legs 3.9, 10.8 / 4.7, 12.1; near arm
-3.3, 7.5 / 3.6, 10.6; far arm 5.9, 13.7 / 5.5, 12.1; pelvis 1.61 / 1.78 px; walk 12 near legs
-6.2, 17.8 / 6.1, 18.7; far legs 4.5, 12.6 / 5.4, 17.9; near arm 3.1, 8.8 / 4.2, 11.7; far arm
-4.0, 10.9 / 4.9, 12.1; pelvis 1.88 / 2.09 px. No frame of either has the legs the wrong way
-round, weakened or not (the gait phase puts them right, gaitrs.identity).
+The bounds are this tracker's figures with a margin of about a fifth, the tracker's camera its
+own (level at the walker's hips, gaitrs.horizon). A tracker weakened to one pass of the search,
+one Algorithm-1 iteration, no polish and a search radius of 1 (``WEAKENED``) was run against
+them and fails both walks: on the first its near legs 5.1° (p95 14.0°), on the second its near
+arm 6.4° (p95 24.4°); so does the tracker given the camera of the frames' size (the horizon at
+the image's centre) on the second: near legs 6.2° (p95 17.8°). Measured (renderer 2), default /
+weakened (mean, 95th percentile, degrees): walk 16 near legs 2.9, 8.0 / 5.1, 14.0; far legs
+3.3, 9.1 / 4.5, 12.9; near arm 3.4, 7.3 / 3.8, 10.1; far arm 5.7, 12.8 / 5.5, 14.0; pelvis 1.53 /
+1.86 px; walk 12 near legs 4.3, 13.9 / 4.8, 17.1; far legs 3.9, 12.9 / 5.2, 14.7; near arm 3.1,
+7.1 / 6.4, 24.4; far arm 4.3, 10.8 / 6.5, 17.3; pelvis 1.73 / 2.09 px. The legs the wrong way
+round in no frame of the first, in 2 of the second (0 weakened).
 """
 
 import dataclasses
@@ -30,8 +31,8 @@ GROUPS = {"legs": ("hip", "knee", "ankle"), "arm": ("shoulder", "elbow")}
 
 # seed: (facing, {"near legs": (mean, p95) bound, …}, pelvis bound px, most frames with the legs swapped)
 WALKS = {
-    16: (+1, {"near legs": (3.4, 10.0), "far legs": (4.7, 13.0), "near arm": (4.0, 9.0), "far arm": (7.0, 16.5)}, 2.0, 1),
-    12: (-1, {"near legs": (7.4, 21.0), "far legs": (5.4, 15.0), "near arm": (3.7, 10.5), "far arm": (4.8, 13.0)}, 2.3, 1),
+    16: (+1, {"near legs": (3.5, 9.6), "far legs": (4.0, 11.0), "near arm": (4.1, 8.8), "far arm": (6.8, 15.4)}, 1.9, 1),
+    12: (-1, {"near legs": (5.2, 16.7), "far legs": (4.7, 15.5), "near arm": (3.7, 8.5), "far arm": (5.2, 13.0)}, 2.1, 3),
 }
 
 
@@ -40,7 +41,7 @@ def errors(seed: int, config: gaitrs.TrackConfig | None = None) -> tuple[foreign
     walk = foreign.ForeignWalk.random(seed)
     walk = dataclasses.replace(walk, seconds=min(2.4, walk.seconds))
     shots = list(foreign.render(walk))
-    tracker = gaitrs.Tracker(camera=gaitrs.Camera(*walk.size), config=config)
+    tracker = gaitrs.Tracker(config=config)  # its own camera, level at her hips (gaitrs.horizon)
     tracked = list(tracker.track([(shot.mask, edge_map(shot.mask, shot.image)) for shot in shots]))
     rows = [PoseRow(t.index, shot.time_s, t.pose, t.score, t.status) for t, shot in zip(tracked, shots)]
     truth = [PoseRow(shot.index, shot.time_s, shot.pose, None, shot.status) for shot in shots]

@@ -161,14 +161,15 @@ def test_a_stature_given_is_kept_and_only_the_build_fitted():
 def test_the_build_fitted_as_the_frames_are_read_is_fit_builds(x0):
     """With the stature given, the first round is tracked while the frames are read ahead:
     the model is fit_build's on the frames from the first whole one, exactly (entering cut by
-    the side or not), as are the poses of a tracker given that model."""
+    the side or not), with the level camera the tracker made there, as are the poses of a
+    tracker given that model."""
     walker = synth.Walker(stature=150, width=1.2, gait="schwartz2008_free", **({} if x0 is None else {"x0": x0}))
     frames = [observation for _, observation in clean_frames(walker, 40)]
     start = next(i for i, (mask, _) in enumerate(frames) if not (mask[:, 0].any() or mask[:, -1].any()))
     assert (start > 0) == (x0 is not None)
     tracker = Tracker(stature=160.0)
     results = list(tracker.track(frames))
-    model = gaitrs.fit_build(frames[start : start + 25], stature=160.0)
+    model = gaitrs.fit_build(frames[start : start + 25], tracker.camera, stature=160.0)
     assert (tracker.model.stature, tracker.model.width) == (model.stature, model.width)
     given = list(Tracker(model=model).track(frames))
     assert [r.pose for r in results] == [r.pose for r in given] and [r.status for r in results] == [r.status for r in given]

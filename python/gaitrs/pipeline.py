@@ -289,9 +289,9 @@ def _track(observer: Observer, stature: float | None, model: BodyModel | None, o
     the first frames, to ``stature`` measured on the frames sampled over the whole input, or
     failing it to theirs), drawing each into ``overlay`` (if any) and giving its record to ``outputs``
     in a thread behind; the model used."""
-    camera = Camera(*observer.size)
     config = options.config if options.config is not None else config_for(observer.source.fps)
-    tracker = Tracker(model, camera, config, stature)
+    tracker = Tracker(model, None, config, stature)  # its camera level over the walker's floor
+    default_camera = Camera(*observer.size)
     gate = _Gate(observer, stature, config.pef, options.threaded)
     if options.threaded and options.plot:
         preload_plotting()
@@ -300,7 +300,7 @@ def _track(observer: Observer, stature: float | None, model: BodyModel | None, o
         image, record, pose, body = frame  # the tracker's model when the frame was tracked
         with times.timing("writing"):
             if overlay is not None:
-                overlay.write(image, record, pose, body, camera)
+                overlay.write(image, record, pose, body, tracker.camera or default_camera)
             outputs.add(record, None if body is None else body.stature / observer.scale)
 
     bar = tqdm(total=observer.source.expected, desc="tracking", unit="frame", leave=False, disable=not options.progress)

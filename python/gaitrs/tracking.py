@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gaitrs import identity, key_poses
+from gaitrs import horizon, identity, key_poses
 from gaitrs._native import STATURE_RANGE, BodyModel, Camera, Observation, Pose, TrackConfig, _Tracker, fit_width
 from gaitrs.errors import InvalidInputError
 
@@ -120,7 +120,10 @@ class Tracker:
             from the silhouettes: :meth:`track` fits stature and build to the first
             :data:`STATURE_FRAMES` frames (:func:`fit_build`), :meth:`step` takes the first
             frame's silhouette height as the stature and the generic build.
-        camera: the camera; ``None`` makes a default one for the frames' size.
+        camera: the camera; ``None`` makes one: :meth:`track` a level camera at the walker's
+            hip height over the floor under her first whole silhouette
+            (:func:`gaitrs.horizon.level_camera`), :meth:`step` the default one for the frames'
+            size (the horizon at the image's centre).
         config: the tracker's constants (:class:`gaitrs.TrackConfig`); ``None`` for ours.
         stature: without a model, the walker's stature in pixels measured elsewhere, for
             :meth:`track` to fit only the build (``gaitrs track`` measures it on frames sampled
@@ -136,6 +139,12 @@ class Tracker:
         self._key_poses = np.asarray(key_poses.as_array(), dtype=float).tolist()
         self._camera, self._config, self._stature = camera, config, stature
         self._native = _Tracker(self._key_poses, model, camera, config)
+
+    @property
+    def camera(self) -> Camera | None:
+        """The camera in use: the one given, or the one :meth:`track` made (``None`` before it
+        did, and for :meth:`step` without one given: the default of the frames' size)."""
+        return self._camera
 
     def step(self, mask: np.ndarray, edges: np.ndarray) -> Pose | None:
         """Track one frame; the pose, or ``None`` when no person is seen (or, with no model
@@ -213,10 +222,16 @@ class Tracker:
     def _track(self, frames: Iterable[FrameInput], threaded: bool) -> Iterator[TrackedFrame]:
         """:meth:`track`, each frame as fitted."""
         frames = map(_frame, frames)
-        first_round = _FirstRound.of(self._stature, self._camera, self._config) if self._native.model is None else None
+        given = self._native.model
+        first_round = _FirstRound.of(self._stature, self._camera, self._config) if given is None else None
         first = _read_ahead(frames, STATURE_FRAMES, first_round)
         start = next((i for i, frame in enumerate(first) if _whole(frame)), 0)
-        if self._native.model is None:
+        if self._camera is None:
+            self._camera = (first_round.camera if first_round is not None and first_round.camera is not None
+                            else _level_camera(first, start, given.stature if given is not None else self._stature))
+            if self._camera is not None:
+                self._native = _Tracker(self._key_poses, given, self._camera, self._config)
+        if given is None:
             model = _fit_build(first[start : start + STATURE_FRAMES], self._camera, self._config, self._stature, first_round)
             if model is not None:
                 self._native = _Tracker(self._key_poses, model, self._camera, self._config)
@@ -260,7 +275,7 @@ class Tracker:
         (this one's), from the last of ``frames`` (the whole-walker frames after ``start`` let
         it settle, as a forward tracker does, before it reaches the entry). The forward
         tracker, initialized on frame ``start``, has not yet settled there."""
-        back = _Tracker(self._key_poses, model, self._camera, self._config)
+        back = _Tracker(self._key_poses, model, self._camera, self._config)  # the camera track() chose
         tracked = []
         for index in range(len(frames) - 1, -1, -1):
             pose = _step(back, frames[index])
@@ -269,6 +284,22 @@ class Tracker:
                 tracked.append(TrackedFrame(index, pose, back.status, back.score, back.direction if pose is not None else None,
                                             evidence))
         return tracked[::-1]
+
+
+def _level_camera(frames: list[FrameInput], start: int, stature: float | None) -> Camera | None:
+    """The level camera (:func:`gaitrs.horizon.level_camera`) over the floor under the whole
+    walker of ``frames[start]``, for a walker of ``stature`` (``None``: the median silhouette
+    height of the whole-walker frames from ``start`` on, as :func:`fit_build` measures it);
+    ``None`` where no frame there shows the whole walker."""
+    if not frames or not _whole(frames[start]):
+        return None
+    if stature is None:
+        heights = [h for frame in frames[start : start + STATURE_FRAMES] if (h := silhouette_height(_mask(frame))) is not None]
+        stature = float(np.median(heights))
+    floor = horizon.floor_row([_mask(frames[start])])
+    mask = _mask(frames[start])
+    height, width = (mask.height, mask.width) if isinstance(mask, Observation) else np.asarray(mask).shape
+    return horizon.level_camera(width, height, floor, stature)
 
 
 def _step(native: _Tracker, frame: FrameInput) -> Pose | None:
@@ -327,7 +358,7 @@ def _fit_build(
     if not heights:
         return None
     model = BodyModel(float(np.median(heights)) if stature is None else float(stature))
-    done = first_round is not None and first_round.covers(frames, model)
+    done = first_round is not None and first_round.covers(frames, model, camera)
     pef = config.pef if config is not None else None
     # each observation made once, for every round's tracker and fit
     observations = ([observation for observation, _, _ in first_round.tracked] if done else
@@ -366,10 +397,11 @@ class _FirstRound:
     tracker on the same frames as the round itself."""
 
     def __init__(self, model: BodyModel, camera: Camera | None, config: TrackConfig | None) -> None:
-        self.model, self.pef = model, config.pef if config is not None else None
+        self.model, self.camera, self.config = model, camera, config
+        self.pef = config.pef if config is not None else None
         self.frames: list[FrameInput] = []
         self.tracked: _Tracked = []
-        self._tracker = _Tracker(np.asarray(key_poses.as_array(), dtype=float).tolist(), model, camera, config)
+        self._tracker: _Tracker | None = None
 
     @classmethod
     def of(cls, stature: float | None, camera: Camera | None, config: TrackConfig | None) -> _FirstRound | None:
@@ -384,12 +416,20 @@ class _FirstRound:
             return None
 
     def add(self, frame: FrameInput) -> None:
-        """Track the next frame read, if the round has started and is not yet done."""
+        """Track the next frame read, if the round has started and is not yet done. Without a
+        camera given, the round's first frame (the first showing the whole walker) sets the
+        level camera (:func:`_level_camera`)."""
         if (self.frames or _whole(frame)) and len(self.frames) < STATURE_FRAMES:
+            if self._tracker is None:
+                if self.camera is None:
+                    self.camera = _level_camera([frame], 0, self.model.stature)
+                self._tracker = _Tracker(np.asarray(key_poses.as_array(), dtype=float).tolist(), self.model, self.camera,
+                                         self.config)
             observation = frame if isinstance(frame, Observation) else Observation(*frame, self.pef)
             self.frames.append(frame)
             self.tracked.append((observation, self._tracker.step_observation(observation), self._tracker.direction))
 
-    def covers(self, frames: list[FrameInput], model: BodyModel) -> bool:
-        """Whether this round tracked exactly ``frames`` with ``model``."""
-        return model == self.model and len(frames) == len(self.frames) and all(a is b for a, b in zip(frames, self.frames))
+    def covers(self, frames: list[FrameInput], model: BodyModel, camera: Camera | None) -> bool:
+        """Whether this round tracked exactly ``frames`` with ``model`` and ``camera``."""
+        return (model == self.model and camera == self.camera and len(frames) == len(self.frames)
+                and all(a is b for a, b in zip(frames, self.frames)))

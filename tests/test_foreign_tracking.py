@@ -4,14 +4,14 @@ their true masks and the Sobel edges of the masked frames, the body model fitted
 The bounds are this tracker's figures with a margin of about a fifth, the tracker's camera its
 own (level at the walker's hips, gaitrs.horizon). A tracker weakened to one pass of the search,
 one Algorithm-1 iteration, no polish and a search radius of 1 (``WEAKENED``) was run against
-them and fails both walks: on the first its near legs 5.1° (p95 14.0°), on the second its near
-arm 6.4° (p95 24.4°); so does the tracker given the camera of the frames' size (the horizon at
-the image's centre) on the second: near legs 6.2° (p95 17.8°). Measured (renderer 2), default /
-weakened (mean, 95th percentile, degrees): walk 16 near legs 2.9, 8.0 / 5.1, 14.0; far legs
-3.3, 9.1 / 4.5, 12.9; near arm 3.4, 7.3 / 3.8, 10.1; far arm 5.7, 12.8 / 5.5, 14.0; pelvis 1.53 /
-1.86 px; walk 12 near legs 4.3, 13.9 / 4.8, 17.1; far legs 3.9, 12.9 / 5.2, 14.7; near arm 3.1,
-7.1 / 6.4, 24.4; far arm 4.3, 10.8 / 6.5, 17.3; pelvis 1.73 / 2.09 px. The legs the wrong way
-round in no frame of the first, in 2 of the second (0 weakened).
+them and fails both walks: on the first its near legs 4.9° (p95 13.8°), on the second its near
+arm 6.0° (p95 24.5°) and far legs 5.9°; so does the tracker given the camera of the frames'
+size (the horizon at the image's centre) on the second: near legs 5.7°. Measured (renderer 2),
+default / weakened (mean, 95th percentile, degrees): walk 16 near legs 2.9, 8.5 / 4.9, 13.8; far
+legs 3.5, 9.5 / 4.5, 12.2; near arm 4.1, 8.7 / 4.1, 9.0; far arm 6.2, 13.4 / 5.6, 13.4; pelvis
+1.52 / 1.82 px; walk 12 near legs 4.4, 14.5 / 5.2, 17.0; far legs 4.1, 12.4 / 5.9, 16.1; near
+arm 3.3, 9.6 / 6.0, 24.5; far arm 4.3, 11.2 / 6.9, 21.7; pelvis 1.78 / 2.06 px. The legs the
+wrong way round in no frame of the first, in 2 of the second (0 weakened).
 """
 
 import dataclasses
@@ -31,8 +31,8 @@ GROUPS = {"legs": ("hip", "knee", "ankle"), "arm": ("shoulder", "elbow")}
 
 # seed: (facing, {"near legs": (mean, p95) bound, …}, pelvis bound px, most frames with the legs swapped)
 WALKS = {
-    16: (+1, {"near legs": (3.5, 9.6), "far legs": (4.0, 11.0), "near arm": (4.1, 8.8), "far arm": (6.8, 15.4)}, 1.9, 1),
-    12: (-1, {"near legs": (5.2, 16.7), "far legs": (4.7, 15.5), "near arm": (3.7, 8.5), "far arm": (5.2, 13.0)}, 2.1, 3),
+    16: (+1, {"near legs": (3.5, 10.2), "far legs": (4.2, 11.4), "near arm": (4.9, 10.4), "far arm": (7.4, 16.1)}, 1.9, 1),
+    12: (-1, {"near legs": (5.3, 17.4), "far legs": (4.9, 14.9), "near arm": (4.0, 11.5), "far arm": (5.2, 13.4)}, 2.2, 3),
 }
 
 

@@ -62,7 +62,8 @@ def walks(draw):
         for _ in range(draw(st.integers(1, 40))):
             seen = draw(st.integers(0, 19)) > 1
             x += speed + draw(st.floats(-1.5, 1.5))
-            pose = Pose(x, 150, hip_l=float(t % 30), knee_r=x / 10) if seen else None
+            # knee_r follows x, within the knee's valid range (a walk drifting 300 px left left it)
+            pose = Pose(x, 150, hip_l=float(t % 30), knee_r=min(max(x / 10, -30.0), 170.0)) if seen else None
             records.append(FrameRecord(t, t / FPS, pose, 0.1, "tracked" if seen else "no person",
                                        draw(st.sampled_from([-1, 1])) if seen else None, seen and draw(st.integers(0, 9)) == 0))
             t += 1

@@ -25,8 +25,8 @@ STATURE_RANGE: tuple[float, float]
 """The smallest and largest stature of a BodyModel, pixels: (8, 20000)."""
 
 class BodyModel:
-    """Generic proportions scaled to ``stature`` pixels at the walking plane; radii and lateral
-    offsets times ``width``. Raises InvalidInputError for NaN or out-of-range values."""
+    """Generic proportions scaled to ``stature`` pixels at the walking plane; radii times ``width``
+    (the head's and the feet's kept; the joints' spacing in depth follows the stature). Raises InvalidInputError for NaN or out-of-range values."""
 
     def __init__(self, stature: float, width: float = 1.0) -> None: ...
     @property

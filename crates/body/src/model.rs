@@ -58,9 +58,16 @@ pub struct BodyModel {
 
 impl BodyModel {
     /// The generic model scaled to `stature` pixels (top of head to sole, standing, at the
-    /// walking plane) with every radius and lateral offset multiplied by `width`, but the
-    /// head's and the feet's: a build is girth, flesh and clothes, and the skull and the shoe
-    /// keep their size (the feet: a decision, measured on the real indoor video).
+    /// walking plane) with every radius multiplied by `width`, but the head's and the feet's:
+    /// a build is girth, flesh and clothes, and the skull and the shoe keep their size (the
+    /// feet: a decision, measured on the real indoor video). The lateral offsets (the hip and
+    /// shoulder joints' spacing in depth) follow the stature alone: flesh and clothes do not
+    /// move the joints apart. Scaled by the build too (1.1–1.6 as fitted), the far limbs stood
+    /// too far back, so that perspective drew them too small and their feet too high: on the 24
+    /// foreign walks of benchmarks/foreign_accuracy.py (true masks, the tracker's camera level
+    /// at the walker's hips) near / far ankles 6.4 / 6.3° against 6.7 / 6.8°, hips 3.3 / 3.3°
+    /// against 4.3 / 4.3° (3.4 / 3.4° with each frame's legs put the right way round), the legs
+    /// the wrong way round in 1.3 % of the frames against 4.3 %.
     pub fn new(stature: f64, width: f64) -> Result<BodyModel, BodyError> {
         check_range("stature", stature, STATURE_RANGE.0, STATURE_RANGE.1)?;
         check_range("width", width, WIDTH_RANGE.0, WIDTH_RANGE.1)?;
@@ -85,7 +92,7 @@ impl BodyModel {
 
     /// Half the distance between the hip joint centres, in model units.
     pub fn hip_half_spacing(&self) -> f64 {
-        p::HIP_HALF_SPACING * self.stature * self.width
+        p::HIP_HALF_SPACING * self.stature
     }
 }
 
@@ -114,8 +121,8 @@ fn along_y(offset: Vector3<f64>, length: f64, radii: (f64, f64), distal: f64) ->
 fn generic_geometry(part: Part, h: f64, w: f64) -> PartGeometry {
     let y = |fraction: f64| Vector3::new(0.0, fraction * h, 0.0);
     let r = |(a, b): (f64, f64)| (a * h * w, b * h * w);
-    let hip = lateral(part, p::HIP_HALF_SPACING * h * w);
-    let shoulder = lateral(part, p::SHOULDER_HALF_SPACING * h * w);
+    let hip = lateral(part, p::HIP_HALF_SPACING * h);
+    let shoulder = lateral(part, p::SHOULDER_HALF_SPACING * h);
     match part {
         Part::LowerTorso => along_y(
             Vector3::zeros(),
@@ -215,12 +222,15 @@ mod tests {
     }
 
     #[test]
-    fn width_scales_radii_not_lengths() {
+    fn width_scales_radii_not_lengths_nor_the_joints_spacing() {
         let slim = BodyModel::new(180.0, 1.0).unwrap();
         let broad = BodyModel::new(180.0, 1.5).unwrap();
-        let (a, b) = (slim.geometry(Part::ThighR), broad.geometry(Part::ThighR));
-        assert_eq!(a.end, b.end);
-        assert!((b.start_radius / a.start_radius - 1.5).abs() < 1e-12);
-        assert!((b.joint_offset.z / a.joint_offset.z - 1.5).abs() < 1e-12);
+        for part in [Part::ThighR, Part::UpperArmL] {
+            let (a, b) = (slim.geometry(part), broad.geometry(part));
+            assert_eq!(a.end, b.end);
+            assert_eq!(a.joint_offset, b.joint_offset);
+            assert!((b.start_radius / a.start_radius - 1.5).abs() < 1e-12);
+        }
+        assert_eq!(slim.hip_half_spacing(), broad.hip_half_spacing());
     }
 }

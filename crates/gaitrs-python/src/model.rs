@@ -8,7 +8,8 @@ use crate::errors::{body_error, guard};
 use crate::number::{Int, Real};
 
 /// A person-specific body model: generic proportions scaled to `stature` pixels (top of head
-/// to sole, standing, at the walking plane) with radii and lateral offsets times `width`.
+/// to sole, standing, at the walking plane) with radii times `width` (the head's and the feet's
+/// kept; the joints' spacing in depth follows the stature).
 #[pyclass(name = "BodyModel", module = "gaitrs", frozen, eq)]
 #[derive(Clone, PartialEq)]
 pub struct PyBodyModel {

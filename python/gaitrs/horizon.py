@@ -5,14 +5,18 @@ the point that depth converges to. For a level camera that point lies on the hor
 of the camera's own height, and a :class:`gaitrs.Camera` made for the frames' size alone puts
 it at the image's centre, wherever the walker stands: one walking in the lower half of the image
 is then seen as from above her head, and her far foot is drawn too high above the near one (the
-model's foot turned to reach the silhouette's). Gait recordings place the camera level at about
-the walker's hip height, perpendicular to her path; :func:`level_camera` puts the horizon
-:data:`HORIZON_HEIGHT` of her stature above the floor under her feet.
+model's foot turned to reach the silhouette's). Gait recordings place the camera level and
+square to the walker's path, at about her hip or knee height; :func:`level_camera` puts the
+horizon :data:`HORIZON_HEIGHT` of her stature above the floor under her feet. A camera given
+(:class:`gaitrs.Tracker`'s ``camera``) is taken as it is.
 
 Measured on ``benchmarks/foreign_accuracy.py``'s 24 walks (true masks; their cameras stand
-0.43–0.64 statures high): near / far ankle 6.5 / 6.4° against 9.4 / 8.6° with the horizon at the
-image's centre, knee 5.6 / 5.7° against 6.1 / 6.2°, hip 3.4 / 3.4° against 3.8 / 3.6°; with
-each walk's own camera (its focal length and horizon), ankles 5.9 / 6.3°.
+0.43–0.64 statures high), against the horizon at the image's centre: near / far ankle 6.7 /
+6.8° against 9.4 / 8.6°, knee 5.6 / 5.6° against 6.1 / 6.2° and hip 3.4 / 3.4° against 3.8 /
+3.5° with each frame's legs put the right way round; as written the legs of one walk came out
+the wrong way round throughout (4.3 % of the frames against 1.0 %), which the joints' spacing
+from the stature then put right (``gaitrs_body::BodyModel::new``). With each walk's own camera
+(its focal length and horizon; a diagnostic run), ankles 5.9 / 6.3°.
 """
 
 from __future__ import annotations

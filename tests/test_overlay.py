@@ -73,3 +73,16 @@ def test_the_native_outline_refuses_what_it_cannot_draw_and_takes_any_layout():
     reference_draw_outline(expected, labels, 1)
     np.testing.assert_array_equal(wide[:, ::2], expected)
     assert not wide[:, 1::2].any()
+
+
+def test_the_status_line_names_the_joints_held_at_their_limit():
+    from gaitrs.overlay import draw_status
+    from gaitrs.results import FrameRecord
+
+    record = FrameRecord(7, 0.28, gaitrs.Pose(100, 100), 0.05, "tracked", 1)
+    plain, pinned = np.zeros((240, 640, 3), np.uint8), np.zeros((240, 640, 3), np.uint8)
+    draw_status(plain, record)
+    draw_status(pinned, record, ["ankle_r", "knee_l"])
+    band = lambda image: int(np.flatnonzero(image[2].any(axis=1))[-1])  # the dark band's right end
+    # the band is drawn (32, 32, 32): as wide as its text, which names the two joints
+    assert band(pinned) > band(plain) + 100

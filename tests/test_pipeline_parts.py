@@ -59,6 +59,33 @@ def test_facing_is_the_majority_and_ranges_are_percentiles():
     assert walk.statuses == {"tracked": 29, "recovered": 1}
 
 
+def test_a_pass_counts_the_frames_with_a_joint_at_an_end_of_its_range_of_motion():
+    walk_records = records([100 + 3 * i for i in range(30)])
+    for i in (4, 5, 6):  # the far ankle pinned at its +35 deg dorsiflexion, the knee at its -10
+        pose = walk_records[i].pose.replace(ankle_r=35.0, knee_l=-10.0 if i == 6 else 0.0)
+        walk_records[i] = FrameRecord(i, i / FPS, pose, 0.1, "tracked", -1)
+    walk_records[7] = FrameRecord(7, 7 / FPS, walk_records[7].pose.replace(ankle_r=34.9), 0.1, "tracked", -1)
+    (walk,) = find_passes(walk_records, FPS, STATURE)
+    assert walk.at_limit == {"knee_l": 1, "ankle_r": 3} and walk.posed == 30
+    assert walk.to_json()["at_limit"] == {"knee_l": 1, "ankle_r": 3}
+
+
+def test_a_joint_at_its_limit_in_a_tenth_of_a_pass_is_warned_of():
+    from types import SimpleNamespace
+
+    from gaitrs.pipeline import _warnings
+
+    walk_records = records([100 + 3 * i for i in range(30)])
+    for i in range(3):
+        walk_records[i] = FrameRecord(i, i / FPS, walk_records[i].pose.replace(ankle_r=35.0), 0.1, "tracked", -1)
+    (walk,) = find_passes(walk_records, FPS, STATURE)
+    outputs = SimpleNamespace(posed=30, frames=30, passes=[walk])
+    (line,) = _warnings(SimpleNamespace(truncation=None), outputs)
+    assert "pass 1 (frames 0-29): ankle_r" in line and "3 of 30 frames" in line and "+35" in line
+    (fewer,) = find_passes(walk_records[1:], FPS, STATURE)  # 2 of 29: under a tenth
+    assert _warnings(SimpleNamespace(truncation=None), SimpleNamespace(posed=29, frames=29, passes=[fewer])) == []
+
+
 def test_frames_not_seen_whole_are_left_out_of_the_angle_ranges():
     walk_records = records([100 + 3 * i for i in range(30)], partial=range(5))
     for i in (20, 21):  # marked uncertain, their hips far off

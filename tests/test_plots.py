@@ -83,8 +83,8 @@ def walk_curves(frames, period, cut, seen_whole=True):
         status = "uncertain" if not seen_whole else "no person" if pose is None else "tracked"
         curves.add(FrameRecord(i, i / 25, pose, 0.1, status, 1, partial=i < cut))
     half = frames // 2
-    passes = [WalkingPass(0, half - 1, 1, 1, 1.0, {"tracked": half}, cut, {}),
-              WalkingPass(half, frames - 1, -1, -1, 1.0, {"tracked": frames - half}, 0, {})]
+    passes = [WalkingPass(0, half - 1, 1, 1, 1.0, {"tracked": half}, cut, {}, {}, half),
+              WalkingPass(half, frames - 1, -1, -1, 1.0, {"tracked": frames - half}, 0, {}, {}, frames - half)]
     return curves, passes
 
 

@@ -2,7 +2,9 @@
 
 Each visible part's outline is drawn one pixel wide in its side's colour (near side
 :data:`NEAR_COLOUR`, far side :data:`FAR_COLOUR`, trunk and head :data:`TRUNK_COLOUR`), where
-the label image of :func:`gaitrs.render` changes; a text line gives the frame, its status and S.
+the label image of :func:`gaitrs.render` changes; a text line gives the frame, its status and S,
+and names the joints held at an end of their range of motion (:func:`gaitrs.passes.at_limit`):
+their angles there are the range's end, not measurements.
 The video is mp4 (``mp4v``) where OpenCV can write it, else MJPG ``.avi``.
 """
 
@@ -14,9 +16,10 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from gaitrs._native import PART_NAMES, BodyModel, Camera, Pose, draw_label_outline, render
+from gaitrs._native import JOINT_NAMES, PART_NAMES, BodyModel, Camera, Pose, draw_label_outline, render
 from gaitrs.errors import GaitrsError, OutputError
 from gaitrs.frames import video_capture
+from gaitrs.passes import at_limit
 from gaitrs.results import FrameRecord
 
 __all__ = ["FAR_COLOUR", "NEAR_COLOUR", "TRUNK_COLOUR", "OverlayWriter", "draw_outline", "draw_status"]
@@ -50,9 +53,12 @@ def draw_outline(image: np.ndarray, labels: np.ndarray, facing: int) -> None:
     draw_label_outline(image, labels, _PALETTES[facing])
 
 
-def draw_status(image: np.ndarray, record: FrameRecord) -> None:
-    """Write ``frame N  status  S=…`` on a dark band in the top-left corner of ``image``, in place."""
+def draw_status(image: np.ndarray, record: FrameRecord, pinned: list[str] | None = None) -> None:
+    """Write ``frame N  status  S=…`` on a dark band in the top-left corner of ``image``, in
+    place, and ``at limit: …`` with the joints named in ``pinned``."""
     text = f"frame {record.index}  {record.status}" + (f"  S={record.pef:.3f}" if record.pef is not None else "")
+    if pinned:
+        text += "  at limit: " + " ".join(pinned)
     scale = max(0.4, image.shape[0] / 720)
     (width, height), baseline = cv2.getTextSize(text, cv2.FONT_HERSHEY_SIMPLEX, scale, 1)
     cv2.rectangle(image, (0, 0), (width + 10, height + baseline + 8), (32, 32, 32), cv2.FILLED)
@@ -85,7 +91,8 @@ class OverlayWriter:
         place) and append it."""
         if pose is not None and model is not None and record.facing is not None:
             draw_outline(image, render(model, pose, camera, record.facing)[1], record.facing)
-        draw_status(image, record)
+        pinned = [name for name in JOINT_NAMES if pose is not None and at_limit(name, getattr(pose, name))]
+        draw_status(image, record, pinned)
         self._writer.write(image)
         self.frames += 1
 

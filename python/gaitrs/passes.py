@@ -7,7 +7,10 @@ wholly inside the image (one cut by the border moves with what is in view, not w
 person); below :data:`MOVING_SPEED` statures per second the person counts as standing, and a
 run that reverses after standing still is split halfway through the stand. The angle ranges
 are taken over the frames where the walker is seen whole (:attr:`FrameRecord.seen_whole`: not
-cut by the border, not marked ``uncertain``; over all posed ones where there are none). The
+cut by the border, not marked ``uncertain``; over all posed ones where there are none). Each
+pass also counts, per joint, its frames with the angle at an end of the joint's range of motion
+(:data:`AT_LIMIT_TOLERANCE`): the tracker and the smoothing hold every angle within it, so an
+angle there is where the fit wanted more than a person's joint can do, not a measurement. The
 motion is *not* the facing: someone walking backward moves one way and faces the other, and the
 facing is what the tracker found from the image.
 
@@ -26,11 +29,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gaitrs._native import JOINT_NAMES
+from gaitrs._native import JOINT_MOTION_RANGES, JOINT_NAMES
 from gaitrs.results import FrameRecord
 
-__all__ = ["MAX_GAP_S", "MOVING_SPEED", "RANGE_PERCENTILES", "VELOCITY_WINDOW_S", "PassFinder", "WalkingPass",
-           "find_passes"]
+__all__ = ["AT_LIMIT_TOLERANCE", "MAX_GAP_S", "MOVING_SPEED", "RANGE_PERCENTILES", "VELOCITY_WINDOW_S", "PassFinder",
+           "WalkingPass", "at_limit", "find_passes"]
 
 MAX_GAP_S = 0.2
 """A gap without a pose up to this long (a dropped silhouette) does not end a pass."""
@@ -46,6 +49,17 @@ MOVING_SPEED = 0.15
 RANGE_PERCENTILES = (5.0, 95.0)
 """A pass's angle ranges are these percentiles over its frames (robust to a few bad fits)."""
 
+AT_LIMIT_TOLERANCE = 0.05
+"""Degrees from an end of a joint's range of motion (``gaitrs._native.JOINT_MOTION_RANGES``:
+hip −40…+125, knee −10…+150, ankle −50…+35, shoulder −60…+180, elbow −5…+150) within which its
+angle counts as at that limit."""
+
+
+def at_limit(name: str, angle: float) -> bool:
+    """Whether joint ``name``'s ``angle`` sits at an end of its range of motion."""
+    low, high = JOINT_MOTION_RANGES[JOINT_NAMES.index(name)]
+    return angle <= low + AT_LIMIT_TOLERANCE or angle >= high - AT_LIMIT_TOLERANCE
+
 
 @dataclass(frozen=True)
 class WalkingPass:
@@ -60,6 +74,9 @@ class WalkingPass:
         partial: how many of its posed frames have a silhouette cut by the image's border.
         angle_ranges: per joint, the :data:`RANGE_PERCENTILES` of its angle over the pass's
             frames where the walker is seen whole.
+        at_limit: per joint with any, how many of its posed frames hold the angle at an end of
+            the joint's range of motion (:func:`at_limit`).
+        posed: how many of its frames have a pose.
     """
 
     first: int
@@ -70,6 +87,8 @@ class WalkingPass:
     statuses: dict[str, int]
     partial: int
     angle_ranges: dict[str, tuple[float, float]]
+    at_limit: dict[str, int]
+    posed: int
 
     def to_json(self) -> dict:
         """The pass as ``summary.json`` holds it."""
@@ -81,6 +100,7 @@ class WalkingPass:
             "statuses": self.statuses,
             "partial": self.partial,
             "angle_ranges": {name: list(bounds) for name, bounds in self.angle_ranges.items()},
+            "at_limit": self.at_limit,
         }
 
 
@@ -103,6 +123,8 @@ def _describe(frames: Sequence[FrameRecord], moving: Counter[int]) -> WalkingPas
         dict(Counter(r.status for r in frames)),
         sum(r.partial for r in posed),
         ranges,
+        {name: n for name in JOINT_NAMES if (n := sum(at_limit(name, getattr(r.pose, name)) for r in posed))},
+        len(posed),
     )
 
 

@@ -63,7 +63,7 @@ import numpy as np
 from tqdm import tqdm
 
 from gaitrs import identity
-from gaitrs._native import BodyModel, Camera, Observation, PefConfig, Pose, TrackConfig, __version__
+from gaitrs._native import JOINT_MOTION_RANGES, JOINT_NAMES, BodyModel, Camera, Observation, PefConfig, Pose, TrackConfig, __version__
 from gaitrs._numbers import real
 from gaitrs._staging import staged_folder
 from gaitrs._threads import Sink, opencv_in_one_thread, prefetch
@@ -232,6 +232,10 @@ AHEAD_BYTES = 24 << 20
 """The most the images of the frames observed ahead may take, bytes, beyond 4 frames' (32 frames
 of 640 × 360, 9 of 1280 × 720, 4 of 4K kept whole with ``--resize 0``)."""
 
+AT_LIMIT_WARNING = 0.1
+"""The share of a pass's frames with a joint at an end of its range of motion
+(:func:`gaitrs.passes.at_limit`) from which ``gaitrs track`` warns of it."""
+
 MIN_LAG = 8
 """The fewest frames behind the last tracked at which their limbs' labelling is decided
 (:mod:`gaitrs.identity`), however large the images held meanwhile."""
@@ -336,6 +340,14 @@ def _warnings(source: FrameSource, outputs: RecordOutputs) -> list[str]:
     warnings = [str(source.truncation)] if source.truncation is not None else []
     if not outputs.posed:
         warnings.append(f"no person was seen in any of the {outputs.frames} frames; pose.csv has only empty rows")
+    for number, walk in enumerate(outputs.passes, 1):
+        for name, count in walk.at_limit.items():
+            if count >= AT_LIMIT_WARNING * walk.posed:
+                low, high = JOINT_MOTION_RANGES[JOINT_NAMES.index(name)]
+                warnings.append(f"pass {number} (frames {walk.first}-{walk.last}): {name} at an end of its range of "
+                                f"motion ({low:+g} or {high:+g} deg) in {count} of {walk.posed} frames; there the fit "
+                                "wanted more than a person's joint can do, and the angle is the range's end, not a "
+                                "measurement")
     return warnings
 
 

@@ -13,7 +13,7 @@ from gaitrs._native import halo_blends, shadow_pixels
 from gaitrs.errors import InvalidInputError
 from gaitrs.halo import HaloTrim
 from gaitrs.shadow import ShadowTest
-from gaitrs.silhouette import SHADOW_ROUNDS, SegmentConfig, Segmenter
+from gaitrs.silhouette import SHADOW_ROUNDS, SHADOW_TOP, SegmentConfig, Segmenter
 
 
 def reference_select_walker(mask, previous=None):
@@ -104,7 +104,15 @@ def reference_halo(trim, mask, image, background):
 
 
 def reference_suppress_shadows(segmenter, frame, blob):
-    """:meth:`Segmenter.suppress_shadows` with every test on each round's whole band and box."""
+    """:meth:`Segmenter.suppress_shadows` with every test on each round's whole band and box,
+    a result whose top lies more than SHADOW_TOP of the blob's height below its top refused."""
+    result = _reference_rounds(segmenter, frame, blob)
+    if result is not None and result.box[1] - blob.box[1] > SHADOW_TOP * blob.box[3]:
+        return blob
+    return result
+
+
+def _reference_rounds(segmenter, frame, blob):
     config = segmenter.config
     for _ in range(SHADOW_ROUNDS):
         x, y, w, h = blob.box

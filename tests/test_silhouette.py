@@ -402,3 +402,25 @@ def test_the_real_indoor_video_gives_one_whole_walker():
         if frame.index == 390:  # she has left
             assert (mask > 0).sum() < 500
     assert all(360 <= h <= 400 for h in heights.values()), heights  # she is about 380 px tall
+
+
+def test_the_shadow_tests_do_not_take_a_walker_dressed_in_the_walls_own_hue():
+    # An orange wall; her coat the wall's hue a tenth darker (the faint-shadow test's ratios),
+    # her trousers blue, her shadow on the floor below her feet the wall's hue at 0.8.
+    wall = np.array([60, 120, 200], np.float64)  # BGR
+    background = np.tile(wall, (160, 120, 1)).astype(np.uint8)
+    frame = background.copy()
+    frame[20:80, 50:70] = np.rint(wall * 0.9).astype(np.uint8)  # head and coat
+    frame[80:140, 52:68] = (150, 60, 40)  # trousers
+    frame[140:150, 40:90] = np.rint(wall * 0.8).astype(np.uint8)  # her shadow
+    segmenter = Segmenter(background, 0.002)
+    blob = select_walker(segmenter.clean(segmenter.changed(frame)))
+    assert blob is not None and blob.box[1] == 20 and blob.box[1] + blob.box[3] == 150
+    kept = segmenter.suppress_shadows(frame, blob)
+    # her coat kept (the tests would take the top half of the blob: refused), her shadow too
+    assert kept.box[1] == 20
+    # without the coat, the shadow is taken: the blob then ends at her feet
+    plain = frame.copy()
+    plain[20:80, 50:70] = (40, 40, 40)
+    blob = select_walker(segmenter.clean(segmenter.changed(plain)))
+    assert segmenter.suppress_shadows(plain, blob).box[1:4:2] == (20, 120)

@@ -101,6 +101,14 @@ class SegmentConfig:
 SHADOW_ROUNDS = 3
 """At most this many rounds of the shadow test (:meth:`Segmenter.suppress_shadows`)."""
 
+SHADOW_TOP = 0.1
+"""The most of a blob's height, from its top, that the shadow tests may take
+(:meth:`Segmenter.suppress_shadows`): a shadow lies below and beside the walker, never over her
+head, so tests that took more of the top took the walker. Clothes a little darker than the
+wall behind and of its own hue pass the faint-shadow test: on the foreign walks
+(docs/segmentation.md) walk 21's mask IoU median 0.25 with the tests as they were, 0.39 with this bound, every other
+walk's as before (0.2 the same), the 5th percentile over all 0.490 → 0.561."""
+
 
 def _kernel(size: int) -> np.ndarray | None:
     return np.ones((size, size), np.uint8) if size > 1 else None
@@ -204,14 +212,20 @@ class Segmenter:
         reflection below the feet makes the first box too tall, and its band too low to reach
         the shadow between the feet. A round after the first tests only the rows of its band
         that no round has: the blob it starts from lies within the last one's, whose shadow
-        pixels are gone, so a pixel tested again would pass as before."""
-        tested = None
+        pixels are gone, so a pixel tested again would pass as before. A result whose top lies
+        more than :data:`SHADOW_TOP` of the blob's height below the blob's is refused: the blob
+        is kept as it came."""
+        tested, original = None, blob
         for _ in range(SHADOW_ROUNDS):
             suppressed, tested = self._suppress_once(frame, blob, tested)
             if suppressed is None or suppressed.box == blob.box:
-                return suppressed
+                break
             blob = suppressed
-        return blob
+        else:
+            suppressed = blob
+        if suppressed is not None and suppressed.box[1] - original.box[1] > SHADOW_TOP * original.box[3]:
+            return original  # the tests took the top of her: they took her, not a shadow
+        return suppressed
 
     def _suppress_once(self, frame: np.ndarray, blob: Blob, tested: int | None) -> tuple[Blob | None, int]:
         """One round of :meth:`suppress_shadows`, after rounds whose band tests looked from

@@ -75,15 +75,17 @@ def test_a_joint_at_its_limit_in_a_tenth_of_a_pass_is_warned_of():
 
     from gaitrs.pipeline import _warnings
 
-    walk_records = records([100 + 3 * i for i in range(30)])
-    for i in range(3):
+    walk_records = records([100 + 3 * i for i in range(50)])
+    for i in range(5):
         walk_records[i] = FrameRecord(i, i / FPS, walk_records[i].pose.replace(ankle_r=35.0), 0.1, "tracked", -1)
     (walk,) = find_passes(walk_records, FPS, STATURE)
-    outputs = SimpleNamespace(posed=30, frames=30, passes=[walk])
+    outputs = SimpleNamespace(posed=50, frames=50, passes=[walk])
     (line,) = _warnings(SimpleNamespace(truncation=None), outputs)
-    assert "pass 1 (frames 0-29): ankle_r" in line and "3 of 30 frames" in line and "+35" in line
-    (fewer,) = find_passes(walk_records[1:], FPS, STATURE)  # 2 of 29: under a tenth
-    assert _warnings(SimpleNamespace(truncation=None), SimpleNamespace(posed=29, frames=29, passes=[fewer])) == []
+    assert "pass 1 (frames 0-49): ankle_r" in line and "5 of 50 frames" in line and "+35" in line
+    (fewer,) = find_passes(walk_records[1:], FPS, STATURE)  # 4 of 49: under a tenth
+    assert _warnings(SimpleNamespace(truncation=None), SimpleNamespace(posed=49, frames=49, passes=[fewer])) == []
+    (short,) = find_passes(walk_records[1:20], FPS, STATURE)  # 4 of 19: a fifth, but only 4 frames
+    assert _warnings(SimpleNamespace(truncation=None), SimpleNamespace(posed=19, frames=19, passes=[short])) == []
 
 
 def test_frames_not_seen_whole_are_left_out_of_the_angle_ranges():

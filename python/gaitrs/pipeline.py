@@ -232,9 +232,10 @@ AHEAD_BYTES = 24 << 20
 """The most the images of the frames observed ahead may take, bytes, beyond 4 frames' (32 frames
 of 640 × 360, 9 of 1280 × 720, 4 of 4K kept whole with ``--resize 0``)."""
 
-AT_LIMIT_WARNING = 0.1
-"""The share of a pass's frames with a joint at an end of its range of motion
-(:func:`gaitrs.passes.at_limit`) from which ``gaitrs track`` warns of it."""
+AT_LIMIT_WARNING = (0.1, 5)
+"""The share of a pass's frames, and the fewest frames, with a joint at an end of its range of
+motion (:func:`gaitrs.passes.at_limit`) from which ``gaitrs track`` warns of it (two frames of a
+damaged 18-frame video are no news)."""
 
 MIN_LAG = 8
 """The fewest frames behind the last tracked at which their limbs' labelling is decided
@@ -342,7 +343,7 @@ def _warnings(source: FrameSource, outputs: RecordOutputs) -> list[str]:
         warnings.append(f"no person was seen in any of the {outputs.frames} frames; pose.csv has only empty rows")
     for number, walk in enumerate(outputs.passes, 1):
         for name, count in walk.at_limit.items():
-            if count >= AT_LIMIT_WARNING * walk.posed:
+            if count >= max(AT_LIMIT_WARNING[0] * walk.posed, AT_LIMIT_WARNING[1]):
                 low, high = JOINT_MOTION_RANGES[JOINT_NAMES.index(name)]
                 warnings.append(f"pass {number} (frames {walk.first}-{walk.last}): {name} at an end of its range of "
                                 f"motion ({low:+g} or {high:+g} deg) in {count} of {walk.posed} frames; there the fit "

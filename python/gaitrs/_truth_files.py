@@ -9,15 +9,25 @@ from collections.abc import Callable, Iterable
 from pathlib import Path
 
 import cv2
+import numpy as np
 
 from gaitrs._atomic import atomic_path
 from gaitrs.errors import GaitrsError, InvalidInputError
 from gaitrs.posecsv import PoseRow, write_pose_csv
 
-__all__ = ["video_fourcc", "write_rendered"]
+__all__ = ["frame_status", "video_fourcc", "write_rendered"]
 
 CODECS = {".mp4": "mp4v", ".avi": "MJPG", ".mkv": "MJPG"}
 """The codec written for each video file ending."""
+
+
+def frame_status(mask: np.ndarray) -> str:
+    """A rendered frame's status from its true mask: ``outside`` (nothing of the walker in
+    view), ``partial`` (cut by the image's border) or ``visible`` (wholly inside)."""
+    if not mask.any():
+        return "outside"
+    border = mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any()
+    return "partial" if border else "visible"
 
 
 def video_fourcc(video: Path) -> int:

@@ -52,7 +52,7 @@ import numpy as np
 
 from gaitrs import synth
 from gaitrs._atomic import atomic_path
-from gaitrs._truth_files import video_fourcc
+from gaitrs._truth_files import frame_status, video_fourcc
 from gaitrs._native import JOINT_NAMES, BodyModel, Pose, place_on_floor
 from gaitrs._native import render as render_body
 from gaitrs.errors import GaitrsError, InvalidInputError
@@ -233,7 +233,7 @@ def _disturbed(disturbance: Disturbance, index: int, mask: np.ndarray, panel: tu
     if kind == "blank":
         return disturbance.at <= index < disturbance.at + disturbance.length
     if kind == "exit":
-        return synth._status(mask) != "visible"
+        return frame_status(mask) != "visible"
     return index == disturbance.at
 
 
@@ -258,7 +258,7 @@ def render(disturbance: Disturbance) -> Iterator[DisturbedFrame]:
         disturbed = _disturbed(disturbance, index, mask, panel, behind)
         if kind == "blank" and disturbed:
             pixels[:] = 0
-        status = synth._status(mask)
+        status = frame_status(mask)
         if kind == "blank" and disturbed or status == "outside":
             hidden = 1.0
         else:

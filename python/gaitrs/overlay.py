@@ -91,7 +91,7 @@ class OverlayWriter:
         place) and append it."""
         if pose is not None and model is not None and record.facing is not None:
             draw_outline(image, render(model, pose, camera, record.facing)[1], record.facing)
-        pinned = [name for name in JOINT_NAMES if pose is not None and at_limit(name, getattr(pose, name))]
+        pinned = [] if pose is None else [name for name in JOINT_NAMES if at_limit(name, getattr(pose, name))]
         draw_status(image, record, pinned)
         self._writer.write(image)
         self.frames += 1

@@ -33,7 +33,7 @@ from gaitrs._native import JOINT_MOTION_RANGES, JOINT_NAMES
 from gaitrs.results import FrameRecord
 
 __all__ = ["AT_LIMIT_TOLERANCE", "MAX_GAP_S", "MOVING_SPEED", "RANGE_PERCENTILES", "VELOCITY_WINDOW_S", "PassFinder",
-           "WalkingPass", "at_limit", "find_passes"]
+           "WalkingPass", "at_limit", "find_passes", "motion_range"]
 
 MAX_GAP_S = 0.2
 """A gap without a pose up to this long (a dropped silhouette) does not end a pass."""
@@ -55,9 +55,14 @@ hip −40…+125, knee −10…+150, ankle −50…+35, shoulder −60…+180, e
 angle counts as at that limit."""
 
 
+def motion_range(name: str) -> tuple[float, float]:
+    """Joint ``name``'s range of motion, degrees (``hip_l`` … ``elbow_r``)."""
+    return JOINT_MOTION_RANGES[JOINT_NAMES.index(name)]
+
+
 def at_limit(name: str, angle: float) -> bool:
     """Whether joint ``name``'s ``angle`` sits at an end of its range of motion."""
-    low, high = JOINT_MOTION_RANGES[JOINT_NAMES.index(name)]
+    low, high = motion_range(name)
     return angle <= low + AT_LIMIT_TOLERANCE or angle >= high - AT_LIMIT_TOLERANCE
 
 

@@ -63,7 +63,7 @@ import numpy as np
 from tqdm import tqdm
 
 from gaitrs import identity
-from gaitrs._native import JOINT_MOTION_RANGES, JOINT_NAMES, BodyModel, Camera, Observation, PefConfig, Pose, TrackConfig, __version__
+from gaitrs._native import BodyModel, Camera, Observation, PefConfig, Pose, TrackConfig, __version__
 from gaitrs._numbers import real
 from gaitrs._staging import staged_folder
 from gaitrs._threads import Sink, opencv_in_one_thread, prefetch
@@ -73,7 +73,7 @@ from gaitrs.frames import FrameSource, open_frames
 from gaitrs.observe import DEFAULT_RESIZE, Observer, estimate_stature
 from gaitrs.overlay import OverlayWriter
 from gaitrs.outputs import RecordOutputs
-from gaitrs.passes import WalkingPass
+from gaitrs.passes import WalkingPass, motion_range
 from gaitrs.plots import preload as preload_plotting
 from gaitrs.results import FrameRecord
 from gaitrs.smoothing import CUTOFF_HZ, ORDER, check_cutoff
@@ -344,7 +344,7 @@ def _warnings(source: FrameSource, outputs: RecordOutputs) -> list[str]:
     for number, walk in enumerate(outputs.passes, 1):
         for name, count in walk.at_limit.items():
             if count >= max(AT_LIMIT_WARNING[0] * walk.posed, AT_LIMIT_WARNING[1]):
-                low, high = JOINT_MOTION_RANGES[JOINT_NAMES.index(name)]
+                low, high = motion_range(name)
                 warnings.append(f"pass {number} (frames {walk.first}-{walk.last}): {name} at an end of its range of "
                                 f"motion ({low:+g} or {high:+g} deg) in {count} of {walk.posed} frames; there the fit "
                                 "wanted more than a person's joint can do, and the angle is the range's end, not a "

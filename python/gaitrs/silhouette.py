@@ -221,8 +221,6 @@ class Segmenter:
             if suppressed is None or suppressed.box == blob.box:
                 break
             blob = suppressed
-        else:
-            suppressed = blob
         if suppressed is not None and suppressed.box[1] - original.box[1] > SHADOW_TOP * original.box[3]:
             return original  # the tests took the top of her: they took her, not a shadow
         return suppressed

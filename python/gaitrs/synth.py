@@ -28,7 +28,7 @@ import numpy as np
 
 from gaitrs import gait_cycles
 from gaitrs._texture import fractal_noise
-from gaitrs._truth_files import video_fourcc, write_rendered
+from gaitrs._truth_files import frame_status, video_fourcc, write_rendered
 from gaitrs._native import PART_NAMES, BodyModel, Camera, Pose, place_on_floor, render
 from gaitrs.errors import InvalidInputError
 
@@ -237,13 +237,6 @@ def palette(direction: int) -> np.ndarray:
     return colours
 
 
-def _status(mask: np.ndarray) -> str:
-    if not mask.any():
-        return "outside"
-    border = mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any()
-    return "partial" if border else "visible"
-
-
 def pacing(walker: Walker, scene: Scene) -> Iterator[tuple[Pose, int]]:
     """The true pose and facing (+1 image right) in each frame, without end, of a walker who
     keeps walking: across the view with the whole body inside, as :func:`trajectory` starts,
@@ -278,7 +271,7 @@ def _render(walker: Walker, scene: Scene, poses: Iterable[tuple[Pose, int]]) -> 
             image = cv2.GaussianBlur(image, (0, 0), scene.blur)
         image += rng.normal(0.0, scene.noise, image.shape).astype(np.float32) if scene.noise > 0 else 0.0
         pixels = np.clip(np.rint(image), 0, 255).astype(np.uint8)
-        yield SyntheticFrame(index, index / scene.fps, pixels, mask, pose, _status(mask))
+        yield SyntheticFrame(index, index / scene.fps, pixels, mask, pose, frame_status(mask))
 
 
 def render_sequence(walker: Walker, scene: Scene, frames: int | None = None) -> Iterator[SyntheticFrame]:

@@ -288,18 +288,24 @@ class Tracker:
 
 def _level_camera(frames: list[FrameInput], start: int, stature: float | None) -> Camera | None:
     """The level camera (:func:`gaitrs.horizon.level_camera`) over the floor under the whole
-    walker of ``frames[start]``, for a walker of ``stature`` (``None``: the median silhouette
-    height of the whole-walker frames from ``start`` on, as :func:`fit_build` measures it);
-    ``None`` where no frame there shows the whole walker."""
+    walker of ``frames[start]``, for a walker of ``stature`` (``None``: :func:`_median_height`
+    of the frames from ``start`` on, as :func:`fit_build` measures it); ``None`` where
+    ``frames[start]`` does not show the whole walker."""
     if not frames or not _whole(frames[start]):
         return None
+    stature = _median_height(frames[start : start + STATURE_FRAMES]) if stature is None else stature
     if stature is None:
-        heights = [h for frame in frames[start : start + STATURE_FRAMES] if (h := silhouette_height(_mask(frame))) is not None]
-        stature = float(np.median(heights))
-    floor = horizon.floor_row([_mask(frames[start])])
+        return None
     mask = _mask(frames[start])
     height, width = (mask.height, mask.width) if isinstance(mask, Observation) else np.asarray(mask).shape
-    return horizon.level_camera(width, height, floor, stature)
+    return horizon.level_camera(width, height, horizon.floor_row([mask]), stature)
+
+
+def _median_height(frames: list[FrameInput]) -> float | None:
+    """The median silhouette height (:func:`silhouette_height`) over ``frames``, of those at least
+    ``STATURE_RANGE[0]`` rows tall; ``None`` without one."""
+    heights = [h for frame in frames if (h := silhouette_height(_mask(frame))) is not None and h >= STATURE_RANGE[0]]
+    return float(np.median(heights)) if heights else None
 
 
 def _step(native: _Tracker, frame: FrameInput) -> Pose | None:
@@ -354,10 +360,10 @@ def _fit_build(
 ) -> BodyModel | None:
     """:func:`fit_build` of checked frames, its first round taken from ``first_round`` when
     that tracked these very frames with this model."""
-    heights = [h for frame in frames if (h := silhouette_height(_mask(frame))) is not None and h >= STATURE_RANGE[0]]
-    if not heights:
+    measured = _median_height(frames)
+    if measured is None:
         return None
-    model = BodyModel(float(np.median(heights)) if stature is None else float(stature))
+    model = BodyModel(measured if stature is None else float(stature))
     done = first_round is not None and first_round.covers(frames, model, camera)
     pef = config.pef if config is not None else None
     # each observation made once, for every round's tracker and fit

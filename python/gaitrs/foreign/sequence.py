@@ -26,7 +26,8 @@ from pathlib import Path
 import numpy as np
 
 from gaitrs import Pose, gait_cycles
-from gaitrs._truth_files import video_fourcc, write_rendered
+from gaitrs._truth_files import frame_status, video_fourcc, write_rendered
+from gaitrs.synth import SyntheticFrame
 from gaitrs.errors import InvalidInputError
 from gaitrs.foreign import motion as motions
 from gaitrs.foreign.anthropometry import SEXES, Body
@@ -149,17 +150,10 @@ class ForeignWalk:
 
 
 @dataclass(frozen=True)
-class ForeignFrame:
-    """One rendered frame: BGR image (H×W×3 uint8), true mask (H×W uint8, 255 on the person
-    with what they wear and carry), true pose, ``status`` as :class:`gaitrs.synth.SyntheticFrame`
-    (``visible``: wholly inside, ``partial``, ``outside``) and the joint centres drawn."""
+class ForeignFrame(SyntheticFrame):
+    """One rendered frame as :class:`gaitrs.synth.SyntheticFrame` (its mask 255 on the person
+    with what they wear and carry) and the joint centres drawn."""
 
-    index: int
-    time_s: float
-    image: np.ndarray
-    mask: np.ndarray
-    pose: Pose
-    status: str
     skeleton: Skeleton
 
 
@@ -226,13 +220,6 @@ def _crossing_s(walk: ForeignWalk) -> float:
     return span / max(speed, 1e-6)
 
 
-def _status(mask: np.ndarray) -> str:
-    if not mask.any():
-        return "outside"
-    border = mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any()
-    return "partial" if border else "visible"
-
-
 def render(walk: ForeignWalk) -> Iterator[ForeignFrame]:
     """Render the walk, one :class:`ForeignFrame` at a time."""
     walk = walk.resolved()
@@ -246,7 +233,7 @@ def render(walk: ForeignWalk) -> Iterator[ForeignFrame]:
         image = finish(ground * (1.0 - painted.alpha[..., None]) + painted.colour, scene, light, noise)
         x, y = sk.joints["pelvis"]
         pose = Pose(float(x), float(y), *map(float, move.angles[index]))
-        yield ForeignFrame(index, index / walk.fps, image, painted.mask, pose, _status(painted.mask), sk)
+        yield ForeignFrame(index, index / walk.fps, image, painted.mask, pose, frame_status(painted.mask), sk)
 
 
 def _describe(walk: ForeignWalk, frames: int) -> dict:

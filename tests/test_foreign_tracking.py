@@ -23,7 +23,7 @@ import gaitrs
 from gaitrs import foreign
 from gaitrs.accuracy import joint_errors
 from gaitrs.edges import edge_map
-from gaitrs.posecsv import PoseRow
+from gaitrs.posecsv import PoseRow, read_pose_csv
 
 WEAKENED = gaitrs.TrackConfig(passes=1, max_iterations=1, polish_rounds=0, search_radius=1)
 
@@ -65,3 +65,17 @@ def test_a_foreign_walker_is_tracked_per_joint_group_within_bounds(seed):
         assert got[0] <= mean and got[1] <= p95, (name, got)
     assert found.pelvis.mean() <= pelvis
     assert found.legs_swapped.sum() <= swapped, np.flatnonzero(found.legs_swapped)
+
+
+def test_a_pass_the_labeller_takes_the_wrong_way_round_is_put_right_by_its_footprints(tmp_path):
+    # walk 5 from video, as gaitrs track runs: the gait phase and the image's evidence label her
+    # whole pass the wrong way round (91 % of the frames, FLOOR_T set out of reach); her near
+    # foot's footprints stand 0.9 px below the far one's as the truth labels them (t 1.6), so
+    # the labelled near foot's stand above: 5 % of the frames left swapped, legs 4.8 / 11.2°
+    walk = foreign.ForeignWalk.random(5)
+    files = foreign.write(tmp_path / "walk", walk)
+    result = gaitrs.track_video(files.video, tmp_path / "out", gaitrs.TrackOptions(overlay=False, plot=False))
+    found = joint_errors(read_pose_csv(result.files["pose"]), read_pose_csv(files.truth), walk.facing)
+    assert found.coverage >= 0.95
+    assert found.legs_swapped.mean() <= 0.12, found.legs_swapped.mean()
+    assert group(found, "near legs")[0] <= 6.0 and group(found, "far legs")[0] <= 13.5

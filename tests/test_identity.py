@@ -1,5 +1,7 @@
 """Left and right kept apart over a run (gaitrs.identity, the Rust crate's identity module)."""
 
+import dataclasses
+
 import pytest
 
 import gaitrs
@@ -60,7 +62,7 @@ def test_lag_zero_gives_frames_as_fitted_at_once():
 
 
 def test_a_frame_is_given_back_once_lag_more_have_come():
-    identity = LimbIdentity(lag=5)
+    identity = LimbIdentity(lag=5, floor=False)
     ready = [len(identity.add(frame)) for frame in walk(12)]
     assert ready == [0] * 5 + [1] * 7
     assert len(identity.finish()) == 5
@@ -81,3 +83,46 @@ def test_the_labeller_refuses_what_it_cannot_weigh():
     labeller = gaitrs._native.Labeller(prior)
     with pytest.raises(gaitrs.InvalidInputError, match="finite"):
         labeller.push(gaitrs.Pose(1, 2), float("nan"))
+
+
+def standing(index: int, near_lower: float) -> tuple:
+    """Soles (left, right) of frame ``index`` of a walk facing image right, the stance foot
+    changing every 10 frames (the right first), the right foot's footprints ``near_lower`` px
+    below the left's on a level floor at row 300; the swing foot 10 px up."""
+    right = (index // 10) % 2 == 0
+    x = 100.0 + 30 * (index // 10)
+    down = (x - 8, x + 8, 300.0, 300.0 + (near_lower if right else -near_lower) / 2)
+    up = (x + 20 + 3 * (index % 10), x + 36 + 3 * (index % 10), 290.0, 290.0)
+    return (up, down) if right else (down, up)
+
+
+def test_the_floor_puts_back_a_run_whose_image_favours_it_the_wrong_way_round():
+    truth = walk(60)
+    # exchanged throughout, the evidence a little for it as fitted; the foot fitted as the near
+    # (right) one stands 2 px higher than the other on the floor: it is the far one
+    fitted = [dataclasses.replace(flipped(f), soles=standing(f.index, -2.0)) for f in truth]
+    assert [frame.pose for frame in keep_apart(fitted, floor=False)] == [frame.pose for frame in fitted]
+    out = list(keep_apart(fitted))
+    assert [frame.pose for frame in out] == [frame.pose for frame in truth]
+    assert out[3].soles == fitted[3].soles[::-1]  # the feet now of the legs as given back
+    # the same run with its near foot standing lower is kept as fitted
+    kept = [dataclasses.replace(f, soles=standing(f.index, 2.0)) for f in fitted]
+    assert [frame.pose for frame in keep_apart(kept)] == [frame.pose for frame in fitted]
+
+
+def test_a_run_is_held_for_the_floor_at_most_floor_seconds():
+    identity = LimbIdentity(lag=5, fps=5.0)  # FLOOR_SECONDS at 5 frames/s: 20 frames
+    ready = [len(identity.add(frame)) for frame in walk(30)]
+    assert ready == [0] * 24 + [20] + [1] * 5
+    assert len(identity.finish()) == 5
+
+
+def test_the_floor_refuses_a_sole_it_cannot_read():
+    floor = gaitrs._native.Floor()
+    good = (10.0, 20.0, 100.0, 101.0)
+    floor.push((good, (10.0, 20.0, 100.0, None)), -1)
+    floor.push(None)
+    assert floor.verdict() is None
+    for bad in ((20.0, 10.0, 100.0, 101.0), (10.0, 20.0, float("nan"), 101.0), (10.0, 20.0, 100.0, float("inf"))):
+        with pytest.raises(gaitrs.InvalidInputError, match="a sole is"):
+            floor.push((good, bad), 1)

@@ -281,6 +281,7 @@ class _Tracker:
     model: BodyModel | None
     direction: int | None
     evidence: tuple[float, float] | None
+    soles: tuple[tuple[float, float, float, float | None], tuple[float, float, float, float | None]] | None
     evaluations: int
 
 class Labeller:
@@ -300,6 +301,22 @@ class Labeller:
         """The labellings decided since the last call, in frame order (True = exchanged)."""
     def finish(self) -> list[bool]:
         """At the run's end: every labelling not yet decided, in order."""
+
+class Floor:
+    """The footprints of one run of frames: each frame's foot standing lower in the silhouette,
+    where the model's foot stood still since the frame before. The near foot, nearer the
+    camera, stands lower in the image."""
+
+    def __init__(self) -> None: ...
+    def push(self, soles: tuple[tuple[float, float, float, float | None], tuple[float, float, float, float | None]] | None,
+             direction: int = 1) -> None:
+        """The next frame's soles (left, right; ``_Tracker.soles``, None without a pose) and
+        its direction (+1 facing image right, whose right side is the near one)."""
+    def verdict(self) -> tuple[float, float] | None:
+        """``(lower, t)``: pixels the near foot's footprints stand below the far one's, and
+        that over its standard error; None until each foot has three."""
+    def reset(self) -> None:
+        """Forgets the run's footprints."""
 
 def _panic_for_test(message: str, detached: bool = False) -> None:
     """Panics in Rust with ``message`` (with the GIL released if ``detached``): raises

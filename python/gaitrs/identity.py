@@ -4,12 +4,16 @@ Where the legs cross, a silhouette cannot tell which is which, and a fit started
 key poses takes them either way round; walking can tell, for walking is a cycle whose phase
 advances steadily (:mod:`gaitrs._native` ``Labeller``, the Rust crate's ``identity`` module: a
 Viterbi over a hidden gait phase, a labelling and a direction of travel through the cycle, read
-against :func:`gait_prior`, the mean of the shipped real gait cycles). :class:`LimbIdentity`
-takes the tracked frames (:class:`gaitrs.TrackedFrame`, or anything with its ``index``,
-``pose``, ``direction`` and ``evidence``) in order and gives them back in order, each frame's
+against :func:`gait_prior`, the mean of the shipped real gait cycles). A whole run taken the
+wrong way round reads the same against the cycle; the floor tells it (the Rust crate's
+``footing`` module): the near foot, nearer the camera, stands a few pixels lower in the image
+than the far one, and over a run's footprints that shows. :class:`LimbIdentity` takes the
+tracked frames (:class:`gaitrs.TrackedFrame`, or anything with its ``index``, ``pose``,
+``direction``, ``evidence`` and ``soles``) in order and gives them back in order, each frame's
 legs the way round of least cost over its run (a run: consecutive frames with a pose in one
-facing), decided ``lag`` frames behind the last one taken, so that memory stays bounded however
-long the run. The arms are left as fitted (see :data:`LIMBS`).
+facing), decided ``lag`` frames behind the last one taken, then the run's as a whole by its
+footprints, held at most :data:`FLOOR_SECONDS` for their verdict, so that memory stays bounded
+however long the run. The arms are left as fitted (see :data:`LIMBS`).
 
 Measured on ``benchmarks/foreign_accuracy.py``'s 24 walks (true masks): the legs the wrong way
 round in 14.1 % of the frames as fitted, 6.9 % with this module's first labelling (the angles'
@@ -29,9 +33,17 @@ from typing import Any
 import numpy as np
 
 from gaitrs import gait_cycles
-from gaitrs._native import Labeller, Pose
+from gaitrs._native import Floor, Labeller, Pose
 
-__all__ = ["CYCLE_SECONDS", "LAG", "LIMBS", "PHASES_PER_FRAME", "TRAVEL_SECONDS", "TRAVEL_SPEED", "LimbIdentity", "exchanged", "gait_prior", "keep_apart"]
+__all__ = ["CYCLE_SECONDS", "FLOOR_SECONDS", "FLOOR_T", "LAG", "LIMBS", "PHASES_PER_FRAME", "TRAVEL_SECONDS", "TRAVEL_SPEED", "LimbIdentity", "Sole",
+           "Soles", "exchanged", "gait_prior", "keep_apart"]
+
+Sole = tuple[float, float, float, float | None]
+"""One foot of a fitted pose on the image: its sole's first and last column (heel to toe), the
+model sole's lowest row, and the silhouette's sole row under it (``None`` where not seen)."""
+
+Soles = tuple[Sole, Sole]
+"""A pose's left and right :data:`Sole`."""
 
 LAG = 25
 """Frames after which a frame's labelling is decided: a second at 25 frames/s, most of a gait
@@ -41,6 +53,18 @@ PHASES_PER_FRAME = 1.45
 """How far the gait phase usually advances in a frame, in the prior's phases: the prior holds
 ``round(cycle seconds × fps × PHASES_PER_FRAME)`` phases of a 1.1-second cycle, so that the
 labeller's steps of 0–3 phases a frame span cadences from a third slower to twice as fast."""
+
+FLOOR_T = 1.0
+"""How sure the footprints must be that the foot labelled near is the far one (their verdict's
+``t`` at most ``-FLOOR_T``, a stance's footprints counted once) before a run's legs are
+exchanged as a whole. On ``benchmarks/foreign_accuracy.py``'s 24 walks, true masks and video,
+the 47 runs with a verdict that the labeller gave the right way round had t from −0.2 to +5.0,
+the one it gave the wrong way round (walk 5 from video, 91 % of its frames) −1.6."""
+
+FLOOR_SECONDS = 4.0
+"""How long a run is held, at most, for its footprints' verdict: a side-view pass of a few
+strides; a longer run is judged on its first :data:`FLOOR_SECONDS` and the rest labelled
+alike."""
 
 CYCLE_SECONDS = 1.1
 """The gait cycle's usual duration, seconds (about 109 steps a minute)."""
@@ -83,14 +107,19 @@ def gait_prior(fps: float) -> tuple[tuple[float, float, float, float], ...]:
 class LimbIdentity:
     """Gives back the frames given to :meth:`add`, in order, with each frame's legs the way
     round that follows the gait cycle over its run, decided ``lag`` frames behind, for frames
-    at ``fps`` frames per second; :meth:`add` and :meth:`finish` return the frames ready.
-    ``active=False`` passes them through as they are."""
+    at ``fps`` frames per second, then each run as a whole the way round its footprints say
+    (:data:`FLOOR_T`; ``floor=False`` leaves that out); :meth:`add` and :meth:`finish` return the
+    frames ready. ``active=False`` passes them through as they are."""
 
-    def __init__(self, active: bool = True, lag: int = LAG, fps: float = 25.0) -> None:
+    def __init__(self, active: bool = True, lag: int = LAG, fps: float = 25.0, floor: bool = True) -> None:
         self.active = active
         self._held: list[Any] = []
         self._labeller = Labeller(list(gait_prior(fps)), lag=lag)
         self._decided: list[bool] = []
+        self._floor = Floor() if floor else None
+        self._judging: list[Any] = []  # labelled, awaiting the floor's verdict
+        self._hold = max(1, round(FLOOR_SECONDS * fps))
+        self._run_exchanged: bool | None = None
         self._span = max(2, round(TRAVEL_SECONDS * fps))
         self._xs: list[float] = []  # the run's last pelvis positions, at most span + 1
 
@@ -111,7 +140,13 @@ class LimbIdentity:
         """After the last record (or at the end of a run): the rest of the run."""
         self._decided.extend(self._labeller.finish())
         self._xs.clear()
-        return self._ready()
+        out = self._ready()
+        if self._run_exchanged is None:
+            out.extend(self._judged())
+        self._run_exchanged = None
+        if self._floor is not None:
+            self._floor.reset()
+        return out
 
     def _continues(self, record: Any) -> bool:
         """Whether ``record`` continues the run held (or there is none)."""
@@ -133,25 +168,48 @@ class LimbIdentity:
         return (moved > 0) == (record.direction > 0)
 
     def _ready(self) -> list[Any]:
-        """The records held whose legs are decided, put the way round chosen."""
+        """The records held whose legs are decided, put the way round chosen, through the floor."""
         count = len(self._decided)
-        out = []
-        for record, flip in zip(self._held[:count], self._decided):
-            if not flip:
-                out.append(record)
-                continue
-            changes: dict[str, Any] = {"pose": exchanged(record.pose, "legs")}
-            if getattr(record, "evidence", None) is not None:  # now of the legs as they are given
-                changes["evidence"] = (-record.evidence[0], *record.evidence[1:])
-            out.append(dataclasses.replace(record, **changes))
+        labelled = [_exchanged_record(record) if flip else record for record, flip in zip(self._held[:count], self._decided)]
         del self._held[:count]
         self._decided.clear()
+        if self._floor is None:
+            return labelled
+        out = []
+        for record in labelled:
+            if self._run_exchanged is not None:
+                out.append(_exchanged_record(record) if self._run_exchanged else record)
+                continue
+            self._floor.push(getattr(record, "soles", None), record.direction or 1)
+            self._judging.append(record)
+            if len(self._judging) >= self._hold:
+                out.extend(self._judged())
+        return out
+
+    def _judged(self) -> list[Any]:
+        """The records awaiting the floor's verdict, the way round it says; the run's later
+        records follow it."""
+        verdict = self._floor.verdict() if self._floor is not None else None
+        self._run_exchanged = verdict is not None and verdict[1] <= -FLOOR_T
+        out = [_exchanged_record(record) if self._run_exchanged else record for record in self._judging]
+        self._judging = []
         return out
 
 
-def keep_apart(frames: Iterable[Any], active: bool = True, lag: int = LAG, fps: float = 25.0) -> Iterator[Any]:
+def _exchanged_record(record: Any) -> Any:
+    """``record`` with its legs' sides exchanged, and its evidence and soles with them."""
+    changes: dict[str, Any] = {"pose": exchanged(record.pose, "legs")}
+    if getattr(record, "evidence", None) is not None:  # now of the legs as they are given
+        changes["evidence"] = (-record.evidence[0], *record.evidence[1:])
+    if getattr(record, "soles", None) is not None:
+        changes["soles"] = record.soles[::-1]
+    return dataclasses.replace(record, **changes)
+
+
+def keep_apart(frames: Iterable[Any], active: bool = True, lag: int = LAG, fps: float = 25.0,
+               floor: bool = True) -> Iterator[Any]:
     """Every frame of ``frames`` through a :class:`LimbIdentity`, in order, as they are ready."""
-    identity = LimbIdentity(active, lag, fps)
+    identity = LimbIdentity(active, lag, fps, floor)
     try:
         for frame in frames:
             yield from identity.add(frame)

@@ -102,7 +102,9 @@ class TrackedFrame:
     seen whole or the fit gone wrong — or ``no person``), the whole-body PEF ``S`` and the
     facing the pose was fitted in (+1 image right, -1 left; ``None`` without a pose), and the
     image's evidence of its limbs' identity: how much S rises with the legs, and with the arms,
-    exchanged side for side (``None`` without a pose; see :mod:`gaitrs.identity`)."""
+    exchanged side for side, and the pose's left and right feet on the image, each ``(first
+    column, last column, the model sole's lowest row, the silhouette's sole row under it or
+    None)`` (both ``None`` without a pose; see :mod:`gaitrs.identity`)."""
 
     index: int
     pose: Pose | None
@@ -110,6 +112,7 @@ class TrackedFrame:
     score: float | None
     direction: int | None = None
     evidence: tuple[float, float] | None = None
+    soles: identity.Soles | None = None
 
 
 class Tracker:
@@ -252,7 +255,8 @@ class Tracker:
         pose = self._step(frame)
         if pose is None:
             return TrackedFrame(index, None, self.status, self.score)
-        return TrackedFrame(index, pose, self.status, self.score, self.direction, self._native.evidence)
+        return TrackedFrame(index, pose, self.status, self.score, self.direction, self._native.evidence,
+                            self._native.soles)
 
     def _entry_beside(self, frames: list[FrameInput], start: int,
                       threaded: bool) -> tuple[list[TrackedFrame], list[TrackedFrame]]:
@@ -280,9 +284,9 @@ class Tracker:
         for index in range(len(frames) - 1, -1, -1):
             pose = _step(back, frames[index])
             if index <= start:
-                evidence = back.evidence if pose is not None else None
-                tracked.append(TrackedFrame(index, pose, back.status, back.score, back.direction if pose is not None else None,
-                                            evidence))
+                seen = pose is not None
+                tracked.append(TrackedFrame(index, pose, back.status, back.score, back.direction if seen else None,
+                                            back.evidence if seen else None, back.soles if seen else None))
         return tracked[::-1]
 
 

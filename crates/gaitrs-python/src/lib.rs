@@ -7,6 +7,7 @@ mod build;
 mod config;
 mod errors;
 mod evaluate;
+mod footing;
 mod halo;
 mod identity;
 mod image;
@@ -33,6 +34,7 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_class::<pose::PyPose>()?;
     module.add_class::<track::PyTracker>()?;
     module.add_class::<identity::PyLabeller>()?;
+    module.add_class::<footing::PyFloor>()?;
     module.add_class::<config::PyTrackConfig>()?;
     module.add_class::<evaluate::PyPefConfig>()?;
     module.add_class::<evaluate::PyObservation>()?;

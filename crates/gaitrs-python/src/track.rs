@@ -9,6 +9,7 @@ use pyo3::types::PyTuple;
 use crate::config::PyTrackConfig;
 use crate::errors::{body_error, detach, guard, invalid, pef_error};
 use crate::evaluate::PyObservation;
+use crate::footing::{SoleTuple, sole_tuple};
 use crate::image::Image;
 use crate::model::{PyBodyModel, PyCamera};
 use crate::number::{Int, Real};
@@ -179,6 +180,18 @@ impl PyTracker {
             .filter(|_| self.score.is_some())
             .and_then(Tracker::evidence)
             .map(|[legs, arms]| (legs, arms))
+    }
+
+    /// The last pose's left and right feet on the image, each `(first column, last column,
+    /// model sole's lowest row, silhouette's sole row or None)`, heel to toe (`None` without a
+    /// pose): what tells over a run which foot is the near one (`Labeller.push`).
+    #[getter]
+    fn soles(&self) -> Option<[SoleTuple; 2]> {
+        self.tracker
+            .as_ref()
+            .filter(|_| self.score.is_some())
+            .and_then(Tracker::soles)
+            .map(|soles| soles.map(sole_tuple))
     }
 
     /// The walker's facing: +1 image right, -1 image left (`None` before a pose).

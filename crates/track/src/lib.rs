@@ -9,6 +9,7 @@ pub mod build;
 mod config;
 pub mod lowpass;
 
+pub mod footing;
 pub mod identity;
 pub mod objective;
 pub mod occlusion;

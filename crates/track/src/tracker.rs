@@ -1,10 +1,13 @@
 //! The hierarchical search frame by frame: predict, search the global position, refine each
 //! joint along each chain from the root (Sec. 5).
 
-use gaitrs_body::{BodyModel, Camera, Facing, JOINT_COUNT, Joint, LimbClass, Part, Pose, Projection, floor};
+use gaitrs_body::{
+    BodyModel, Camera, Facing, JOINT_COUNT, Joint, Landmarks, LimbClass, Part, Pose, Projection, floor,
+};
 use gaitrs_pef::{Evaluator, Observation, Score};
 
 use crate::config::{ConfigError, TrackConfig, frame_change};
+use crate::footing::{self, Sole};
 use crate::identity;
 use crate::occlusion;
 use crate::particle::{ParticleFilter, Sampling};
@@ -102,6 +105,8 @@ pub struct Tracker {
     last_body: Option<Score>,
     /// The last frame's evidence of its limbs' identity ([`Tracker::evidence`]).
     evidence: Option<[f64; 2]>,
+    /// The last pose's feet on the image ([`Tracker::soles`]).
+    soles: Option<[Sole; 2]>,
 }
 
 impl Tracker {
@@ -134,6 +139,7 @@ impl Tracker {
             fitted_score: None,
             last_body: None,
             evidence: None,
+            soles: None,
         })
     }
 
@@ -187,7 +193,20 @@ impl Tracker {
         let step = self.step_fit(observation);
         let step = self.mark_uncertain(step, observation);
         self.evidence = self.weigh_identity(&step, observation);
+        self.soles = step.pose.map(|pose| {
+            footing::soles(
+                observation,
+                &Landmarks::of_pose(&self.model, &pose, self.projection.camera(), self.facing),
+            )
+        });
         self.remember(step)
+    }
+
+    /// The last pose's left and right feet on the image ([`footing::soles`]): where the
+    /// silhouette's sole lies under each, which tells over a run which foot is the near one
+    /// ([`footing::Floor`]). `None` without a pose.
+    pub fn soles(&self) -> Option<[Sole; 2]> {
+        self.soles
     }
 
     /// The last frame's evidence of its limbs' identity, from the image alone: how much the

@@ -17,7 +17,8 @@ however long the run. The arms are left as fitted (see :data:`LIMBS`).
 
 Measured on ``benchmarks/foreign_accuracy.py``'s 24 walks (true masks): the legs the wrong way
 round in 14.1 % of the frames as fitted, 6.9 % with this module's first labelling (the angles'
-smoothness and the evidence), 1.2 % with the gait phase (from video 7.6 % against 13.2 %); on
+smoothness and the evidence), 1.2 % with the gait phase (from video 7.6 % against 13.2 %; with
+the footprints, later, 5.4 % against 10.2 %, one walk's whole pass put right); on
 the real indoor video both passes' hips and knees repeat at her stride more clearly
 (autocorrelation 0.57–0.69 forward, 0.35–0.59 backward, against 0.47–0.64 and 0.34–0.48 as
 fitted). docs/accuracy.md gives the constants and what else was tried.

@@ -212,9 +212,10 @@ class Tracker:
 
         Each frame's legs are then taken the way round that follows the gait cycle over its
         run of frames (:mod:`gaitrs.identity`; ``fps``, the frames' rate, paces the cycle),
-        decided ``lag`` frames behind the last frame tracked: a frame is given back once
-        ``lag`` more have been tracked, or at the run's end; ``lag=0`` gives each frame as
-        fitted, at once.
+        decided ``lag`` frames behind the last frame tracked, and each run's as a whole the way
+        round its footprints say (the near foot stands lower in the image), for which a run's
+        first :data:`gaitrs.identity.FLOOR_SECONDS` are held: a frame is given back once both
+        are decided, or at the run's end; ``lag=0`` gives each frame as fitted, at once.
 
         Raises :class:`gaitrs.InvalidInputError` at an item that is not a (mask, edges) pair of
         uint8 ``H × W`` arrays (or an observation with the tracker's PEF constants) of the

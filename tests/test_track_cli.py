@@ -299,7 +299,7 @@ def test_ctrl_c_leaves_nothing_behind(walk, tmp_path):
 
 # Where her feet are furthest apart in each half gait cycle (the segmented silhouette's foot
 # spread above the middle of its range between two of its minima, where the legs cross; found
-# by looking at the video, README's real-video paragraph), one leg is ahead, the same one
+# by looking at the video, docs/manual.md's real-video paragraph), one leg is ahead, the same one
 # through a window and the other in the next. In the first window her left (near) leg is ahead:
 # her left arm, with the watch, swings back at frame 58.
 STRIDE_WINDOWS = {
@@ -349,7 +349,7 @@ def periodicity(rows: dict[int, dict], frames: tuple[int, int], column: str) -> 
 
 def test_the_real_indoor_video_gives_two_passes_facing_left(tmp_path):
     """She walks right→left, stops, walks backward left→right, facing left all the while.
-    Measured at the default 640 px (README), the angles low-pass filtered at 6 Hz as written
+    Measured at the default 640 px (docs/manual.md), the angles low-pass filtered at 6 Hz as written
     (`gaitrs.smoothing`): the knees' mean second difference 5.2° and 4.4° a frame in the two
     passes (as fitted, `--smooth 0`, 12.2° and 11.7°); the legs the wrong way round in 3 of the
     forward pass's 62 window frames and 13 of the backward pass's 92, with the camera level at

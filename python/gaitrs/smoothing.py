@@ -15,7 +15,7 @@ Measured with benchmarks/track_accuracy.py ``--segment --fit-model --smooth HZ``
 walkers rendered from real motion at 25 frames/s, near / far, mean absolute error in degrees):
 unfiltered hip 0.87 / 1.05, knee 1.44 / 1.72, ankle 3.52 / 3.70, shoulder 2.36 / 4.24, elbow
 3.16 / 4.75, pelvis 0.51 px; at 6 Hz 0.84 / 1.02, 1.39 / 1.66, 3.40 / 3.50, 2.29 / 4.16, 2.95 /
-4.64, 0.47 px, every figure lower, and on the true silhouettes too (README). At 4 Hz these are
+4.64, 0.47 px, every figure lower, and on the true silhouettes too (docs/manual.md). At 4 Hz these are
 lower still, but on true silhouettes the near knee and ankle are not; at 3 Hz the knee's peaks
 are cut (1.73 / 1.91°). 6 Hz is the field's usual cut-off for walking.
 

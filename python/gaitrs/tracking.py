@@ -4,7 +4,7 @@ A :class:`Tracker` follows one walker through frames of (mask, edges): it initia
 six key poses (:mod:`gaitrs.key_poses`) in both facings, then tracks frame to frame by the
 hierarchical search of Ning et al. (2004): the global position, then each joint by Algorithm 1,
 initializing again when the fit fails. The per-frame work is Rust, run with the GIL released.
-A tracker pickles, so a long job can be split. Its measured accuracy is in the README.
+A tracker pickles, so a long job can be split. Its measured accuracy is in docs/accuracy.md.
 """
 
 from __future__ import annotations

@@ -104,7 +104,7 @@ pub struct TrackConfig {
     /// with both legs drawn over one leg won as often as the right one, and a backward-reaching
     /// swing leg was lost. 0 compares by S alone, as the paper does. Ours: 0.5. Measured on the
     /// real indoor video (processed 600, 640 and 680 px wide, legs judged against the
-    /// silhouette's own stride, README): the wrong foot ahead in 80 of the three sizes' 462
+    /// silhouette's own stride, docs/manual.md): the wrong foot ahead in 80 of the three sizes' 462
     /// window frames with 0, 52 with 0.3, 60 with 0.4, 59 with 0.5, 58 with 0.7, 59 with 1.0. On
     /// benchmarks/track_accuracy.py's 24 walkers (true silhouettes) 0 / 0.3 / 0.5 gave near and
     /// far shoulders 2.75 / 2.33 / 2.14° and 4.21 / 3.95 / 3.78°, elbows 3.70 / 3.80 / 3.51° and

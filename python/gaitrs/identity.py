@@ -36,7 +36,7 @@ import numpy as np
 from gaitrs import gait_cycles
 from gaitrs._native import Floor, Labeller, Pose
 
-__all__ = ["CYCLE_SECONDS", "FLOOR_SECONDS", "FLOOR_T", "LAG", "LIMBS", "PHASES_PER_FRAME", "TRAVEL_SECONDS", "TRAVEL_SPEED", "LimbIdentity", "Sole",
+__all__ = ["CYCLE_SECONDS", "FLOOR_SECONDS", "FLOOR_SURE", "FLOOR_T", "LAG", "LIMBS", "PHASES_PER_FRAME", "TRAVEL_SECONDS", "TRAVEL_SPEED", "LimbIdentity", "Sole",
            "Soles", "exchanged", "gait_prior", "keep_apart"]
 
 Sole = tuple[float, float, float, float | None]
@@ -61,6 +61,12 @@ FLOOR_T = 1.0
 exchanged as a whole. On ``benchmarks/foreign_accuracy.py``'s 24 walks, true masks and video,
 the 47 runs with a verdict that the labeller gave the right way round had t from −0.2 to +5.0,
 the one it gave the wrong way round (walk 5 from video, 91 % of its frames) −1.6."""
+
+FLOOR_SURE = 2.0
+"""A run held for its footprints' verdict is given back, as labelled, as soon as they say it is
+the right way round this surely (t at least ``FLOOR_SURE``): the files are written while the
+walker walks on. No run the labeller gave the wrong way round reached it on the benchmark's
+walks."""
 
 FLOOR_SECONDS = 4.0
 """How long a run is held, at most, for its footprints' verdict: a side-view pass of a few
@@ -183,7 +189,8 @@ class LimbIdentity:
                 continue
             self._floor.push(getattr(record, "soles", None), record.direction or 1)
             self._judging.append(record)
-            if len(self._judging) >= self._hold:
+            verdict = self._floor.verdict()
+            if len(self._judging) >= self._hold or (verdict is not None and verdict[1] >= FLOOR_SURE):
                 out.extend(self._judged())
         return out
 

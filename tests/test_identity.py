@@ -6,7 +6,7 @@ import pytest
 
 import gaitrs
 from gaitrs import gait_cycles
-from gaitrs.identity import LimbIdentity, exchanged, gait_prior, keep_apart
+from gaitrs.identity import ARM_HIPS_APART, LIMBS, LimbIdentity, exchanged, gait_prior, keep_apart
 from gaitrs.tracking import TrackedFrame
 
 
@@ -85,6 +85,23 @@ def test_the_labeller_refuses_what_it_cannot_weigh():
         labeller.push(gaitrs.Pose(1, 2), float("nan"))
 
 
+def legs(frame: TrackedFrame) -> tuple[float, ...]:
+    """A frame's leg angles, left then right."""
+    return tuple(getattr(frame.pose, f"{joint}_{side}") for side in "lr" for joint in LIMBS["legs"])
+
+
+def test_each_frames_arms_swing_against_its_legs():
+    # a walk whose arms were fitted the wrong way round in some frames where the legs stand
+    # apart (and in one by their crossing, where the arms' swing says nothing)
+    truth = walk(80)
+    wrong = {6, 7, 8, 20, 21, 36, 28}
+    fitted = [dataclasses.replace(f, pose=exchanged(f.pose, "arms")) if f.index in wrong else f for f in truth]
+    out = list(keep_apart(fitted))
+    back = [frame.index for frame, t in zip(out, truth) if frame.pose != t.pose]
+    assert back == [28], back  # put back all but the one at the crossing (hips 10° apart)
+    assert abs(truth[28].pose.hip_l - truth[28].pose.hip_r) < ARM_HIPS_APART
+
+
 def standing(index: int, near_lower: float) -> tuple:
     """Soles (left, right) of frame ``index`` of a walk facing image right, the stance foot
     changing every 10 frames (the right first), the right foot's footprints ``near_lower`` px
@@ -101,13 +118,13 @@ def test_the_floor_puts_back_a_run_whose_image_favours_it_the_wrong_way_round():
     # exchanged throughout, the evidence a little for it as fitted; the foot fitted as the near
     # (right) one stands 2 px higher than the other on the floor: it is the far one
     fitted = [dataclasses.replace(flipped(f), soles=standing(f.index, -2.0)) for f in truth]
-    assert [frame.pose for frame in keep_apart(fitted, floor=False)] == [frame.pose for frame in fitted]
+    assert list(map(legs, keep_apart(fitted, floor=False))) == list(map(legs, fitted))
     out = list(keep_apart(fitted))
     assert [frame.pose for frame in out] == [frame.pose for frame in truth]
     assert out[3].soles == fitted[3].soles[::-1]  # the feet now of the legs as given back
-    # the same run with its near foot standing lower is kept as fitted
+    # the same run with its near foot standing lower keeps its legs as fitted
     kept = [dataclasses.replace(f, soles=standing(f.index, 2.0)) for f in fitted]
-    assert [frame.pose for frame in keep_apart(kept)] == [frame.pose for frame in fitted]
+    assert list(map(legs, keep_apart(kept))) == list(map(legs, fitted))
 
 
 def test_a_run_is_held_for_the_floor_at_most_floor_seconds():

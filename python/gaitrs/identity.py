@@ -36,7 +36,7 @@ import numpy as np
 from gaitrs import gait_cycles
 from gaitrs._native import Floor, Labeller, Pose
 
-__all__ = ["CYCLE_SECONDS", "FLOOR_SECONDS", "FLOOR_SURE", "FLOOR_T", "LAG", "LIMBS", "PHASES_PER_FRAME", "TRAVEL_SECONDS", "TRAVEL_SPEED", "LimbIdentity", "Sole",
+__all__ = ["ARM_HIPS_APART", "ARM_MARGIN", "ARM_SWING", "ARM_SWING_FRAMES", "CYCLE_SECONDS", "FLOOR_SECONDS", "FLOOR_SURE", "FLOOR_T", "LAG", "LIMBS", "PHASES_PER_FRAME", "TRAVEL_SECONDS", "TRAVEL_SPEED", "LimbIdentity", "Sole",
            "Soles", "exchanged", "gait_prior", "keep_apart"]
 
 Sole = tuple[float, float, float, float | None]
@@ -85,10 +85,33 @@ way she travels (forward, the way she faces, or backward); slower, the labeller 
 
 LIMBS: dict[str, tuple[str, ...]] = {"legs": ("hip", "knee", "ankle"), "arms": ("shoulder", "elbow")}
 """The joints of each pair of limbs whose sides may be exchanged. The legs' labelling is chosen
-over the run; the arms were measured relabelled by smoothness and the evidence and left as
-fitted: on ``benchmarks/foreign_accuracy.py``'s 24 walks (true masks) the arms the wrong way
-round in 31 % of the frames chosen so against 23 % as fitted (the far arm, hidden behind the
-torso, is placed by the rhythm from the near one, and S of the arms exchanged says little)."""
+over the run; then each frame's arms the way round that swings them against the legs
+(:data:`ARM_SWING`). Relabelled by their own smoothness and the evidence instead, the arms were
+the wrong way round in 31 % of ``benchmarks/foreign_accuracy.py``'s frames (true masks) against
+23 % as fitted (the far arm, hidden behind the torso, is placed by the rhythm from the near one,
+and S of the arms exchanged says little)."""
+
+ARM_SWING = -0.63
+"""How the arms swing against the legs before a run shows its own: ``shoulder_l − shoulder_r``
+about ``ARM_SWING × (hip_l − hip_r)``, the mean over the shipped gait cycles (−0.42 to −0.87,
+correlations −0.94 to −0.98). A run's own ratio is fitted as its frames come, this one held as
+:data:`ARM_SWING_FRAMES` frames of a typical swing."""
+
+ARM_SWING_FRAMES = 25
+"""How many frames of a typical swing (hips 28° apart, root mean square) :data:`ARM_SWING`
+counts for in a run's ratio."""
+
+ARM_HIPS_APART = 15.0
+"""Degrees the hips must stand apart for a frame's arms to be judged by the legs' swing: about
+the legs' crossing the arms lag the hips, and their swing says nothing."""
+
+ARM_MARGIN = 5.0
+"""Degrees by which a frame's arms exchanged must follow the legs' swing more closely than as
+fitted before they are exchanged. On ``benchmarks/foreign_accuracy.py``'s 24 walks (the
+tracker's fits recorded, labelled again), the arms the wrong way round in 15.9 % of the frames
+against 21.4 % as fitted, near / far arm 6.04 / 7.04° against 6.34 / 7.53° (true masks); from
+video 22.5 % against 26.3 %, 6.71 / 7.65° against 6.94 / 8.17°. Margins of 3° and 8°, and the
+hips 0° or 10° apart, moved these by 0.1° at most."""
 
 
 def exchanged(pose: Pose, limbs: str) -> Pose:
@@ -127,6 +150,7 @@ class LimbIdentity:
         self._judging: list[Any] = []  # labelled, awaiting the floor's verdict
         self._hold = max(1, round(FLOOR_SECONDS * fps))
         self._run_exchanged: bool | None = None
+        self._swing = _ArmSwing()
         self._span = max(2, round(TRAVEL_SECONDS * fps))
         self._xs: list[float] = []  # the run's last pelvis positions, at most span + 1
 
@@ -141,7 +165,7 @@ class LimbIdentity:
         evidence = getattr(record, "evidence", None)
         self._labeller.push(record.pose, evidence[0] if evidence is not None else 0.0, self._travel(record))
         self._decided.extend(self._labeller.decided())
-        return [*ready, *self._ready()]
+        return [*ready, *map(self._swing.put, self._ready())]
 
     def finish(self) -> list[Any]:
         """After the last record (or at the end of a run): the rest of the run."""
@@ -150,7 +174,9 @@ class LimbIdentity:
         out = self._ready()
         if self._run_exchanged is None:
             out.extend(self._judged())
+        out = [self._swing.put(record) for record in out]
         self._run_exchanged = None
+        self._swing = _ArmSwing()
         if self._floor is not None:
             self._floor.reset()
         return out
@@ -202,6 +228,33 @@ class LimbIdentity:
         out = [_exchanged_record(record) if self._run_exchanged else record for record in self._judging]
         self._judging = []
         return out
+
+
+class _ArmSwing:
+    """A run's arms, each frame's the way round that swings them against its legs: the run's
+    ratio of ``shoulder_l − shoulder_r`` to ``hip_l − hip_r`` fitted as its frames come (from
+    :data:`ARM_SWING` at first), a frame's arms exchanged where that follows it more closely by
+    :data:`ARM_MARGIN`."""
+
+    TYPICAL_SWING = 28.0 ** 2  # hips apart, degrees squared: the prior's weight per frame
+
+    def __init__(self) -> None:
+        self._hips = ARM_SWING_FRAMES * self.TYPICAL_SWING  # Σ (hip_l − hip_r)²
+        self._both = ARM_SWING * self._hips  # Σ (shoulder_l − shoulder_r)(hip_l − hip_r)
+
+    def put(self, record: Any) -> Any:
+        """``record`` with its arms the way round the run's swing says."""
+        pose = record.pose
+        hips, arms = pose.hip_l - pose.hip_r, pose.shoulder_l - pose.shoulder_r
+        swing = self._both / self._hips * hips
+        if abs(hips) >= ARM_HIPS_APART and abs(-arms - swing) + ARM_MARGIN < abs(arms - swing):
+            changes: dict[str, Any] = {"pose": exchanged(pose, "arms")}
+            if getattr(record, "evidence", None) is not None:  # now of the arms as they are given
+                changes["evidence"] = (record.evidence[0], -record.evidence[1], *record.evidence[2:])
+            record, arms = dataclasses.replace(record, **changes), -arms
+        self._hips += hips * hips
+        self._both += arms * hips
+        return record
 
 
 def _exchanged_record(record: Any) -> Any:

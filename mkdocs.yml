@@ -14,6 +14,8 @@ nav:
   - Python API: api.md
   - Method and decisions: manual.md
   - Accuracy: accuracy.md
+  - Speed: speed.md
+  - Gait recognition: recognition.md
   - Segmentation: segmentation.md
   - Development: development.md
 hooks:

@@ -3,6 +3,8 @@
 import dataclasses
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import gaitrs
 from gaitrs import gait_cycles
@@ -143,3 +145,28 @@ def test_the_floor_refuses_a_sole_it_cannot_read():
     for bad in ((20.0, 10.0, 100.0, 101.0), (10.0, 20.0, float("nan"), 101.0), (10.0, 20.0, 100.0, float("inf"))):
         with pytest.raises(gaitrs.InvalidInputError, match="a sole is"):
             floor.push((good, bad), 1)
+
+
+@settings(max_examples=60, deadline=None)
+@given(near_lower=st.floats(0.5, 4.0), shift=st.floats(-50.0, 50.0), tilt=st.floats(-0.03, 0.03),
+       steps=st.integers(6, 10))
+def test_the_floors_verdict_follows_depth_not_the_floors_place_or_tilt(near_lower, shift, tilt, steps):
+    # footprints of a walk facing right (the right foot near), 12 frames a step, the right foot's
+    # `near_lower` px below the left's on a floor at any height and tilt (rows unrounded: the
+    # Rust tests round them as a mask does)
+    def verdict(direction: int, lower: float) -> tuple[float, float]:
+        floor = gaitrs._native.Floor()
+        for step in range(steps):
+            x = 100.0 + 40.0 * step
+            right = step % 2 == 0
+            row = 300.0 + shift + tilt * x + (lower if right else -lower) / 2
+            for frame in range(12):
+                swing = (x - 48 + 7 * frame, x - 32 + 7 * frame, 290.0, row - 10.0)
+                stance = (x - 8, x + 8, 300.0, row)
+                floor.push((swing, stance) if right else (stance, swing), direction)
+        return floor.verdict()
+    lower, t = verdict(1, near_lower)
+    assert lower == pytest.approx(near_lower, abs=0.05) and t > 1, (lower, t)
+    # facing left the right foot is the far one: the same footprints say the opposite
+    flipped = verdict(-1, near_lower)
+    assert flipped[0] == pytest.approx(-lower) and flipped[1] == pytest.approx(-t)

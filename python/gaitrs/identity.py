@@ -13,7 +13,8 @@ tracked frames (:class:`gaitrs.TrackedFrame`, or anything with its ``index``, ``
 legs the way round of least cost over its run (a run: consecutive frames with a pose in one
 facing), decided ``lag`` frames behind the last one taken, then the run's as a whole by its
 footprints, held at most :data:`FLOOR_SECONDS` for their verdict, so that memory stays bounded
-however long the run. The arms are left as fitted (see :data:`LIMBS`).
+however long the run; then each frame's arms the way round that swings them against its legs
+(see :data:`LIMBS`).
 
 Measured on ``benchmarks/foreign_accuracy.py``'s 24 walks (true masks): the legs the wrong way
 round in 14.1 % of the frames as fitted, 6.9 % with this module's first labelling (the angles'
@@ -173,7 +174,7 @@ class LimbIdentity:
         self._xs.clear()
         out = self._ready()
         if self._run_exchanged is None:
-            out.extend(self._judged())
+            out.extend(self._judged(self._floor.verdict() if self._floor is not None else None))
         out = [self._swing.put(record) for record in out]
         self._run_exchanged = None
         self._swing = _ArmSwing()
@@ -217,13 +218,12 @@ class LimbIdentity:
             self._judging.append(record)
             verdict = self._floor.verdict()
             if len(self._judging) >= self._hold or (verdict is not None and verdict[1] >= FLOOR_SURE):
-                out.extend(self._judged())
+                out.extend(self._judged(verdict))
         return out
 
-    def _judged(self) -> list[Any]:
-        """The records awaiting the floor's verdict, the way round it says; the run's later
+    def _judged(self, verdict: tuple[float, float] | None) -> list[Any]:
+        """The records awaiting the floor's ``verdict``, the way round it says; the run's later
         records follow it."""
-        verdict = self._floor.verdict() if self._floor is not None else None
         self._run_exchanged = verdict is not None and verdict[1] <= -FLOOR_T
         out = [_exchanged_record(record) if self._run_exchanged else record for record in self._judging]
         self._judging = []
@@ -248,21 +248,21 @@ class _ArmSwing:
         hips, arms = pose.hip_l - pose.hip_r, pose.shoulder_l - pose.shoulder_r
         swing = self._both / self._hips * hips
         if abs(hips) >= ARM_HIPS_APART and abs(-arms - swing) + ARM_MARGIN < abs(arms - swing):
-            changes: dict[str, Any] = {"pose": exchanged(pose, "arms")}
-            if getattr(record, "evidence", None) is not None:  # now of the arms as they are given
-                changes["evidence"] = (record.evidence[0], -record.evidence[1], *record.evidence[2:])
-            record, arms = dataclasses.replace(record, **changes), -arms
+            record, arms = _exchanged_record(record, "arms"), -arms
         self._hips += hips * hips
         self._both += arms * hips
         return record
 
 
-def _exchanged_record(record: Any) -> Any:
-    """``record`` with its legs' sides exchanged, and its evidence and soles with them."""
-    changes: dict[str, Any] = {"pose": exchanged(record.pose, "legs")}
-    if getattr(record, "evidence", None) is not None:  # now of the legs as they are given
-        changes["evidence"] = (-record.evidence[0], *record.evidence[1:])
-    if getattr(record, "soles", None) is not None:
+def _exchanged_record(record: Any, limbs: str = "legs") -> Any:
+    """``record`` with the sides of its ``limbs`` (a key of :data:`LIMBS`) exchanged, and their
+    evidence (``(legs, arms)``) with them, and for the legs the soles."""
+    changes: dict[str, Any] = {"pose": exchanged(record.pose, limbs)}
+    evidence = getattr(record, "evidence", None)
+    if evidence is not None:  # now of the limbs as they are given
+        which = list(LIMBS).index(limbs)
+        changes["evidence"] = tuple(-e if i == which else e for i, e in enumerate(evidence))
+    if limbs == "legs" and getattr(record, "soles", None) is not None:
         changes["soles"] = record.soles[::-1]
     return dataclasses.replace(record, **changes)
 

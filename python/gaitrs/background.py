@@ -21,7 +21,7 @@ import numpy as np
 from gaitrs.errors import InvalidInputError
 from gaitrs.frames import FrameSource
 
-__all__ = ["DEFAULT_SAMPLES", "background_from_frames", "lmeds", "sample_frames", "sample_indices", "sorting_network"]
+__all__ = ["DEFAULT_SAMPLES", "background_and_noise", "background_from_frames", "lmeds", "lmeds_scale", "sample_frames", "sample_indices", "sorting_network"]
 
 DEFAULT_SAMPLES = 41
 """How many frames the background is computed from: evenly spread over the sequence, so that
@@ -62,7 +62,7 @@ def sorting_network(n: int) -> list[tuple[int, int]]:
     return pairs
 
 
-def _lmeds_columns(samples: np.ndarray) -> np.ndarray:
+def _lmeds_columns(samples: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """:func:`_lmeds_rows` of uint8 samples laid ``n × m`` (one pixel-channel a column), the
     same numbers: sorted in place by :func:`sorting_network` (each comparator two numpy
     operations over all the columns, instead of a sort per pixel), the window of each column
@@ -80,18 +80,20 @@ def _lmeds_columns(samples: np.ndarray) -> np.ndarray:
         key |= first
         np.minimum(best, key, out=best)
     first, columns = (best & 0xFFFF).astype(np.intp), np.arange(samples.shape[1])
-    return (samples[first, columns].astype(np.float32) + samples[first + h - 1, columns]) / 2
+    location = (samples[first, columns].astype(np.float32) + samples[first + h - 1, columns]) / 2
+    return location, (best >> 16).astype(np.float32)
 
 
-def _lmeds_rows(samples: np.ndarray) -> np.ndarray:
-    """LMedS location of each row of an ``m × n`` array (one pixel-channel's samples a row)."""
+def _lmeds_rows(samples: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """LMedS location of each row of an ``m × n`` array (one pixel-channel's samples a row),
+    and the range of its window (twice the root of the least median of squares)."""
     ordered = np.sort(samples, axis=1).astype(np.float32)
     n = ordered.shape[1]
     h = n // 2 + 1
     first = np.argmin(ordered[:, h - 1 :] - ordered[:, : n - h + 1], axis=1)[:, None]
     low = np.take_along_axis(ordered, first, axis=1)[:, 0]
     high = np.take_along_axis(ordered, first + h - 1, axis=1)[:, 0]
-    return (low + high) / 2
+    return (low + high) / 2, high - low
 
 
 def lmeds(samples: np.ndarray) -> np.ndarray:
@@ -99,6 +101,14 @@ def lmeds(samples: np.ndarray) -> np.ndarray:
     pixel, or pixel and channel), integers or finite floats within float32's range (else
     :class:`gaitrs.InvalidInputError`); the result is float32 of shape ``…``. Of equally short
     windows the lowest is taken."""
+    return lmeds_scale(samples)[0]
+
+
+def lmeds_scale(samples: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`lmeds`'s location and the LMedS estimate of the samples' spread about it
+    (Rousseeuw & Leroy 1987): ``σ = 1.4826 (1 + 5 / (n − 1)) √(min med r²)``, the root being
+    half the window's range; a Gaussian's standard deviation for clean samples, and a walker in
+    fewer than half of them does not enter it. float32 each, 0 for a single sample."""
     samples = np.asarray(samples)
     if samples.ndim < 1 or samples.shape[0] < 1:
         raise InvalidInputError("lmeds needs at least one sample")
@@ -108,28 +118,37 @@ def lmeds(samples: np.ndarray) -> np.ndarray:
     if not exact and not np.all(np.abs(samples) <= _FLOAT32_MAX):
         raise InvalidInputError("lmeds samples must be finite numbers within float32's range")
     if samples.dtype == np.uint8 and samples.shape[0] < _NETWORK_LIMIT:
-        return _lmeds_uint8(list(samples))
-    columns = samples.reshape(samples.shape[0], -1)
-    out = np.empty(columns.shape[1], np.float32)
-    for begin in range(0, columns.shape[1], _CHUNK):
-        out[begin : begin + _CHUNK] = _lmeds_rows(columns[:, begin : begin + _CHUNK].T)
-    return out.reshape(samples.shape[1:])
+        location, spread = _lmeds_uint8(list(samples))
+    else:
+        columns = samples.reshape(samples.shape[0], -1)
+        location, spread = np.empty(columns.shape[1], np.float32), np.empty(columns.shape[1], np.float32)
+        for begin in range(0, columns.shape[1], _CHUNK):
+            chunk = slice(begin, begin + _CHUNK)
+            location[chunk], spread[chunk] = _lmeds_rows(columns[:, chunk].T)
+        location, spread = location.reshape(samples.shape[1:]), spread.reshape(samples.shape[1:])
+    return location, spread * np.float32(_scale_factor(samples.shape[0]))
 
 
-def _lmeds_uint8(images: Sequence[np.ndarray]) -> np.ndarray:
-    """:func:`lmeds` of uint8 samples of one shape, fewer than :data:`_NETWORK_LIMIT`, given
-    one array each: each chunk of pixel-channels gathered from them into one buffer, sorted
+def _scale_factor(n: int) -> float:
+    """From the window's range to :func:`lmeds_scale`'s σ for ``n`` samples (0 for one)."""
+    return 0.0 if n < 2 else 1.4826 * (1 + 5 / (n - 1)) / 2
+
+
+def _lmeds_uint8(images: Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_lmeds_rows` of uint8 samples of one shape, fewer than :data:`_NETWORK_LIMIT`,
+    given one array each: each chunk of pixel-channels gathered from them into one buffer, sorted
     there by :func:`_lmeds_columns` (the samples are never stacked: a third of the memory)."""
     pixels = [np.ascontiguousarray(image).reshape(-1) for image in images]
     size = pixels[0].size
-    out = np.empty(size, np.float32)
+    location, spread = np.empty(size, np.float32), np.empty(size, np.float32)
     chunk = np.empty((len(pixels), min(_CHUNK, size)), np.uint8)
     for begin in range(0, size, _CHUNK):
         width = min(_CHUNK, size - begin)
         for row, image in zip(chunk, pixels):
             row[:width] = image[begin : begin + width]
-        out[begin : begin + width] = _lmeds_columns(chunk[:, :width])
-    return out.reshape(np.shape(images[0]))
+        location[begin : begin + width], spread[begin : begin + width] = _lmeds_columns(chunk[:, :width])
+    shape = np.shape(images[0])
+    return location.reshape(shape), spread.reshape(shape)
 
 
 def sample_indices(count: int, samples: int = DEFAULT_SAMPLES) -> list[int]:
@@ -157,9 +176,18 @@ def sample_frames(source: FrameSource, samples: int = DEFAULT_SAMPLES) -> list[n
 def background_from_frames(images: Sequence[np.ndarray]) -> np.ndarray:
     """The LMedS background of the given frames (uint8, all one shape, ``H × W`` or
     ``H × W × C``): float32 of that shape."""
+    return background_and_noise(images)[0]
+
+
+def background_and_noise(images: Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`background_from_frames` and each pixel-channel's noise about it, the LMedS scale
+    (:func:`lmeds_scale`), float32 each."""
     if len(images) == 0:
         raise InvalidInputError("the background needs at least one frame")
     if any(not isinstance(image, np.ndarray) or image.shape != images[0].shape or image.dtype != np.uint8
            for image in images) or images[0].ndim < 2 or images[0].size == 0:
         raise InvalidInputError("background frames must all be non-empty uint8 numpy arrays of one shape")
-    return _lmeds_uint8(images) if len(images) < _NETWORK_LIMIT else lmeds(np.stack(images))
+    if len(images) >= _NETWORK_LIMIT:
+        return lmeds_scale(np.stack(images))
+    location, spread = _lmeds_uint8(images)
+    return location, spread * np.float32(_scale_factor(len(images)))

@@ -9,6 +9,8 @@ frame it returns ``(mask, edges)``, uint8 ``H × W`` each, 255 on the walker and
 1. :meth:`Segmenter.changed`: pixels where ``f(a, b) > T`` in some channel;
 2. :meth:`Segmenter.clean`: morphological opening (outliers) then closing (small gaps);
 3. :meth:`Segmenter.select`: the walker's blob (:mod:`gaitrs.blobs`);
+   :meth:`Segmenter.join_weak`: with the regions beside it changed by less than ``T`` but by
+   many times their own noise (:mod:`gaitrs.hysteresis`);
 4. :meth:`Segmenter.suppress_shadows`: shadow pixels (:mod:`gaitrs.shadow`) removed near its feet;
 5. :meth:`Segmenter.fill`: its small holes filled (not the shadow removed);
 6. :meth:`Segmenter.trim_halo`: the boundary's blend pixels removed (:mod:`gaitrs.halo`);
@@ -35,7 +37,7 @@ from dataclasses import dataclass, field
 import cv2
 import numpy as np
 
-from gaitrs.background import DEFAULT_SAMPLES, background_from_frames, sample_frames
+from gaitrs.background import DEFAULT_SAMPLES, background_and_noise, sample_frames
 from gaitrs.blobs import Blob, Trail, fill_holes, select_walker, walker_in_box, walker_in_crop
 from gaitrs.edges import EDGE_THRESHOLD, edge_map
 from gaitrs._native import shadow_pixels
@@ -44,6 +46,7 @@ from gaitrs.errors import InvalidInputError
 from gaitrs.extraction import unchanged_range
 from gaitrs.frames import FrameSource
 from gaitrs.halo import HaloTrim
+from gaitrs.hysteresis import WeakChanges
 from gaitrs.light import match_light, match_samples
 from gaitrs.shadow import ShadowTest
 from gaitrs.threshold import MAX_NOISE_MULTIPLE, NOISE_MULTIPLE, automatic_threshold
@@ -62,6 +65,12 @@ class SegmentConfig:
         noise_multiple: for the automatic threshold (:mod:`gaitrs.threshold`).
         open_size, close_size: square kernels of the opening and the closing, pixels (0: skip).
         max_hole: the largest hole filled, as a fraction of the walker's area.
+        weak: the weak changes joined to the walker's blob (e.g. ``WeakChanges()``), ``None``
+            to join none, as when the segmenter is given no noise. **Decision:** ``None`` by
+            default: on the foreign walks they mend the low-contrast ones (legs 7.3 / 7.4° →
+            6.7 / 6.7° from video), but on the real indoor clip a few tens of pixels they add
+            to her mask in frames 265–311 take the backward pass's hips out of rhythm
+            (tests/test_track_cli.py; docs/segmentation.md).
         shadow: the shadow test near the feet, ``None`` to keep shadows there.
         shadow_band: that test applies to the lowest this fraction of the walker's height.
             **Decision:** 0.3, below the knee (0.28 of the stature): on the real indoor video
@@ -80,6 +89,7 @@ class SegmentConfig:
     open_size: int = 3
     close_size: int = 3
     max_hole: float = 0.02
+    weak: WeakChanges | None = None
     shadow: ShadowTest | None = field(default_factory=ShadowTest)
     shadow_band: float = 0.3
     faint_shadow: ShadowTest | None = field(default_factory=lambda: ShadowTest(0.85, 1.0, 0.01))
@@ -122,13 +132,17 @@ class Segmenter:
             clipped to 0 … 255), at least 1 × 1.
         threshold: ``T`` on the extraction function ``f``, a number ≥ 0.
         config: the other settings.
+        noise: each pixel-channel's noise about the background, float ``H × W × 3`` (the LMedS
+            scale, :func:`gaitrs.background.background_and_noise`), for the weak changes;
+            ``None``: none are joined.
 
     Raises :class:`gaitrs.InvalidInputError` for a background of another shape, dtype (not a
     real number) or with NaN or infinity, and for a NaN or negative threshold; calling it on a
     frame other than uint8 of the background's shape raises it too.
     """
 
-    def __init__(self, background: np.ndarray, threshold: float, config: SegmentConfig = SegmentConfig()) -> None:
+    def __init__(self, background: np.ndarray, threshold: float, config: SegmentConfig = SegmentConfig(),
+                 noise: np.ndarray | None = None) -> None:
         background = np.asarray(background)
         numeric = np.issubdtype(background.dtype, np.integer) or np.issubdtype(background.dtype, np.floating)
         if not (numeric and background.ndim == 3 and background.shape[2] == 3 and background.size
@@ -143,6 +157,7 @@ class Segmenter:
         self._low, self._high = low[self.background], high[self.background]
         self._open, self._close = _kernel(config.open_size), _kernel(config.close_size)
         self._dilation = _kernel(config.open_size + config.close_size - 1)
+        self._weak = None if noise is None or config.weak is None else config.weak.ranges(self.background, np.asarray(noise))
         self._shadow_bounds = {test: test.ratio_bounds(self.background) for test in (config.shadow, config.faint_shadow) if test is not None}
         self._previous: tuple[float, float] | None = None
         self._trail = Trail()
@@ -152,9 +167,9 @@ class Segmenter:
         """A segmenter whose background and automatic threshold come from ``images`` (uint8
         BGR, spread over the sequence), matched to one light (:func:`gaitrs.light.match_samples`)."""
         images = match_samples(images)
-        background = background_from_frames(images)
+        background, noise = background_and_noise(images)
         levels = np.clip(np.rint(background), 0, 255).astype(np.uint8)
-        return cls(levels, automatic_threshold(images, levels, config.noise_multiple), config)
+        return cls(levels, automatic_threshold(images, levels, config.noise_multiple), config, noise)
 
     @classmethod
     def from_source(cls, source: FrameSource, samples: int = DEFAULT_SAMPLES, config: SegmentConfig = SegmentConfig()) -> Segmenter:
@@ -195,6 +210,13 @@ class Segmenter:
         if blob is not None:
             self._previous = blob.centroid
         return blob
+
+    def join_weak(self, frame: np.ndarray, blob: Blob) -> Blob:
+        """Step 3, continued: the blob with the regions of weak changes that join it
+        (:meth:`gaitrs.hysteresis.WeakChanges.join`); the blob itself without the noise."""
+        if self._weak is None:
+            return blob
+        return self.config.weak.join(blob, frame, self._weak)
 
     def _shadow(self, test: ShadowTest, frame: np.ndarray, blob: Blob, rows: slice, cols: slice) -> tuple[np.ndarray, np.ndarray]:
         """Rows and columns, from ``(rows.start, cols.start)``, of the blob's pixels in
@@ -287,6 +309,7 @@ class Segmenter:
         blob = self.select(self.clean(self.changed(frame)))
         if blob is None:
             return empty
+        blob = self.join_weak(frame, blob)
         suppressed = self.suppress_shadows(frame, blob)
         if suppressed is None:
             return empty

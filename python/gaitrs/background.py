@@ -118,15 +118,14 @@ def lmeds_scale(samples: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     if not exact and not np.all(np.abs(samples) <= _FLOAT32_MAX):
         raise InvalidInputError("lmeds samples must be finite numbers within float32's range")
     if samples.dtype == np.uint8 and samples.shape[0] < _NETWORK_LIMIT:
-        location, spread = _lmeds_uint8(list(samples))
-    else:
-        columns = samples.reshape(samples.shape[0], -1)
-        location, spread = np.empty(columns.shape[1], np.float32), np.empty(columns.shape[1], np.float32)
-        for begin in range(0, columns.shape[1], _CHUNK):
-            chunk = slice(begin, begin + _CHUNK)
-            location[chunk], spread[chunk] = _lmeds_rows(columns[:, chunk].T)
-        location, spread = location.reshape(samples.shape[1:]), spread.reshape(samples.shape[1:])
-    return location, spread * np.float32(_scale_factor(samples.shape[0]))
+        return _lmeds_uint8(list(samples))
+    columns = samples.reshape(samples.shape[0], -1)
+    location, spread = np.empty(columns.shape[1], np.float32), np.empty(columns.shape[1], np.float32)
+    for begin in range(0, columns.shape[1], _CHUNK):
+        chunk = slice(begin, begin + _CHUNK)
+        location[chunk], spread[chunk] = _lmeds_rows(columns[:, chunk].T)
+    spread *= np.float32(_scale_factor(samples.shape[0]))
+    return location.reshape(samples.shape[1:]), spread.reshape(samples.shape[1:])
 
 
 def _scale_factor(n: int) -> float:
@@ -135,7 +134,7 @@ def _scale_factor(n: int) -> float:
 
 
 def _lmeds_uint8(images: Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`_lmeds_rows` of uint8 samples of one shape, fewer than :data:`_NETWORK_LIMIT`,
+    """:func:`lmeds_scale` of uint8 samples of one shape, fewer than :data:`_NETWORK_LIMIT`,
     given one array each: each chunk of pixel-channels gathered from them into one buffer, sorted
     there by :func:`_lmeds_columns` (the samples are never stacked: a third of the memory)."""
     pixels = [np.ascontiguousarray(image).reshape(-1) for image in images]
@@ -147,6 +146,7 @@ def _lmeds_uint8(images: Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
         for row, image in zip(chunk, pixels):
             row[:width] = image[begin : begin + width]
         location[begin : begin + width], spread[begin : begin + width] = _lmeds_columns(chunk[:, :width])
+    spread *= np.float32(_scale_factor(len(pixels)))
     shape = np.shape(images[0])
     return location.reshape(shape), spread.reshape(shape)
 
@@ -187,7 +187,4 @@ def background_and_noise(images: Sequence[np.ndarray]) -> tuple[np.ndarray, np.n
     if any(not isinstance(image, np.ndarray) or image.shape != images[0].shape or image.dtype != np.uint8
            for image in images) or images[0].ndim < 2 or images[0].size == 0:
         raise InvalidInputError("background frames must all be non-empty uint8 numpy arrays of one shape")
-    if len(images) >= _NETWORK_LIMIT:
-        return lmeds_scale(np.stack(images))
-    location, spread = _lmeds_uint8(images)
-    return location, spread * np.float32(_scale_factor(len(images)))
+    return _lmeds_uint8(images) if len(images) < _NETWORK_LIMIT else lmeds_scale(np.stack(images))
